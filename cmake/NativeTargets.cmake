@@ -1,0 +1,17 @@
+# Native half of the build: the `groovenet` CLI and the native test tier.
+find_package(CLI11 2.1 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile>=1.1)
+find_package(Threads REQUIRED)
+
+file(GLOB_RECURSE GROOVENET_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native/*.cpp)
+add_executable(groovenet ${GROOVENET_CLI_SOURCES})
+target_include_directories(groovenet PRIVATE ${CMAKE_SOURCE_DIR}/native)
+target_link_libraries(groovenet PRIVATE groovenet_core CLI11::CLI11 PkgConfig::SNDFILE Threads::Threads)
+target_compile_options(groovenet PRIVATE -Wall -Wextra)
+set_target_properties(groovenet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Tier 1: the core's doctest suite, one CTest entry per test case.
+include(doctest)
+doctest_discover_tests(groovenet_core_tests TEST_PREFIX "native:" ADD_LABELS 1
+  PROPERTIES LABELS native)

@@ -1,0 +1,49 @@
+# WASM half of the build (emcmake): two modules and tiers 2-4 of the tests.
+# Flags are those that work with Debian's emscripten 3.1.6 (../shared/notes/toolchain.md).
+
+# The core throws groovenet::Error; the bindings catch it and throw a JavaScript Error.
+target_compile_options(groovenet_core PUBLIC -fexceptions)
+target_link_options(groovenet_core PUBLIC -fexceptions)
+
+find_program(NODE_EXECUTABLE node REQUIRED)
+set(GROOVENET_WASM_OUT ${CMAKE_BINARY_DIR}/wasm)
+set(wasm_common_link --bind -O3 -sALLOW_MEMORY_GROWTH=1 -sMODULARIZE=1 -sEXPORT_ES6=1)
+
+# For the page (main thread or Worker) and for node.
+add_executable(groovenet_wasm wasm/bind_core.cpp wasm/bind_audio.cpp)
+target_link_libraries(groovenet_wasm PRIVATE groovenet_core)
+target_link_options(groovenet_wasm PRIVATE ${wasm_common_link}
+  -sENVIRONMENT=web,worker,node -sEXPORT_NAME=createGrooveNet)
+set_target_properties(groovenet_wasm PROPERTIES OUTPUT_NAME groovenet SUFFIX ".mjs"
+  RUNTIME_OUTPUT_DIRECTORY ${GROOVENET_WASM_OUT})
+
+# For the AudioWorklet: no browser globals (URL, fetch, TextDecoder...) and synchronous
+# instantiation from a WebAssembly.Module compiled on the main thread. Audio only, to stay small.
+add_executable(groovenet_worklet_wasm wasm/bind_audio.cpp)
+target_link_libraries(groovenet_worklet_wasm PRIVATE groovenet_core)
+target_link_options(groovenet_worklet_wasm PRIVATE ${wasm_common_link}
+  -sENVIRONMENT=shell -sWASM_ASYNC_COMPILATION=0 -sEXPORT_NAME=createGrooveNetWorklet)
+set_target_properties(groovenet_worklet_wasm PROPERTIES OUTPUT_NAME groovenet-worklet SUFFIX ".mjs"
+  RUNTIME_OUTPUT_DIRECTORY ${GROOVENET_WASM_OUT})
+
+# Tier 2: the same doctest suite, run by node. NODERAWFS lets tests read ../shared/data.
+set(node_emulator ${NODE_EXECUTABLE} --no-experimental-fetch)
+target_compile_definitions(groovenet_core_tests PRIVATE DOCTEST_CONFIG_COLORS_NONE)
+target_link_options(groovenet_core_tests PRIVATE -O3 -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=node
+  -sNODERAWFS=1 -sEXIT_RUNTIME=1)
+set_target_properties(groovenet_core_tests PROPERTIES CROSSCOMPILING_EMULATOR "${node_emulator}")
+target_link_options(groovenet_kernel_bench PRIVATE -O3 -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=node -sEXIT_RUNTIME=1)
+set_target_properties(groovenet_kernel_bench PROPERTIES CROSSCOMPILING_EMULATOR "${node_emulator}")
+include(/usr/lib/cmake/doctest/doctest.cmake)  # find_package(doctest) fails under emcmake
+doctest_discover_tests(groovenet_core_tests TEST_PREFIX "wasm:" PROPERTIES LABELS wasm)
+
+# Tier 3: node tests of the WASM module's JavaScript API.
+add_test(NAME node:wasm-api
+  COMMAND ${NODE_EXECUTABLE} --no-experimental-fetch --test ${CMAKE_SOURCE_DIR}/tests/node/)
+# Tier 4: the served page in headless Chromium.
+add_test(NAME e2e:chromium
+  COMMAND ${NODE_EXECUTABLE} --test --test-concurrency=1 ${CMAKE_SOURCE_DIR}/tests/e2e/)
+set_tests_properties(node:wasm-api e2e:chromium PROPERTIES
+  ENVIRONMENT "GROOVENET_WASM_DIR=${GROOVENET_WASM_OUT};GROOVENET_NATIVE_BUILD_DIR=${CMAKE_SOURCE_DIR}/build/native")
+set_tests_properties(node:wasm-api PROPERTIES LABELS node)
+set_tests_properties(e2e:chromium PROPERTIES LABELS e2e TIMEOUT 300)
