@@ -9,8 +9,13 @@ find_program(NODE_EXECUTABLE node REQUIRED)
 set(GROOVENET_WASM_OUT ${CMAKE_BINARY_DIR}/wasm)
 set(wasm_common_link --bind -O3 -sALLOW_MEMORY_GROWTH=1 -sMODULARIZE=1 -sEXPORT_ES6=1)
 
+# Binding files by name: wasm/bind_*.cpp all go into the page/node module; the audio ones
+# (wasm/bind_audio*.cpp) also into the worklet module.
+file(GLOB GROOVENET_BIND_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/bind_*.cpp)
+file(GLOB GROOVENET_BIND_AUDIO_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/wasm/bind_audio*.cpp)
+
 # For the page (main thread or Worker) and for node.
-add_executable(groovenet_wasm wasm/bind_core.cpp wasm/bind_audio.cpp)
+add_executable(groovenet_wasm ${GROOVENET_BIND_SOURCES})
 target_link_libraries(groovenet_wasm PRIVATE groovenet_core)
 target_link_options(groovenet_wasm PRIVATE ${wasm_common_link}
   -sENVIRONMENT=web,worker,node -sEXPORT_NAME=createGrooveNet)
@@ -19,7 +24,7 @@ set_target_properties(groovenet_wasm PROPERTIES OUTPUT_NAME groovenet SUFFIX ".m
 
 # For the AudioWorklet: no browser globals (URL, fetch, TextDecoder...) and synchronous
 # instantiation from a WebAssembly.Module compiled on the main thread. Audio only, to stay small.
-add_executable(groovenet_worklet_wasm wasm/bind_audio.cpp)
+add_executable(groovenet_worklet_wasm ${GROOVENET_BIND_AUDIO_SOURCES})
 target_link_libraries(groovenet_worklet_wasm PRIVATE groovenet_core)
 target_link_options(groovenet_worklet_wasm PRIVATE ${wasm_common_link}
   -sENVIRONMENT=shell -sWASM_ASYNC_COMPILATION=0 -sEXPORT_NAME=createGrooveNetWorklet)
@@ -31,9 +36,10 @@ set(node_emulator ${NODE_EXECUTABLE} --no-experimental-fetch)
 target_compile_definitions(groovenet_core_tests PRIVATE DOCTEST_CONFIG_COLORS_NONE)
 target_link_options(groovenet_core_tests PRIVATE -O3 -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=node
   -sNODERAWFS=1 -sEXIT_RUNTIME=1)
-set_target_properties(groovenet_core_tests PROPERTIES CROSSCOMPILING_EMULATOR "${node_emulator}")
+# .cjs: the project's package.json says "type": "module", and these are CommonJS scripts.
+set_target_properties(groovenet_core_tests groovenet_kernel_bench PROPERTIES
+  CROSSCOMPILING_EMULATOR "${node_emulator}" SUFFIX ".cjs")
 target_link_options(groovenet_kernel_bench PRIVATE -O3 -sALLOW_MEMORY_GROWTH=1 -sENVIRONMENT=node -sEXIT_RUNTIME=1)
-set_target_properties(groovenet_kernel_bench PROPERTIES CROSSCOMPILING_EMULATOR "${node_emulator}")
 include(/usr/lib/cmake/doctest/doctest.cmake)  # find_package(doctest) fails under emcmake
 doctest_discover_tests(groovenet_core_tests TEST_PREFIX "wasm:" PROPERTIES LABELS wasm)
 

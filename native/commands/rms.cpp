@@ -43,8 +43,6 @@ void run_rms(const RmsOptions& options) {
   }
   if (options.json) std::printf("]}\n");
 }
-}  // namespace
-
 void register_rms(CLI::App& app) {
   auto options = std::make_shared<RmsOptions>();
   CLI::App* command = app.add_subcommand("rms", "RMS of an audio file per analysis frame");
@@ -56,5 +54,8 @@ void register_rms(CLI::App& app) {
   command->add_flag("--json", options->json, "print a JSON object instead of one value per line");
   command->callback([options] { run_rms(*options); });
 }
+}  // namespace
+
+GROOVENET_COMMAND(register_rms);
 
 }  // namespace groovenet::cli
