@@ -7,7 +7,8 @@ target_link_options(groovenet_core PUBLIC -fexceptions)
 
 find_program(NODE_EXECUTABLE node REQUIRED)
 set(GROOVENET_WASM_OUT ${CMAKE_BINARY_DIR}/wasm)
-set(wasm_common_link --bind -O3 -sALLOW_MEMORY_GROWTH=1 -sMODULARIZE=1 -sEXPORT_ES6=1)
+# DYNAMIC_EXECUTION=0: embind then builds no code from strings, which a strict CSP forbids.
+set(wasm_common_link --bind -O3 -sALLOW_MEMORY_GROWTH=1 -sMODULARIZE=1 -sEXPORT_ES6=1 -sDYNAMIC_EXECUTION=0)
 
 # Binding files by name: wasm/bind_*.cpp all go into the page/node module; the audio ones
 # (wasm/bind_audio*.cpp) also into the worklet module.
@@ -43,13 +44,23 @@ target_link_options(groovenet_kernel_bench PRIVATE -O3 -sALLOW_MEMORY_GROWTH=1 -
 include(/usr/lib/cmake/doctest/doctest.cmake)  # find_package(doctest) fails under emcmake
 doctest_discover_tests(groovenet_core_tests TEST_PREFIX "wasm:" PROPERTIES LABELS wasm)
 
+# The static site: web/, these modules, Three.js and models/, assembled for serving or deploying.
+set(GROOVENET_SITE_DIR ${CMAKE_BINARY_DIR}/site)
+add_custom_target(site ALL
+  COMMAND ${NODE_EXECUTABLE} ${CMAKE_SOURCE_DIR}/scripts/build-site.mjs
+          --wasm-dir ${GROOVENET_WASM_OUT} --out ${GROOVENET_SITE_DIR}
+  DEPENDS groovenet_wasm groovenet_worklet_wasm
+  COMMENT "Assembling the static site in ${GROOVENET_SITE_DIR}")
+
 # Tier 3: node tests of the WASM module's JavaScript API.
 add_test(NAME node:wasm-api
   COMMAND ${NODE_EXECUTABLE} --no-experimental-fetch --test ${CMAKE_SOURCE_DIR}/tests/node/)
 # Tier 4: the served page in headless Chromium.
 add_test(NAME e2e:chromium
   COMMAND ${NODE_EXECUTABLE} --test --test-concurrency=1 ${CMAKE_SOURCE_DIR}/tests/e2e/)
-set_tests_properties(node:wasm-api e2e:chromium PROPERTIES
-  ENVIRONMENT "GROOVENET_WASM_DIR=${GROOVENET_WASM_OUT};GROOVENET_NATIVE_BUILD_DIR=${CMAKE_SOURCE_DIR}/build/native")
+# Node tests compare WASM against the native CLI built in this folder (scripts/test builds both).
+set(GROOVENET_NATIVE_BUILD_DIR ${CMAKE_SOURCE_DIR}/build/native CACHE PATH "Native build folder the node tests compare against")
+set_tests_properties(node:wasm-api e2e:chromium PROPERTIES ENVIRONMENT
+  "GROOVENET_WASM_DIR=${GROOVENET_WASM_OUT};GROOVENET_NATIVE_BUILD_DIR=${GROOVENET_NATIVE_BUILD_DIR};GROOVENET_SITE_DIR=${GROOVENET_SITE_DIR}")
 set_tests_properties(node:wasm-api PROPERTIES LABELS node)
 set_tests_properties(e2e:chromium PROPERTIES LABELS e2e TIMEOUT 300)

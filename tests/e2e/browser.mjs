@@ -1,0 +1,65 @@
+// Harness for the end-to-end tier: serves the assembled site on a free port and drives Debian's
+// Chromium through playwright-core. Collects every console error and uncaught page error.
+import { spawn } from 'node:child_process';
+import { once } from 'node:events';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
+export const siteDir = process.env.GROOVENET_SITE_DIR ?? path.join(root, 'build', 'wasm', 'site');
+
+export async function startServer() {
+  const child = spawn(process.execPath, [path.join(root, 'scripts', 'serve.mjs'), '--dir', siteDir, '--port', '0'], { stdio: ['ignore', 'pipe', 'inherit'] });
+  let output = '';
+  child.stdout.setEncoding('utf8');
+  const url = await new Promise((resolve, reject) => {
+    child.stdout.on('data', (chunk) => {
+      output += chunk;
+      const match = output.match(/http:\/\/127\.0\.0\.1:\d+\//);
+      if (match) resolve(match[0]);
+    });
+    child.once('exit', (code) => reject(new Error(`serve.mjs exited with ${code} before printing its URL: ${output}`)));
+  });
+  return { url, async close() { child.kill('SIGTERM'); await once(child, 'exit'); } };
+}
+
+export async function launchBrowser() {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    headless: true,
+    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync',
+      '--no-first-run', '--disable-quic', '--autoplay-policy=no-user-gesture-required'],
+  });
+}
+
+export async function openPage(browser, url) {
+  const page = await browser.newPage({ viewport: { width: 960, height: 600 } });
+  const errors = [];
+  page.on('console', (message) => { if (message.type() === 'error') errors.push(`console: ${message.text()}`); });
+  page.on('pageerror', (error) => errors.push(`page: ${error.message}`));
+  page.on('response', (response) => { if (response.status() >= 400) errors.push(`HTTP ${response.status()}: ${response.url()}`); });
+  page.on('requestfailed', (request) => errors.push(`request failed: ${request.url()} ${request.failure()?.errorText}`));
+  await page.goto(url);
+  return { page, errors };
+}
+
+// Decodes a screenshot in the page itself (the browser is the PNG decoder) and counts the pixels
+// in the avatar's glow colour: cyan to white, as the hologram material draws them.
+export async function countGlowPixels(page) {
+  const png = (await page.screenshot({ type: 'png' })).toString('base64');
+  return page.evaluate(async (data) => {
+    const image = new Image();
+    image.src = `data:image/png;base64,${data}`;
+    await image.decode();
+    const canvas = new OffscreenCanvas(image.width, image.height);
+    const context = canvas.getContext('2d');
+    context.drawImage(image, 0, 0);
+    const { data: rgba } = context.getImageData(0, 0, image.width, image.height);
+    let glow = 0;
+    for (let i = 0; i < rgba.length; i += 4) {
+      if (rgba[i + 1] > 170 && rgba[i + 2] > 170 && rgba[i] < 180) ++glow;
+    }
+    return glow;
+  }, png);
+}

@@ -1,0 +1,54 @@
+// Tier 4: the served page in headless Chromium: WebGL draws the avatar, an AudioWorklet running
+// the WASM module delivers descriptor frames, and nothing is logged as an error.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { countGlowPixels, launchBrowser, openPage, startServer } from './browser.mjs';
+
+let server;
+let browser;
+let page;
+let errors;
+
+before(async () => {
+  server = await startServer();
+  browser = await launchBrowser();
+  ({ page, errors } = await openPage(browser, server.url));
+  await page.evaluate(() => window.grooveNetDebug.ready);
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+test('the page loads the WASM core and reports its version', async () => {
+  const { version } = await page.evaluate(() => window.grooveNetDebug.ready);
+  assert.match(version, /^\d+\.\d+\.\d+$/);
+  assert.equal(await page.textContent('#hud-wasm'), version);
+  assert.match(await page.textContent('#status'), /Ready/);
+});
+
+test('WebGL draws the avatar: its glow pixels appear on a screenshot, and go when it is hidden', async () => {
+  await page.waitForFunction(() => window.grooveNetDebug.fps() > 5);
+  const visible = await countGlowPixels(page);
+  await page.evaluate(() => window.grooveNetDebug.setAvatarVisible(false));
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+  const hidden = await countGlowPixels(page);
+  await page.evaluate(() => window.grooveNetDebug.setAvatarVisible(true));
+  assert.ok(visible - hidden > 400, `avatar glow pixels: ${visible} shown, ${hidden} hidden`);
+});
+
+test('an AudioWorklet running the WASM module posts RMS frames of a tone', async () => {
+  const amplitude = 0.5;
+  const { frames, sampleRate } = await page.evaluate((a) => window.grooveNetDebug.probeWorklet({ amplitude: a, seconds: 0.8 }), amplitude);
+  assert.ok(sampleRate >= 8000);
+  // 0.8 s at 60 frames per second, less the first window and the start-up of the graph.
+  assert.ok(frames.length >= 20, `${frames.length} frames`);
+  const expected = amplitude / Math.SQRT2;
+  const steady = frames.filter((rms) => Math.abs(rms - expected) < 0.01 * expected);
+  assert.ok(steady.length >= 15, `frames within 1% of ${expected.toFixed(4)}: ${steady.length} of ${frames.length}: ${frames.map((v) => v.toFixed(3)).join(' ')}`);
+});
+
+test('the page logged no errors', () => {
+  assert.deepEqual(errors, []);
+});

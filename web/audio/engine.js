@@ -1,0 +1,74 @@
+// The page's audio side: one AudioContext, the descriptor worklet fed by whatever plays, and
+// playback of a decoded song. The visitor's file is decoded in memory and never uploaded.
+const WORKLET_URL = new URL('./descriptor-worklet.js', import.meta.url);
+const WORKLET_WASM_URL = new URL('../wasm/groovenet-worklet.wasm', import.meta.url);
+
+export const ANALYSIS = { windowSeconds: 0.0667, fps: 60 };
+
+export class AudioEngine {
+  constructor({ onFrame = () => {}, onError = () => {} } = {}) {
+    this.onFrame = onFrame;
+    this.onError = onError;
+    this.context = null;
+    this.wasmModule = null;
+    this.source = null;
+    this.analyser = null;
+  }
+
+  async start() {
+    if (this.context) return;
+    this.context = new AudioContext({ latencyHint: 'interactive' });
+    const [module] = await Promise.all([
+      WebAssembly.compileStreaming(fetch(WORKLET_WASM_URL)),
+      this.context.audioWorklet.addModule(WORKLET_URL),
+    ]);
+    this.wasmModule = module;
+  }
+
+  // A descriptor node: connect a source to it; it posts frames to onFrame. Its output is silent
+  // and goes to the destination only so that the graph pulls it.
+  async createDescriptorNode(onFrame = this.onFrame) {
+    await this.start();
+    const node = new AudioWorkletNode(this.context, 'groovenet-descriptors', {
+      numberOfInputs: 1, numberOfOutputs: 1, outputChannelCount: [1],
+      processorOptions: { wasmModule: this.wasmModule, ...ANALYSIS },
+    });
+    node.port.onmessage = (event) => onFrame(event.data);
+    node.onprocessorerror = (event) => this.onError(new Error(`descriptor worklet failed: ${event.message ?? 'processor error'}`));
+    node.connect(this.context.destination);
+    return node;
+  }
+
+  async decode(file) {
+    await this.start();
+    const bytes = await file.arrayBuffer();
+    try {
+      return await this.context.decodeAudioData(bytes);
+    } catch {
+      throw new Error(`${file.name}: this browser cannot decode it as audio`);
+    }
+  }
+
+  async play(buffer) {
+    this.stop();
+    await this.context.resume();
+    const node = await this.createDescriptorNode();
+    const source = new AudioBufferSourceNode(this.context, { buffer });
+    source.connect(node);
+    source.connect(this.context.destination);
+    source.onended = () => { if (this.source?.source === source) this.stop(); };
+    source.start();
+    this.source = { source, node };
+  }
+
+  stop() {
+    if (!this.source) return;
+    const { source, node } = this.source;
+    this.source = null;
+    source.onended = null;
+    try { source.stop(); } catch { /* already stopped */ }
+    source.disconnect();
+    node.port.postMessage({ type: 'stop' });
+    node.disconnect();
+  }
+}
