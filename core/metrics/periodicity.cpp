@@ -1,0 +1,72 @@
+#include "metrics/periodicity.hpp"
+
+#include "util/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace groovenet::metrics {
+namespace {
+// A period's multiples correlate as well as the period itself, but land nearer or farther from
+// the frame grid, so their sampled peaks differ by a few percent: among peaks this close to the
+// highest, the shortest period wins.
+constexpr double kPeakTolerance = 0.05;
+}  // namespace
+
+std::vector<double> autocorrelation(const std::vector<double>& signal, std::size_t max_lag) {
+  const std::size_t n = signal.size();
+  std::vector<double> r(max_lag + 1, 0.0);
+  if (n < 2) return r;
+  double mean = 0;
+  for (double x : signal) mean += x;
+  mean /= double(n);
+  double energy = 0;
+  for (double x : signal) energy += (x - mean) * (x - mean);
+  energy /= double(n);
+  if (energy <= 1e-300) return r;
+  for (std::size_t lag = 0; lag <= max_lag && lag < n; ++lag) {
+    double sum = 0;
+    for (std::size_t t = 0; t + lag < n; ++t) sum += (signal[t] - mean) * (signal[t + lag] - mean);
+    r[lag] = sum / double(n) / energy;
+  }
+  return r;
+}
+
+Periodicity dominant_period(const std::vector<double>& signal, double fps, double min_period_s, double max_period_s) {
+  if (fps <= 0 || min_period_s <= 0 || max_period_s <= min_period_s) {
+    throw Error("dominant period: invalid range [" + std::to_string(min_period_s) + ", " + std::to_string(max_period_s) +
+                "] s at " + std::to_string(fps) + " fps");
+  }
+  const auto min_lag = static_cast<std::size_t>(std::max(1.0, std::floor(min_period_s * fps)));
+  const auto max_lag = static_cast<std::size_t>(std::ceil(max_period_s * fps));
+  Periodicity best;
+  if (signal.size() < max_lag + 2) return best;
+  const std::vector<double> r = autocorrelation(signal, max_lag + 1);
+  struct Peak { double period_s, strength; };
+  std::vector<Peak> peaks;
+  double highest = -2;
+  for (std::size_t lag = min_lag; lag <= max_lag; ++lag) {
+    if (!(r[lag] > r[lag - 1] && r[lag] >= r[lag + 1])) continue;
+    const double a = r[lag - 1], b = r[lag], c = r[lag + 1];
+    const double denominator = a - 2 * b + c;
+    const double offset = std::abs(denominator) > 1e-12 ? 0.5 * (a - c) / denominator : 0.0;
+    const double height = b - 0.25 * (a - c) * offset;  // the parabola's vertex
+    peaks.push_back({(double(lag) + offset) / fps, height});
+    highest = std::max(highest, height);
+  }
+  for (const Peak& peak : peaks) {
+    if (peak.strength >= highest - kPeakTolerance * std::abs(highest)) return {peak.period_s, peak.strength};
+  }
+  return best;
+}
+
+bool period_matches(double period, double reference, double tolerance) {
+  if (period <= 0 || reference <= 0) return false;
+  for (double factor : {0.5, 1.0, 2.0}) {
+    if (std::abs(period - factor * reference) <= tolerance * factor * reference) return true;
+  }
+  return false;
+}
+
+}  // namespace groovenet::metrics

@@ -1,0 +1,28 @@
+#pragma once
+// Periodicity of a signal by autocorrelation, used for tempo following: the dominant period of
+// the motion's kinematic envelope against that of the music's onset envelope. Beat trackers on
+// ballroom music often lock to half or double tempo, and waltz motion repeats once per bar, so
+// periods are compared up to a factor of 2 either way.
+#include <cstddef>
+#include <vector>
+
+namespace groovenet::metrics {
+
+// Autocorrelation of the mean-removed signal at lags 0..max_lag, normalised so that r(0) = 1
+// (all zeros for a constant signal); the biased estimate, every lag divided by n.
+std::vector<double> autocorrelation(const std::vector<double>& signal, std::size_t max_lag);
+
+struct Periodicity {
+  double period_s = 0;   // 0 when no peak lies in the range
+  double strength = 0;   // autocorrelation at the peak, in [-1, 1]
+};
+
+// The dominant local maximum of the autocorrelation at lags in [min_period_s, max_period_s],
+// each refined by parabolic interpolation between neighbouring lags: the shortest-period peak
+// within 5% of the highest (multiples of a period are otherwise near ties).
+Periodicity dominant_period(const std::vector<double>& signal, double fps, double min_period_s, double max_period_s);
+
+// True when period is within relative tolerance of one half, one or two times reference.
+bool period_matches(double period, double reference, double tolerance = 0.05);
+
+}  // namespace groovenet::metrics
