@@ -6,9 +6,10 @@ const WORKLET_WASM_URL = new URL('../wasm/groovenet-worklet.wasm', import.meta.u
 export const ANALYSIS = { windowSeconds: 0.0667, fps: 60 };
 
 export class AudioEngine {
-  constructor({ onFrame = () => {}, onError = () => {} } = {}) {
+  constructor({ onFrame = () => {}, onError = () => {}, onStopped = () => {} } = {}) {
     this.onFrame = onFrame;
     this.onError = onError;
+    this.onStopped = onStopped;
     this.context = null;
     this.wasmModule = null;
     this.source = null;
@@ -49,6 +50,13 @@ export class AudioEngine {
     }
   }
 
+  get state() {
+    if (!this.source) return 'stopped';
+    return this.context.state === 'suspended' ? 'paused' : 'playing';
+  }
+
+  get sourceKind() { return this.source?.kind ?? null; }
+
   async play(buffer) {
     this.stop();
     await this.context.resume();
@@ -58,17 +66,41 @@ export class AudioEngine {
     source.connect(this.context.destination);
     source.onended = () => { if (this.source?.source === source) this.stop(); };
     source.start();
-    this.source = { source, node };
+    this.source = { kind: 'file', source, node };
   }
+
+  // Live input: the microphone feeds the descriptor worklet but is not played back (no feedback).
+  async listen() {
+    if (!navigator.mediaDevices?.getUserMedia) throw new Error('this browser gives the page no microphone');
+    let stream;
+    try {
+      stream = await navigator.mediaDevices.getUserMedia({ audio: { echoCancellation: false, noiseSuppression: false, autoGainControl: false } });
+    } catch (error) {
+      throw new Error(`microphone not available: ${error.message}`);
+    }
+    this.stop();
+    await this.start();
+    await this.context.resume();
+    const node = await this.createDescriptorNode();
+    const source = new MediaStreamAudioSourceNode(this.context, { mediaStream: stream });
+    source.connect(node);
+    this.source = { kind: 'microphone', source, node, stream };
+  }
+
+  async pause() { if (this.source) await this.context.suspend(); }
+
+  async resume() { if (this.source) await this.context.resume(); }
 
   stop() {
     if (!this.source) return;
-    const { source, node } = this.source;
+    const { source, node, stream } = this.source;
     this.source = null;
     source.onended = null;
-    try { source.stop(); } catch { /* already stopped */ }
+    try { source.stop?.(); } catch { /* already stopped */ }
     source.disconnect();
+    stream?.getTracks().forEach((track) => track.stop());
     node.port.postMessage({ type: 'stop' });
     node.disconnect();
+    this.onStopped();
   }
 }

@@ -1,0 +1,80 @@
+// Tier 4: playing real files in the page. A song plays through the descriptor worklet, a file
+// the browser cannot decode gets a clear message, and the page goes on working after it.
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { launchBrowser, openPage, startServer } from './browser.mjs';
+
+// Free music from Debian's extremetuxracer-data (scripts/setup installs it), read in place.
+const song = '/usr/share/games/etr/music/race1-jt.ogg';
+const skip = existsSync(song) ? false : `${song} is missing: install extremetuxracer-data (scripts/setup does)`;
+
+let server, browser, page, errors, scratch;
+
+before(async () => {
+  scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-e2e-'));
+  server = await startServer();
+  browser = await launchBrowser();
+  ({ page, errors } = await openPage(browser, server.url));
+  await page.evaluate(() => window.grooveNetDebug.ready);
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+  rmSync(scratch, { recursive: true, force: true });
+});
+
+const state = () => page.evaluate(() => window.grooveNetDebug.state());
+
+async function rmsOverTime(seconds) {
+  const values = [];
+  for (let i = 0; i < seconds * 10; ++i) {
+    values.push((await state()).rms);
+    await page.waitForTimeout(100);
+  }
+  return values;
+}
+
+test('a dropped song plays through the descriptor worklet, and its loudness moves', { skip }, async () => {
+  await page.setInputFiles('#file-input', song);
+  await page.waitForFunction(() => window.grooveNetDebug.state().framesReceived > 30, null, { timeout: 15000 });
+  const s = await state();
+  assert.equal(s.playback, 'playing');
+  assert.equal(s.source, 'file');
+  assert.match(s.status, /Playing race1-jt\.ogg/);
+  const values = await rmsOverTime(2);
+  assert.ok(Math.max(...values) > 0.01, `rms ${values}`);
+  assert.ok(Math.max(...values) - Math.min(...values) > 0.002, `rms does not move: ${values}`);
+});
+
+test('pause, play and stop', { skip }, async () => {
+  await page.click('#play-pause');
+  assert.equal((await state()).playback, 'paused');
+  const frames = (await state()).framesReceived;
+  await page.waitForTimeout(400);
+  assert.ok((await state()).framesReceived - frames <= 2, 'frames kept coming while paused');
+  await page.click('#play-pause');
+  assert.equal((await state()).playback, 'playing');
+  await page.click('#stop');
+  assert.equal((await state()).playback, 'stopped');
+  assert.ok(await page.isDisabled('#stop'));
+});
+
+test('a file that is not audio gets a message naming it, and the page goes on working', { skip }, async () => {
+  const bogus = path.join(scratch, 'not-a-song.mp3');
+  writeFileSync(bogus, 'this is text, not an MP3 stream\n'.repeat(100));
+  await page.setInputFiles('#file-input', bogus);
+  await page.waitForFunction(() => window.grooveNetDebug.state().error, null, { timeout: 10000 });
+  assert.match((await state()).status, /not-a-song\.mp3: this browser cannot decode it as audio/);
+  await page.setInputFiles('#file-input', song);
+  await page.waitForFunction(() => window.grooveNetDebug.state().playback === 'playing', null, { timeout: 15000 });
+  assert.equal((await state()).error, false);
+  await page.click('#stop');
+});
+
+test('the page logged no errors while playing', () => {
+  assert.deepEqual(errors, []);
+});
