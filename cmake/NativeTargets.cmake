@@ -1,4 +1,14 @@
 # Native half of the build: the `groovenet` CLI and the native test tier.
+
+# -DGROOVENET_SANITIZE=ON builds everything with AddressSanitizer and UndefinedBehaviorSanitizer;
+# scripts/test runs the whole native suite that way too (build/sanitize).
+option(GROOVENET_SANITIZE "Build with ASan and UBSan" OFF)
+if(GROOVENET_SANITIZE)
+  set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # Every target links groovenet::eigen, so its interface carries the flags to all of them.
+  target_compile_options(groovenet_eigen INTERFACE ${sanitizers})
+  target_link_options(groovenet_eigen INTERFACE ${sanitizers})
+endif()
 find_package(CLI11 2.1 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile>=1.1)
