@@ -1,0 +1,46 @@
+#include "motion/resample.hpp"
+
+#include "motion/kinematics.hpp"
+#include "util/error.hpp"
+
+#include <cmath>
+
+namespace groovenet::motion {
+
+Motion resample(const Motion& motion, double frame_time) {
+  if (!(frame_time > 0) || !std::isfinite(frame_time)) throw Error("resample: frame time must be positive");
+  const Eigen::Index in_frames = motion.frames.rows();
+  if (in_frames == 0) throw Error("resample: zero frames");
+  const Skeleton& skeleton = motion.skeleton;
+  const double duration = double(in_frames - 1) * motion.frame_time;
+  // A tiny slack so 1901 frames at 1/30 s give exactly 3801 at 1/60 s despite rounding.
+  const auto out_frames = Eigen::Index(std::floor(duration / frame_time + 1e-6)) + 1;
+  Motion out;
+  out.skeleton = skeleton;
+  out.frame_time = frame_time;
+  out.frames.resize(out_frames, motion.frames.cols());
+  for (Eigen::Index k = 0; k < out_frames; ++k) {
+    const double t = double(k) * frame_time / motion.frame_time;
+    Eigen::Index i = std::min(Eigen::Index(std::floor(t + 1e-9)), in_frames - 1);
+    double a = std::max(0.0, t - double(i));
+    if (i == in_frames - 1) a = 0;
+    const Eigen::Index i1 = std::min(i + 1, in_frames - 1);
+    const double* f0 = motion.frames.row(i).data();
+    const double* f1 = motion.frames.row(i1).data();
+    double* o = out.frames.row(k).data();
+    // Linear for every channel first (exact for positions), then rotations replaced by slerp,
+    // near the linear angles so the Euler values stay on the same branch as the input.
+    for (Eigen::Index c = 0; c < motion.frames.cols(); ++c) o[c] = (1 - a) * f0[c] + a * f1[c];
+    if (a == 0) continue;
+    for (std::size_t j = 0; j < skeleton.joint_count(); ++j) {
+      bool rotates = false;
+      for (Channel c : skeleton.joint(j).channels) rotates = rotates || is_rotation(c);
+      if (!rotates) continue;
+      const Eigen::Quaterniond q = local_rotation(skeleton, j, f0).slerp(a, local_rotation(skeleton, j, f1));
+      set_local_rotation(skeleton, j, q, o);
+    }
+  }
+  return out;
+}
+
+}  // namespace groovenet::motion
