@@ -11,7 +11,6 @@
 namespace groovenet::motion {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kRootFeatures = 7;  // yaw velocity, forward, lateral, height, tilt x y z
 
 double wrap_angle(double a) { return a - 2 * kPi * std::round(a / (2 * kPi)); }
 
