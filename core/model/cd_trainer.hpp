@@ -1,0 +1,83 @@
+#pragma once
+// Mini-batch CD-k training of the FCRBM with the defaults of Taylor's reference code
+// (../shared/notes/references.md): k = 10, learning rate 1e-2 for the three-way and B factors
+// and the biases, 1e-3 for the A factors and the label matrix, weight decay 2e-4 on weights,
+// momentum 0 for 5 epochs then 0.9, Gaussian noise sigma = 1 on the past inputs, batches of 100.
+//
+// Determinism: each batch is cut into a fixed number of shards, and every shard draws from its
+// own Rng seeded from (seed, epoch, batch, shard). Shards run on `threads` std::threads and
+// their gradients are summed in shard order, so the result depends on the seed only, not on the
+// thread count. Resuming after epoch e needs the parameters, the momentum increments and e: no
+// generator state is carried between epochs.
+#include "model/fcrbm.hpp"
+#include "model/training_data.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace groovenet {
+
+struct TrainingOptions {
+  int cd_steps = 10;
+  int batch_size = 100;
+  int epochs = 200;
+  float lr_factors = 1e-2f;    // Wv, Wh, Wy
+  float lr_b_factors = 1e-2f;  // Bp, By, Bh
+  float lr_biases = 1e-2f;     // a, b
+  float lr_a_factors = 1e-3f;  // Ap, Ay, Av
+  float lr_labels = 1e-3f;     // L
+  float weight_decay = 2e-4f;  // on weights, not biases
+  float momentum = 0.9f;
+  int momentum_delay_epochs = 5;  // momentum is 0 for these first epochs
+  float past_noise = 1.0f;        // std of the Gaussian noise added to the past inputs
+  std::uint64_t seed = 1;
+  int shards = 2;   // fixed split of each batch: part of the seed's meaning
+  int threads = 1;  // how many of the shards run at once (1 = no threads, as in WASM)
+};
+
+struct EpochReport {
+  int epoch = 0;                    // 1-based number of the epoch just finished
+  double reconstruction_mse = 0.0;  // mean over frames and dims of (v - v_reconstructed)^2
+};
+
+struct ValidationReport {
+  double one_step_mse = 0.0;      // mean-field one-step prediction from the true history
+  double mean_free_energy = 0.0;  // mean F(v | p, y) over the frames
+};
+
+class CdTrainer {
+ public:
+  CdTrainer(Fcrbm& model, std::vector<TrainingSequence> sequences, TrainingOptions options);
+
+  // One pass over all batches in a shuffled order; epoch() increases by one.
+  EpochReport run_epoch();
+
+  int epoch() const { return epoch_; }
+  const TrainingOptions& options() const { return options_; }
+  const FcrbmParams& increments() const { return increments_; }
+  // Restores a checkpoint's state (after `epochs_done` epochs); shapes are validated.
+  void restore(int epochs_done, FcrbmParams increments);
+
+ private:
+  struct Shard;
+  void run_shard(Shard& shard, const BatchRange& batch, int begin, int end, std::uint32_t seed);
+
+  Fcrbm& model_;
+  std::vector<TrainingSequence> sequences_;
+  TrainingOptions options_;
+  std::vector<BatchRange> batches_;
+  FcrbmParams increments_;
+  std::vector<Shard*> shards_;
+  int epoch_ = 0;
+
+ public:
+  ~CdTrainer();
+  CdTrainer(const CdTrainer&) = delete;
+  CdTrainer& operator=(const CdTrainer&) = delete;
+};
+
+// One-step prediction error and mean free energy of `sequences` under `model` (no noise).
+// The prediction starts from the previous frame and runs `iterations` mean-field passes.
+ValidationReport evaluate(const Fcrbm& model, const std::vector<TrainingSequence>& sequences, int iterations = 10);
+
+}  // namespace groovenet

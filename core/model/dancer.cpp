@@ -1,0 +1,177 @@
+#include "model/dancer.hpp"
+
+#include "util/error.hpp"
+
+#include <algorithm>
+
+namespace groovenet {
+namespace {
+void check_history(const FcrbmDims& dims, const float* frames, int frame_count) {
+  if (frames == nullptr) throw Error("dancer: no history given");
+  if (frame_count != dims.order)
+    throw Error("dancer: history has " + std::to_string(frame_count) + " frames, the model's order is " +
+                std::to_string(dims.order));
+}
+void check_options(const DancerOptions& options) {
+  if (options.gibbs_iterations < 0) throw Error("dancer: gibbs_iterations must be >= 0");
+}
+void check_label(const FcrbmDims& dims, int label) {
+  if (!dims.label_mode()) throw Error("dancer: the model has a real-valued context, not labels");
+  if (label < 0 || label >= dims.labels)
+    throw Error("dancer: label " + std::to_string(label) + " is outside [0, " + std::to_string(dims.labels) + ")");
+}
+// v <- v_{t-1} + noise, the same draws in Dancer and ReferenceDancer.
+void start_from_previous(Rng& rng, const Eigen::VectorXf& past, int d, float noise, Eigen::VectorXf& v) {
+  v = past.tail(d);
+  for (int i = 0; i < d; ++i) v[i] += noise * rng.normal();
+}
+void sample_binary(Rng& rng, const Eigen::VectorXf& probabilities, Eigen::VectorXf& h) {
+  for (Eigen::Index j = 0; j < probabilities.size(); ++j) h[j] = rng.uniform() < probabilities[j] ? 1.0f : 0.0f;
+}
+void sigmoid(Eigen::VectorXf& x) { x = (1.0f + (-x.array()).exp()).inverse().matrix(); }
+void push_history(Eigen::VectorXf& past, const Eigen::VectorXf& v) {
+  const Eigen::Index d = v.size();
+  std::copy(past.data() + d, past.data() + past.size(), past.data());  // overlapping, forward: safe
+  past.tail(d) = v;
+}
+}  // namespace
+
+Dancer::Dancer(const Fcrbm& model, DancerOptions options) : dims_(model.dims), options_(options), rng_(options.seed) {
+  model.validate("dancer model");
+  check_options(options);
+  const FcrbmParams& p = model.params;
+  const int d = dims_.visible, h = dims_.hidden, k = dims_.context, fa = dims_.factors_a, fb = dims_.factors_b;
+  a_ = p.a.col(0);
+  b_ = p.b.col(0);
+  av_ = p.Av;
+  bh_ = p.Bh;
+  past_factors_.resize(dims_.past(), fa + fb);
+  past_factors_ << p.Ap, p.Bp;
+  context_factors_.resize(k, fa + fb);
+  context_factors_ << p.Ay, p.By;
+  // M_k = Wh diag(Wy(k,:)) Wv' for all k in one product: Wh * Z, Z(:, k*D + i) = Wy(k,:)' .* Wv(i,:)'.
+  Eigen::MatrixXf z(dims_.factors, std::size_t(k) * d);
+  for (int kk = 0; kk < k; ++kk)
+    for (int i = 0; i < d; ++i) z.col(kk * d + i) = p.Wy.row(kk).transpose().cwiseProduct(p.Wv.row(i).transpose());
+  basis_.resize(Eigen::Index(h) * d, k);
+  Eigen::Map<Eigen::MatrixXf>(basis_.data(), h, Eigen::Index(k) * d).noalias() = p.Wh * z;
+  labels_ = p.L;
+
+  past_ = Eigen::VectorXf::Zero(dims_.past());
+  context_ = Eigen::VectorXf::Zero(k);
+  last_context_ = Eigen::VectorXf::Zero(k);
+  projected_.resize(fa + fb);
+  gated_.resize(fa + fb);
+  m_flat_.resize(Eigen::Index(h) * d);
+  a_hat_.resize(d);
+  b_hat_.resize(h);
+  v_.resize(d);
+  x_.resize(h);
+  h_.resize(h);
+  pose_.resize(d);
+}
+
+void Dancer::seed_history(const float* frames, int frame_count) {
+  check_history(dims_, frames, frame_count);
+  std::copy(frames, frames + dims_.past(), past_.data());
+  rng_.seed(options_.seed);
+  have_last_context_ = false;
+}
+
+void Dancer::prepare_frame() {
+  const int d = dims_.visible, h = dims_.hidden, fa = dims_.factors_a, fb = dims_.factors_b;
+  // Dynamic biases: one pass over the past for both interactions.
+  projected_.noalias() = past_factors_.transpose() * past_;
+  gated_.noalias() = context_factors_.transpose() * context_;
+  gated_.array() *= projected_.array();
+  a_hat_ = a_;
+  a_hat_.noalias() += av_ * gated_.head(fa);
+  b_hat_ = b_;
+  b_hat_.noalias() += bh_ * gated_.tail(fb);
+  // M is recomputed only when the context changed.
+  if (!have_last_context_ || last_context_ != context_) {
+    m_flat_.noalias() = basis_ * context_;
+    last_context_ = context_;
+    have_last_context_ = true;
+  }
+  (void)d;
+  (void)h;
+}
+
+const float* Dancer::generate() {
+  const int d = dims_.visible, h = dims_.hidden;
+  prepare_frame();
+  const Eigen::Map<const Eigen::MatrixXf> m(m_flat_.data(), h, d);
+  start_from_previous(rng_, past_, d, options_.init_noise, v_);
+  for (int it = 0; it < options_.gibbs_iterations; ++it) {
+    x_ = b_hat_;
+    x_.noalias() += m * v_;
+    sigmoid(x_);
+    sample_binary(rng_, x_, h_);
+    v_ = a_hat_;
+    v_.noalias() += m.transpose() * h_;
+  }
+  x_ = b_hat_;
+  x_.noalias() += m * v_;
+  sigmoid(x_);
+  pose_ = a_hat_;
+  pose_.noalias() += m.transpose() * x_;
+  push_history(past_, pose_);
+  return pose_.data();
+}
+
+const float* Dancer::step(const float* context) {
+  if (dims_.label_mode()) throw Error("dancer: the model is driven by labels: call step_label");
+  if (context != context_.data()) std::copy(context, context + dims_.context, context_.data());
+  return generate();
+}
+
+const float* Dancer::step_label(int label) {
+  check_label(dims_, label);
+  context_ = labels_.row(label).transpose();
+  return generate();
+}
+
+ReferenceDancer::ReferenceDancer(const Fcrbm& model, DancerOptions options)
+    : model_(model), options_(options), rng_(options.seed) {
+  model.validate("dancer model");
+  check_options(options);
+  past_ = Eigen::VectorXf::Zero(model.dims.past());
+  context_ = Eigen::VectorXf::Zero(model.dims.context);
+}
+
+void ReferenceDancer::seed_history(const float* frames, int frame_count) {
+  check_history(model_.dims, frames, frame_count);
+  std::copy(frames, frames + model_.dims.past(), past_.data());
+  rng_.seed(options_.seed);
+}
+
+const float* ReferenceDancer::step(const float* context) {
+  const FcrbmParams& p = model_.params;
+  const int d = model_.dims.visible;
+  std::copy(context, context + model_.dims.context, context_.data());
+  gy_ = p.Wy.transpose() * context_;
+  a_hat_ = p.a.col(0) + p.Av * ((p.Ap.transpose() * past_).cwiseProduct(p.Ay.transpose() * context_));
+  b_hat_ = p.b.col(0) + p.Bh * ((p.Bp.transpose() * past_).cwiseProduct(p.By.transpose() * context_));
+  start_from_previous(rng_, past_, d, options_.init_noise, v_);
+  h_.resize(model_.dims.hidden);
+  for (int it = 0; it <= options_.gibbs_iterations; ++it) {
+    factor_ = (p.Wv.transpose() * v_).cwiseProduct(gy_);
+    x_ = b_hat_ + p.Wh * factor_;
+    sigmoid(x_);
+    const bool last = it == options_.gibbs_iterations;
+    if (!last) sample_binary(rng_, x_, h_);
+    factor_ = (p.Wh.transpose() * (last ? x_ : h_)).cwiseProduct(gy_);
+    v_ = a_hat_ + p.Wv * factor_;
+  }
+  push_history(past_, v_);
+  return v_.data();
+}
+
+const float* ReferenceDancer::step_label(int label) {
+  check_label(model_.dims, label);
+  const Eigen::VectorXf features = model_.params.L.row(label).transpose();
+  return step(features.data());
+}
+
+}  // namespace groovenet
