@@ -1,0 +1,101 @@
+// CD-k training: it lowers the reconstruction error, it is deterministic for a seed whatever the
+// thread count, and it resumes from (parameters, increments, epoch) with nothing lost.
+#include "model/cd_trainer.hpp"
+#include "synthetic_oscillators.hpp"
+#include "util/error.hpp"
+
+#include <doctest/doctest.h>
+
+#include <thread>
+
+namespace {
+using namespace groovenet;
+
+FcrbmDims small_dims() { return FcrbmDims{2, 16, 16, 16, 16, 3, 2, 0}; }
+
+TrainingOptions fast_options() {
+  TrainingOptions o;
+  o.cd_steps = 1;
+  o.batch_size = 50;
+  o.seed = 11;
+  o.lr_factors = o.lr_b_factors = o.lr_biases = 0.05f;
+  o.lr_a_factors = 0.05f;
+  o.momentum_delay_epochs = 1;
+  o.past_noise = 0.1f;
+  return o;
+}
+
+bool same_params(const FcrbmParams& x, const FcrbmParams& y) {
+  std::vector<const FcrbmParams::Matrix*> ys;
+  y.for_each([&](const char*, const FcrbmParams::Matrix& m, TensorGroup, bool) { ys.push_back(&m); });
+  bool same = true;
+  std::size_t i = 0;
+  x.for_each([&](const char*, const FcrbmParams::Matrix& m, TensorGroup, bool) { same = same && m == *ys[i++]; });
+  return same;
+}
+}  // namespace
+
+TEST_CASE("CD-1 lowers the reconstruction error and the one-step error on oscillators") {
+  const auto data = testing::oscillator_sequences(false, 2, 6, 50);
+  Fcrbm model = Fcrbm::initialised(small_dims(), 3, 0.1f);
+  const double before = evaluate(model, data, 5).one_step_mse;
+  CdTrainer trainer(model, data, fast_options());
+  const double first = trainer.run_epoch().reconstruction_mse;
+  double last = first;
+  for (int e = 0; e < 39; ++e) last = trainer.run_epoch().reconstruction_mse;
+  MESSAGE("reconstruction mse epoch 1: " << first << ", epoch 40: " << last);
+  CHECK(trainer.epoch() == 40);
+  CHECK(last < 0.5 * first);
+  const double after = evaluate(model, data, 5).one_step_mse;
+  MESSAGE("one-step mse before: " << before << ", after: " << after);
+  CHECK(after < 0.5 * before);
+}
+
+TEST_CASE("CD training is deterministic for a seed, the same with 1 or 2 threads, and differs for another seed") {
+  const auto data = testing::oscillator_sequences(false, 2, 4, 40);
+  auto train = [&](int threads, std::uint64_t seed) {
+    Fcrbm model = Fcrbm::initialised(small_dims(), 3, 0.1f);
+    TrainingOptions o = fast_options();
+    o.threads = threads;
+    o.seed = seed;
+    CdTrainer trainer(model, data, o);
+    for (int e = 0; e < 3; ++e) trainer.run_epoch();
+    return model;
+  };
+  const Fcrbm one = train(1, 11);
+  CHECK(same_params(one.params, train(1, 11).params));
+  CHECK_FALSE(same_params(one.params, train(1, 12).params));
+  if (std::thread::hardware_concurrency() >= 2) {
+    CHECK(same_params(one.params, train(2, 11).params));
+  } else {
+    MESSAGE("one hardware thread here: the 2-thread run is not checked");
+  }
+}
+
+TEST_CASE("CD training resumed from its increments and epoch count equals an uninterrupted run") {
+  const auto data = testing::oscillator_sequences(false, 2, 4, 40);
+  Fcrbm straight = Fcrbm::initialised(small_dims(), 3, 0.1f);
+  CdTrainer full(straight, data, fast_options());
+  for (int e = 0; e < 4; ++e) full.run_epoch();
+
+  Fcrbm first_half = Fcrbm::initialised(small_dims(), 3, 0.1f);
+  CdTrainer before_kill(first_half, data, fast_options());
+  before_kill.run_epoch();
+  before_kill.run_epoch();
+  // A new process: a fresh model and trainer from the saved state.
+  Fcrbm resumed{first_half.dims, first_half.params};
+  CdTrainer after(resumed, data, fast_options());
+  after.restore(before_kill.epoch(), before_kill.increments());
+  after.run_epoch();
+  after.run_epoch();
+  CHECK(after.epoch() == 4);
+  CHECK(same_params(resumed.params, straight.params));
+}
+
+TEST_CASE("training rejects data that does not fit the model, naming the sequence") {
+  auto data = testing::oscillator_sequences(false, 2, 2, 20);
+  data[1].context.resize(3, data[1].context.cols());
+  Fcrbm model = Fcrbm::initialised(small_dims(), 3);
+  CHECK_THROWS_WITH_AS(CdTrainer(model, data, fast_options()),
+                       "training sequence 1: context is 3 x 40, expected 2 x 40", Error);
+}
