@@ -1,0 +1,99 @@
+#include "audio/pitch_yin_fft.hpp"
+
+#include "util/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace groovenet {
+namespace {
+PeakDetection::Settings yin_minimum_settings(double sample_rate, std::size_t frame_size,
+                                             double min_hz, double max_hz) {
+  const double half = double(frame_size / 2);
+  PeakDetection::Settings s;
+  // Essentia scales lags by range / (size - 1) with range = frame_size/2 + 1: kept as it is.
+  s.range = half + 1.0;
+  s.max_peaks = 1;
+  s.min_position = std::min(std::floor(sample_rate / max_hz), half);
+  s.max_position = std::min(std::ceil(sample_rate / min_hz), half);
+  s.order = PeakDetection::Order::kByValue;
+  if (s.max_position <= s.min_position) throw Error("pitch: frequency range too narrow for the frame size");
+  return s;
+}
+
+std::size_t next_power_of_two(std::size_t n) {
+  std::size_t p = 4;
+  while (p < n) p *= 2;
+  return p;
+}
+}  // namespace
+
+PitchYinFft::PitchYinFft(double sample_rate, std::size_t frame_size, double min_hz, double max_hz)
+    : sample_rate_(sample_rate),
+      frame_size_(frame_size),
+      fft_(frame_size),
+      squared_(frame_size, 0.0f),
+      transform_(frame_size / 2 + 1),
+      yin_(frame_size / 2 + 1),
+      minimum_(yin_minimum_settings(sample_rate, frame_size, min_hz, max_hz), frame_size / 2 + 1) {}
+
+PitchEstimate PitchYinFft::estimate(const float* spectrum) {
+  const std::size_t bins = frame_size_ / 2 + 1;
+  double sum = 0.0;
+  squared_[0] = spectrum[0] * spectrum[0];
+  sum += squared_[0];
+  for (std::size_t l = 1; l < bins; ++l) {
+    squared_[l] = spectrum[l] * spectrum[l];
+    if (frame_size_ - l != l) squared_[frame_size_ - l] = squared_[l];
+    sum += squared_[l];
+  }
+  sum *= 2.0;
+  if (sum == 0.0) return {};
+
+  fft_.forward(squared_.data(), transform_.data());
+  // YIN difference d(tau) = sum - r(tau), cumulatively mean-normalised; negated so that its
+  // minimum is a peak for PeakDetection.
+  yin_[0] = -1.0f;
+  double running = 0.0;
+  for (std::size_t tau = 1; tau < bins; ++tau) {
+    double d = sum - double(transform_[tau].real());
+    running += d;
+    d = running > 0.0 ? d * double(tau) / running : 1.0;
+    yin_[tau] = float(-d);
+  }
+  const std::size_t found = minimum_.detect(yin_.data(), bins);
+  if (found == 0 || minimum_.peaks()[0].position <= 0.0f) return {};
+  const Peak& best = minimum_.peaks()[0];
+  PitchEstimate estimate;
+  estimate.pitch = float(sample_rate_ / best.position);
+  estimate.confidence = 1.0f + best.value;  // 1 - yin minimum
+  if (!std::isfinite(estimate.pitch) || !std::isfinite(estimate.confidence)) return {};
+  return estimate;
+}
+
+PitchSalience::PitchSalience(double sample_rate, std::size_t spectrum_size, double low_hz, double high_hz)
+    : spectrum_size_(spectrum_size),
+      low_index_(std::size_t(low_hz * double(spectrum_size) / (sample_rate / 2.0))),
+      high_index_(std::size_t(high_hz * double(spectrum_size) / (sample_rate / 2.0))),
+      fft_(next_power_of_two(spectrum_size + high_index_ + 1)),
+      padded_(fft_.size(), 0.0f),
+      transform_(fft_.size() / 2 + 1) {
+  if (!(low_hz < high_hz) || high_index_ >= spectrum_size || low_index_ >= high_index_) {
+    throw Error("pitch salience: needs low < high < Nyquist");
+  }
+}
+
+float PitchSalience::salience(const float* spectrum) {
+  std::copy(spectrum, spectrum + spectrum_size_, padded_.begin());
+  std::fill(padded_.begin() + long(spectrum_size_), padded_.end(), 0.0f);
+  fft_.forward(padded_.data(), transform_.data());
+  for (auto& bin : transform_) bin = std::complex<float>(std::norm(bin), 0.0f);
+  fft_.inverse(transform_.data(), padded_.data());  // the autocorrelation, times fft size
+  const float at_zero = padded_[0];
+  if (!(at_zero > 0.0f)) return 0.0f;
+  const float best = *std::max_element(padded_.begin() + long(low_index_), padded_.begin() + long(high_index_));
+  const float s = best / at_zero;
+  return std::isfinite(s) ? s : 0.0f;
+}
+
+}  // namespace groovenet

@@ -1,0 +1,53 @@
+#pragma once
+// Pitch and its confidence by YIN computed through the FFT (Essentia's PitchYinFFT, no spectral
+// weighting, interpolated minimum): the squared magnitude spectrum's inverse transform is the
+// autocorrelation, from which the cumulative-mean-normalised difference follows in O(N log N).
+#include "audio/peak_detection.hpp"
+#include "audio/real_fft.hpp"
+
+#include <complex>
+#include <cstddef>
+#include <vector>
+
+namespace groovenet {
+
+struct PitchEstimate {
+  float pitch = 0.0f;       // Hz; 0 when no pitch was found (silence)
+  float confidence = 0.0f;  // 1 - the YIN minimum
+};
+
+class PitchYinFft {
+ public:
+  // frame_size: the FFT size the spectrum was computed with (spectrum has frame_size/2 + 1 bins).
+  PitchYinFft(double sample_rate, std::size_t frame_size, double min_hz = 20.0, double max_hz = 22050.0);
+
+  PitchEstimate estimate(const float* spectrum);
+
+ private:
+  double sample_rate_;
+  std::size_t frame_size_;
+  RealFft fft_;
+  std::vector<float> squared_;               // frame_size, symmetric
+  std::vector<std::complex<float>> transform_;
+  std::vector<float> yin_;                   // frame_size/2 + 1, negated for peak detection
+  PeakDetection minimum_;
+};
+
+// Essentia's PitchSalience: the spectrum's autocorrelation maximum for lags between low_hz and
+// high_hz, over its value at lag 0. Computed through an FFT long enough to avoid wrap-around.
+class PitchSalience {
+ public:
+  PitchSalience(double sample_rate, std::size_t spectrum_size, double low_hz = 100.0, double high_hz = 5000.0);
+
+  float salience(const float* spectrum);
+
+ private:
+  std::size_t spectrum_size_;
+  std::size_t low_index_;
+  std::size_t high_index_;
+  RealFft fft_;
+  std::vector<float> padded_;
+  std::vector<std::complex<float>> transform_;
+};
+
+}  // namespace groovenet
