@@ -2,14 +2,28 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <new>
 
 namespace {
 std::atomic<std::size_t> allocations{0};
 }
 
-#if defined(__GLIBC__)
+void* operator new(std::size_t size) {
+  allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return ::operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#define GROOVENET_COUNT_MALLOC 1
 // glibc lets a program replace malloc; forwarding to glibc's own implementation keeps every
-// other allocation function (free, posix_memalign...) consistent with these.
+// other allocation function (free, posix_memalign...) consistent with these. (operator new
+// above then counts twice, which is harmless: the tests only ask for zero.)
 extern "C" {
 void* __libc_malloc(std::size_t size);
 void* __libc_calloc(std::size_t count, std::size_t size);
@@ -27,15 +41,13 @@ void* realloc(void* pointer, std::size_t size) {
   return __libc_realloc(pointer, size);
 }
 }
-namespace groovenet::testing {
-bool allocations_available() { return true; }
-}  // namespace groovenet::testing
-#else
-namespace groovenet::testing {
-bool allocations_available() { return false; }
-}  // namespace groovenet::testing
 #endif
 
 namespace groovenet::testing {
 std::size_t allocation_count() { return allocations.load(); }
+#ifdef GROOVENET_COUNT_MALLOC
+bool allocations_counted_fully() { return true; }
+#else
+bool allocations_counted_fully() { return false; }
+#endif
 }  // namespace groovenet::testing

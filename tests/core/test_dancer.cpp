@@ -106,14 +106,14 @@ TEST_CASE("Dancer::step allocates nothing and is deterministic for a seed") {
     return out;
   };
   const Eigen::MatrixXf first = run(5, true);
-  if (testing::allocations_available()) {
+  if (testing::allocations_counted_fully()) {
     CHECK(step_allocations == 0);
     // The counter itself works: constructing a Dancer allocates.
     const std::size_t before = testing::allocation_count();
     { Dancer probe(model); }
     CHECK(testing::allocation_count() > before);
   } else {
-    MESSAGE("allocation counting needs glibc's replaceable malloc: not checked in this build");
+    MESSAGE("counting malloc needs glibc without ASan: not checked in this build");
   }
   CHECK(first == run(5, false));
   CHECK(first != run(6, false));
@@ -121,8 +121,8 @@ TEST_CASE("Dancer::step allocates nothing and is deterministic for a seed") {
 }
 
 TEST_CASE("Dancer::step in the paper's configuration allocates nothing (D=52 H=500 F=500 N=30 K=84)") {
-  if (!testing::allocations_available()) {
-    MESSAGE("allocation counting needs glibc's replaceable malloc: not checked in this build");
+  if (!testing::allocations_counted_fully()) {
+    MESSAGE("counting malloc needs glibc without ASan: not checked in this build");
     return;
   }
   const FcrbmDims dims{52, 500, 500, 500, 500, 30, 84, 0};
