@@ -1,0 +1,84 @@
+#include "dance/performer.hpp"
+
+#include "motion/kinematics.hpp"
+#include "util/error.hpp"
+
+#include <cmath>
+
+namespace groovenet::dance {
+namespace {
+Eigen::VectorXf statistics(const std::vector<float>& values, std::size_t expected, const std::string& what,
+                           const std::string& source, float fallback) {
+  if (values.empty()) return Eigen::VectorXf::Constant(Eigen::Index(expected), fallback);
+  if (values.size() != expected) {
+    throw Error(source + ": " + what + " has " + std::to_string(values.size()) + " values, the model has " + std::to_string(expected));
+  }
+  return Eigen::Map<const Eigen::VectorXf>(values.data(), Eigen::Index(values.size()));
+}
+}  // namespace
+
+Performer::Performer(const ModelFile& file, const std::string& source, DancerOptions options)
+    : fps_(file.metadata.fps),
+      labels_(file.model.dims.labels),
+      block_(motion_block_from_json(file.metadata.skeleton, source)),
+      dancer_(file.model, options),
+      decoder_(block_.representation, 1.0 / file.metadata.fps) {
+  const FcrbmDims& dims = file.model.dims;
+  if (std::size_t(dims.visible) != block_.representation.dimension()) {
+    throw Error(source + ": the FCRBM has " + std::to_string(dims.visible) + " visible units, the motion representation " +
+                std::to_string(block_.representation.dimension()) + " dimensions");
+  }
+  if (block_.seed_history.cols() < dims.order) {
+    throw Error(source + ": the seed history has " + std::to_string(block_.seed_history.cols()) + " frames, the model's order is " +
+                std::to_string(dims.order));
+  }
+  const std::size_t visible = std::size_t(dims.visible);
+  motion_mean_ = statistics(file.metadata.motion.mean, visible, "motion normaliser mean", source, 0.0f);
+  motion_std_ = statistics(file.metadata.motion.std, visible, "motion normaliser std", source, 1.0f);
+  const std::size_t context = dims.label_mode() ? 0 : std::size_t(dims.context);
+  audio_mean_ = statistics(file.metadata.audio.mean, context, "audio normaliser mean", source, 0.0f);
+  audio_std_ = statistics(file.metadata.audio.std, context, "audio normaliser std", source, 1.0f);
+  if ((motion_std_.array() <= 0).any() || (audio_std_.array() <= 0).any()) throw Error(source + ": a normaliser std is not positive");
+  context_.resize(Eigen::Index(context));
+  features_.resize(dims.visible);
+  channels_.resize(Eigen::Index(skeleton().channel_count()));
+  positions_.resize(3, Eigen::Index(joint_count()));
+  positions_out_.resize(Eigen::Index(3 * joint_count()));
+  reset();
+}
+
+void Performer::reset() {
+  const Eigen::Index order = dancer_.dims().order;
+  const Eigen::MatrixXf history = block_.seed_history.rightCols(order);
+  dancer_.seed_history(history.data(), int(order));
+  decoder_.reset(motion::RootState{});
+}
+
+const float* Performer::step(const float* descriptors) {
+  if (labels_ > 0) throw Error("performer: this model is driven by labels, not descriptors");
+  for (Eigen::Index k = 0; k < context_.size(); ++k) {
+    // A non-finite descriptor (it should not happen) must not poison the history forever.
+    const float x = std::isfinite(descriptors[k]) ? descriptors[k] : audio_mean_[k];
+    context_[k] = (x - audio_mean_[k]) / audio_std_[k];
+  }
+  return finish(dancer_.step(context_.data()));
+}
+
+const float* Performer::step_label(int label) {
+  if (label < 0 || label >= labels_) {
+    throw Error("performer: label " + std::to_string(label) + " is not one of the model's " + std::to_string(labels_));
+  }
+  return finish(dancer_.step_label(label));
+}
+
+const float* Performer::finish(const float* pose) {
+  for (Eigen::Index i = 0; i < features_.size(); ++i) features_[i] = double(pose[i]) * motion_std_[i] + motion_mean_[i];
+  decoder_.decode(features_.data(), channels_.data());
+  motion::forward_kinematics(skeleton(), channels_.data(), positions_);
+  const double scale = 1.0 / block_.units_per_metre;
+  for (Eigen::Index j = 0; j < positions_.cols(); ++j)
+    for (int axis = 0; axis < 3; ++axis) positions_out_[3 * j + axis] = float(positions_(axis, j) * scale);
+  return positions_out_.data();
+}
+
+}  // namespace groovenet::dance

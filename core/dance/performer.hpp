@@ -1,0 +1,61 @@
+#pragma once
+// A trained model dancing: raw descriptor frames in (exactly what the extractor emits), global
+// joint positions out, one model frame per call. It chains the audio normaliser, the FCRBM
+// Dancer, the motion normaliser's inverse, the representation's streaming decoder (which
+// integrates the root's velocities) and forward kinematics. The CLI's `generate` and the page
+// run this same object. Everything is allocated in the constructor; step() allocates nothing.
+#include "dance/motion_block.hpp"
+#include "model/dancer.hpp"
+#include "model/model_file.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+
+namespace groovenet::dance {
+
+class Performer {
+ public:
+  // `source` names the model in error messages.
+  Performer(const ModelFile& file, const std::string& source, DancerOptions options = {});
+  Performer(const Performer&) = delete;
+  Performer& operator=(const Performer&) = delete;
+
+  double fps() const { return fps_; }
+  std::size_t joint_count() const { return block_.representation.skeleton().joint_count(); }
+  std::size_t descriptor_dimension() const { return std::size_t(audio_mean_.size()); }
+  int label_count() const { return labels_; }
+  const motion::Skeleton& skeleton() const { return block_.representation.skeleton(); }
+  const MotionBlock& motion_block() const { return block_; }
+  const DancerOptions& options() const { return dancer_.options(); }
+
+  // Starts again from the model's seed history, at the origin, facing +z.
+  void reset();
+
+  // One frame from descriptor_dimension() raw descriptor values. Returns joint positions in
+  // metres, x y z per joint, valid until the next call.
+  const float* step(const float* descriptors);
+  // Label mode: one frame for pattern `label`.
+  const float* step_label(int label);
+
+  // The last frame as BVH channel values (skeleton().channel_count() of them), in skeleton units.
+  const double* channels() const { return channels_.data(); }
+  // The last frame in the model's z-scored visible units.
+  const float* visible() const { return dancer_.pose(); }
+
+ private:
+  const float* finish(const float* pose);
+
+  double fps_;
+  int labels_;
+  MotionBlock block_;
+  Eigen::VectorXf motion_mean_, motion_std_, audio_mean_, audio_std_;
+  Dancer dancer_;
+  motion::PoseDecoder decoder_;
+  Eigen::VectorXf context_;
+  Eigen::VectorXd features_, channels_;
+  Eigen::Matrix3Xd positions_;
+  Eigen::VectorXf positions_out_;
+};
+
+}  // namespace groovenet::dance

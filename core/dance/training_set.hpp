@@ -1,0 +1,45 @@
+#pragma once
+// From dance takes (motion on one skeleton, and descriptor frames of the music aligned with it)
+// to what the FCRBM trains on: the motion representation fitted to the training takes, z-score
+// statistics for motion and audio, and z-scored training and validation sequences.
+#include "dance/motion_block.hpp"
+#include "model/model_file.hpp"
+#include "model/training_data.hpp"
+#include "motion/skeleton.hpp"
+
+#include <string>
+#include <vector>
+
+namespace groovenet::dance {
+
+struct DanceTake {
+  std::string name;
+  motion::Motion motion;
+  // Row-major frames x K raw descriptors; row i belongs to motion frame i. At least as many
+  // rows as motion frames.
+  std::vector<float> descriptors;
+  std::size_t descriptor_dimension = 0;
+};
+
+struct TrainingSetOptions {
+  // Context normalisation per song (each take's descriptors z-scored by its own statistics)
+  // rather than by the training set's. A per-song model cannot know a new song's statistics
+  // before it is heard, so the Performer would have to estimate them; off by default.
+  bool per_song_context = false;
+  std::vector<int> foot_joints;
+  double units_per_metre = 100.0;
+};
+
+struct TrainingSet {
+  MotionBlock motion_block;  // representation, seed history, units, feet
+  Normalizer motion, audio;  // z-score statistics stored in the model
+  std::vector<TrainingSequence> train, validation;
+  std::size_t train_frames = 0, validation_frames = 0;
+};
+
+// `order` is the model's history length: the seed history is the first `order` frames of the
+// first training take after `seed_offset_frames`.
+TrainingSet build_training_set(const std::vector<DanceTake>& train, const std::vector<DanceTake>& validation, int order,
+                               const TrainingSetOptions& options = {}, int seed_offset_frames = 50);
+
+}  // namespace groovenet::dance

@@ -1,0 +1,177 @@
+// `groovenet train <tang-dir> -o <model.gnm>`: the whole pipeline from the dance data to a model
+// the page can load: import and fit the motion, describe the songs, normalise, train the FCRBM
+// with CD-k (both cores), measure the validation takes every epoch, checkpoint every epoch
+// (a killed run resumes where it stopped with nothing lost), and write the training curve.
+// The validation split (tang_takes.cpp) is never trained on.
+#include "audio/descriptor_config.hpp"
+#include "commands.hpp"
+#include "dance/model_descriptors.hpp"
+#include "dance/training_set.hpp"
+#include "line_chart_svg.hpp"
+#include "model/cd_trainer.hpp"
+#include "model/model_file.hpp"
+#include "tang_takes.hpp"
+#include "text_files.hpp"
+#include "util/error.hpp"
+#include "util/version.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+
+namespace groovenet::cli {
+namespace {
+namespace fs = std::filesystem;
+
+struct TrainCommandOptions {
+  std::string data;
+  std::string output;
+  std::string checkpoint;  // default: <output>.checkpoint
+  std::vector<std::string> only;
+  FcrbmDims dims{0, 200, 200, 200, 200, 12, 0, 0};
+  TrainingOptions training;
+  bool per_song_context = false;
+  int validation_iterations = 10;
+};
+
+std::string bar(int done, int total) {
+  const int width = 24, filled = total ? done * width / total : width;
+  return "[" + std::string(std::size_t(filled), '#') + std::string(std::size_t(width - filled), '.') + "]";
+}
+
+std::string bytes_of(const std::vector<std::uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
+
+ModelFile load_checkpoint(const std::string& path) {
+  const std::string bytes = read_text_file(path);
+  return decode_model_file(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), path);
+}
+
+void run_train(const TrainCommandOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  const std::string checkpoint = options.checkpoint.empty() ? options.output + ".checkpoint" : options.checkpoint;
+  DescriptorConfig descriptors;
+  descriptors.fps = 25.0;  // the data's own rate: the model runs at 25 fps and the page interpolates
+
+  auto progress = [](const std::string& what, std::size_t done, std::size_t total) {
+    std::fprintf(stderr, "\rtrain: %-24s %s %zu/%zu", what.c_str(), bar(int(done), int(total)).c_str(), done, total);
+    if (done == total) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  };
+  LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress);
+  dance::TrainingSetOptions set_options;
+  set_options.per_song_context = options.per_song_context;
+  set_options.foot_joints = takes.foot_joints;
+  const dance::TrainingSet set = dance::build_training_set(takes.train, takes.validation, options.dims.order, set_options);
+
+  FcrbmDims dims = options.dims;
+  dims.visible = int(set.motion_block.representation.dimension());
+  dims.context = int(DescriptorConfig::size());
+  std::fprintf(stderr, "train: %zu training takes (%zu frames), %zu validation takes (%zu frames); D=%d K=%d H=%d F=%d N=%d\n",
+               set.train.size(), set.train_frames, set.validation.size(), set.validation_frames, dims.visible, dims.context,
+               dims.hidden, dims.factors, dims.order);
+
+  ModelFile file;
+  file.metadata.motion = set.motion;
+  file.metadata.audio = set.audio;
+  file.metadata.skeleton = dance::motion_block_to_json(set.motion_block);
+  nlohmann::json takes_json = nlohmann::json::array(), validation_json = nlohmann::json::array();
+  for (const auto& take : takes.train) takes_json.push_back(take.name);
+  for (const auto& take : takes.validation) validation_json.push_back(take.name);
+  file.metadata.provenance = {{"data", "Dance with Melody (Tang, Jia, Mao, ACM MM 2018)"},
+                              {"training_takes", takes_json},
+                              {"validation_takes", validation_json},
+                              {"per_song_context", options.per_song_context},
+                              {"groovenet_version", version()}};
+  dance::store_descriptor_config(descriptors, file);
+  file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed));
+
+  nlohmann::json curve = nlohmann::json::array();
+  CdTrainer trainer(file.model, set.train, options.training);
+  if (fs::exists(checkpoint)) {
+    ModelFile saved = load_checkpoint(checkpoint);
+    if (!(saved.model.dims == dims) || !saved.training) {
+      throw Error(checkpoint + ": a checkpoint of a different model or options; delete it to start again");
+    }
+    file.model.params = saved.model.params;
+    trainer.restore(saved.training->epochs_done, saved.training->increments);
+    if (saved.metadata.provenance.contains("curve")) curve = saved.metadata.provenance["curve"];
+    std::fprintf(stderr, "train: resuming %s after epoch %d\n", checkpoint.c_str(), saved.training->epochs_done);
+  }
+
+  const int epochs = options.training.epochs;
+  while (trainer.epoch() < epochs) {
+    const auto epoch_started = std::chrono::steady_clock::now();
+    const EpochReport report = trainer.run_epoch();
+    const ValidationReport train_check = evaluate(file.model, {set.train.front()}, options.validation_iterations);
+    const ValidationReport validation = set.validation.empty() ? ValidationReport{} : evaluate(file.model, set.validation, options.validation_iterations);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_started).count();
+    curve.push_back({{"epoch", report.epoch},
+                     {"reconstruction_mse", report.reconstruction_mse},
+                     {"train_one_step_mse", train_check.one_step_mse},
+                     {"validation_one_step_mse", validation.one_step_mse},
+                     {"free_energy_gap", validation.mean_free_energy - train_check.mean_free_energy},
+                     {"seconds", seconds}});
+    std::fprintf(stderr, "train: epoch %3d/%d %s recon %.4f | one-step train %.4f val %.4f | free-energy gap %+.3f | %.1f s\n",
+                 report.epoch, epochs, bar(report.epoch, epochs).c_str(), report.reconstruction_mse, train_check.one_step_mse,
+                 validation.one_step_mse, validation.mean_free_energy - train_check.mean_free_energy, seconds);
+
+    ModelFile state = file;
+    state.training = TrainingState{trainer.epoch(), trainer.options(), trainer.increments()};
+    state.metadata.provenance["curve"] = curve;
+    write_file_atomically(checkpoint, bytes_of(encode_model_file(state)));
+  }
+
+  file.metadata.provenance["curve"] = curve;
+  file.metadata.provenance["epochs"] = epochs;
+  file.metadata.provenance["training"] = training_options_to_json(options.training);
+  write_file_atomically(options.output, bytes_of(encode_model_file(file)));
+
+  std::vector<ChartSeries> series(4);
+  series[0].name = "reconstruction MSE (CD)";
+  series[1].name = "one-step prediction MSE, a training take";
+  series[2].name = "one-step prediction MSE, validation takes";
+  series[3].name = "free-energy gap (validation - training)";
+  for (const auto& row : curve) {
+    const double epoch = row["epoch"].get<double>();
+    const char* keys[] = {"reconstruction_mse", "train_one_step_mse", "validation_one_step_mse", "free_energy_gap"};
+    for (int s = 0; s < 4; ++s) {
+      series[std::size_t(s)].x.push_back(epoch);
+      series[std::size_t(s)].y.push_back(row[keys[s]].get<double>());
+    }
+  }
+  write_file_atomically(options.output + ".curve.svg", line_chart_svg("Training curve: " + fs::path(options.output).filename().string(), "epoch", series));
+  write_file_atomically(options.output + ".curve.json", curve.dump(1) + "\n");
+  const double minutes = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60;
+  std::fprintf(stderr, "train: wrote %s (%.1f min this run), %s.curve.svg\n", options.output.c_str(), minutes, options.output.c_str());
+}
+
+void register_train(CLI::App& app) {
+  auto options = std::make_shared<TrainCommandOptions>();
+  options->training.threads = int(std::max(1u, std::thread::hardware_concurrency()));
+  options->training.epochs = 30;
+  CLI::App* command = app.add_subcommand("train", "Train a dancing FCRBM from the Tang dance data");
+  command->add_option("data", options->data, "the Tang data folder (DANCE_* takes)")->required()->check(CLI::ExistingDirectory);
+  command->add_option("-o,--output", options->output, "model file to write (.gnm)")->required();
+  command->add_option("--checkpoint", options->checkpoint, "checkpoint file (default: <output>.checkpoint)");
+  command->add_option("--only", options->only, "train on these takes only (folder names)");
+  command->add_option("--hidden", options->dims.hidden, "hidden units")->capture_default_str();
+  command->add_option("--factors", options->dims.factors, "factors of each interaction")
+      ->each([options](const std::string&) { options->dims.factors_a = options->dims.factors_b = options->dims.factors; })
+      ->capture_default_str();
+  command->add_option("--order", options->dims.order, "frames of history")->capture_default_str();
+  command->add_option("--epochs", options->training.epochs, "training epochs")->capture_default_str();
+  command->add_option("--cd", options->training.cd_steps, "CD-k steps")->capture_default_str();
+  command->add_option("--batch", options->training.batch_size, "mini-batch size in frames")->capture_default_str();
+  command->add_option("--seed", options->training.seed, "random seed")->capture_default_str();
+  command->add_option("--threads", options->training.threads, "training threads")->capture_default_str();
+  command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
+  command->callback([options] { run_train(*options); });
+}
+}  // namespace
+
+GROOVENET_COMMAND(register_train);
+
+}  // namespace groovenet::cli
