@@ -106,7 +106,10 @@ void direct_frames(const Locators& l, Eigen::Matrix3d* F) {
     if (s.kind == Kind::point) continue;
     const int p = parent_index(j);
     const Eigen::Vector3d parent_x = p >= 0 ? Eigen::Vector3d(F[p].col(0)) : Eigen::Vector3d::UnitX();
-    const Eigen::Vector3d primary = l.at[s.primary_to] - l.at[s.locator];
+    Eigen::Vector3d primary = l.at[s.primary_to] - l.at[s.locator];
+    // The pelvis's y axis points up, from the hip midpoint to the pelvis point, so the root's
+    // rest frame (K = identity) is upright and its tilt stays far from pi.
+    if (s.kind == Kind::root) primary = -primary;
     const Eigen::Vector3d secondary = s.secondary_a == kParentX ? parent_x : Eigen::Vector3d(l.at[s.secondary_a] - l.at[s.secondary_b]);
     F[j] = frame_from(primary, secondary, parent_x);
   }
@@ -314,11 +317,16 @@ motion::Motion TangFitter::fit(const TangTake& take, int gauss_newton_steps) con
   Eigen::Quaterniond local[kJoints], global[kJoints];
   Eigen::Vector3d position[kJoints];
   Eigen::MatrixXd J(3 * kTangPoints, unknowns);
-  Eigen::VectorXd residual(3 * kTangPoints), step(unknowns);
+  Eigen::VectorXd residual(3 * kTangPoints), weight(3 * kTangPoints), step(unknowns);
+  Eigen::MatrixXd weighted_j(3 * kTangPoints, unknowns);
   Eigen::MatrixXd normal(unknowns, unknowns);
   Eigen::LDLT<Eigen::MatrixXd> solver(unknowns);
   // Levenberg damping in cm^2: steers redundant twists (that no point sees) to stay put.
   constexpr double kDamping = 1.0;
+  // Scale of the robust weights below (cm). Measured on C_4, R_7, W_1: 1 cm (nearly the sum of
+  // distances) gives the lowest mean but 2-3x more frames over 8 cm than plain least squares;
+  // plain least squares leaves C_4's mean at 2.000 cm; 4 cm sits between (mean 1.98 cm).
+  constexpr double kRobustScale = 4.0;
 
   for (Eigen::Index f = 0; f < take.frame_count(); ++f) {
     const Locators l = locators(take, f);
@@ -364,10 +372,18 @@ motion::Motion TangFitter::fit(const TangTake& take, int gauss_newton_steps) con
           J.block<3, 3>(3 * k, unknown_of[a]) = -cross * global[a].toRotationMatrix();
         }
       }
-      normal.noalias() = J.transpose() * J;
-      normal.diagonal().array() += kDamping;
+      // Iteratively reweighted (pseudo-Huber): weights 1/sqrt(1 + d^2/s^2) move the steps from
+      // least squares towards the sum of point distances (the reported mean error), so one
+      // glitched point (the data has frames where a bone stretches by 20 cm) drags the rest less.
+      for (int k = 0; k < kTangPoints; ++k) {
+        const double w = 1.0 / std::sqrt(residual.segment<3>(3 * k).squaredNorm() / (kRobustScale * kRobustScale) + 1.0);
+        weight.segment<3>(3 * k).setConstant(w);
+      }
+      weighted_j.noalias() = weight.asDiagonal() * J;
+      normal.noalias() = J.transpose() * weighted_j;
+      normal.diagonal().array() += kDamping * weight.mean();
       solver.compute(normal);
-      step = solver.solve(-(J.transpose() * residual));
+      step = solver.solve(-(weighted_j.transpose() * residual));
       root += step.segment<3>(0);
       for (int j = 0; j < kJoints; ++j) {
         if (unknown_of[j] < 0) continue;
@@ -395,16 +411,27 @@ FitError TangFitter::error(const TangTake& take, const motion::Motion& motion) c
   e.point_mean_cm.assign(kTangPoints, 0.0);
   for (Eigen::Index f = 0; f < take.frame_count(); ++f) {
     motion::forward_kinematics(motion.skeleton, motion.frames.row(f).data(), pose);
+    double frame_worst = 0;
+    for (int j = 1; j < kJoints; ++j) {
+      const int p = parent_index(j);
+      const int a = kSpecs[j].locator, b = kSpecs[p].locator;
+      if (a >= kTangPoints || b >= kTangPoints || a == b) continue;
+      const double skeleton_length = motion.skeleton.joint(std::size_t(j)).offset.norm();
+      const double stretch = std::abs((take.point(f, a) - take.point(f, b)).norm() - skeleton_length);
+      e.largest_bone_stretch_cm = std::max(e.largest_bone_stretch_cm, stretch);
+    }
     for (int k = 0; k < kTangPoints; ++k) {
       const double d = (pose.col(point_joint_[k]) - take.point(f, k)).norm();
       sum += d;
       e.point_mean_cm[std::size_t(k)] += d / double(take.frame_count());
+      frame_worst = std::max(frame_worst, d);
       if (d > e.worst_cm) {
         e.worst_cm = d;
         e.worst_frame = f;
         e.worst_point = k;
       }
     }
+    if (frame_worst > 8.0) ++e.frames_over_8cm;
   }
   e.mean_cm = sum / double(take.frame_count() * kTangPoints);
   return e;

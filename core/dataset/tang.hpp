@@ -55,6 +55,12 @@ struct FitError {
   Eigen::Index worst_frame = 0;
   int worst_point = 0;
   std::vector<double> point_mean_cm;  // per point, over all frames
+  // Frames whose worst point is further than 8 cm from the data.
+  Eigen::Index frames_over_8cm = 0;
+  // The data's own largest deviation of a bone length from the skeleton's, over all frames and
+  // bones between two data points. A rigid skeleton cannot get its worst point closer than
+  // about half of this: the take has frames where a bone stretches by 20 cm.
+  double largest_bone_stretch_cm = 0;
 };
 
 class TangFitter {

@@ -90,12 +90,16 @@ void run_import_tang(const ImportTangOptions& options) {
         {"fps", dataset::kTangFps},
         {"fit_error_cm",
          {{"mean", e.mean_cm}, {"worst", e.worst_cm}, {"worst_frame", e.worst_frame}, {"worst_point", e.worst_point},
-          {"point_mean", e.point_mean_cm}}}};
+          {"point_mean", e.point_mean_cm}, {"frames_over_8cm", e.frames_over_8cm},
+          {"largest_bone_stretch_in_data", e.largest_bone_stretch_cm}}}};
     write_file_atomically((out / (take.name + ".json")).string(), info.dump(1) + "\n");
     summary.push_back(info);
-    std::fprintf(stderr, "\n  %s: %lld frames, error mean %.3f cm, worst %.3f cm (frame %lld, point %d)", take.name.c_str(),
-                 static_cast<long long>(take.frame_count()), e.mean_cm, e.worst_cm,
-                 static_cast<long long>(e.worst_frame), e.worst_point);
+    std::fprintf(stderr,
+                 "\n  %s: %lld frames, error mean %.3f cm, worst %.3f cm (frame %lld, point %d), %lld frames over 8 cm, "
+                 "data's largest bone stretch %.1f cm\n",
+                 take.name.c_str(), static_cast<long long>(take.frame_count()), e.mean_cm, e.worst_cm,
+                 static_cast<long long>(e.worst_frame), e.worst_point, static_cast<long long>(e.frames_over_8cm),
+                 e.largest_bone_stretch_cm);
   }
   write_file_atomically((out / "takes.json").string(), summary.dump(1) + "\n");
   std::fprintf(stderr, "\nimport-tang: %zu takes written to %s; largest mean error %.3f cm, worst point %.3f cm\n",
