@@ -1,6 +1,7 @@
 // `groovenet import-tang <dir> -o <out>`: fits one rotational skeleton to the "Dance with
 // Melody" takes (23 joint positions per frame) and writes, per take, a BVH at 25 fps and a JSON
-// with the matching audio span and the fitting error. Also writes the skeleton and a summary.
+// with the matching audio span and the fitting error. Also writes skeleton.json (the dataset's
+// median skeleton, as a model file stores it) and takes.json (every take's JSON in one list).
 #include "commands.hpp"
 #include "dataset/tang.hpp"
 #include "motion/bvh.hpp"
@@ -25,7 +26,10 @@ struct ImportTangOptions {
   std::string output;
   int gauss_newton_steps = 3;
   std::vector<std::string> only;
-  std::string proportions = "dataset";
+  // Bone lengths per take by default: the data holds three bodies (thighs 44.5, 45 and 54 cm),
+  // and one set of lengths leaves the long-legged takes at 2.6-3.6 cm mean error. Topology,
+  // channels and rest orientation are shared, and skeleton.json holds the dataset medians.
+  std::string proportions = "take";
 };
 
 void run_import_tang(const ImportTangOptions& options) {
