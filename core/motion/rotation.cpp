@@ -8,6 +8,8 @@
 namespace groovenet::motion {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+// Largest |r| a continuous exp-map sequence may reach before it returns to |r| <= pi.
+constexpr double kBranchLimit = 1.5 * kPi;
 
 int index(Axis axis) { return static_cast<int>(axis); }
 
@@ -112,14 +114,19 @@ Eigen::Vector3d exp_map_closest_to(const Eigen::Quaterniond& q, const Eigen::Vec
   if (theta < 1e-12) {
     // Identity: the family is 2*pi*k along any axis; pick the one along previous's direction.
     const double p = previous.norm();
-    if (p < kPi) return r;
+    if (p < kPi || 2 * kPi > kBranchLimit) return r;
     return previous * (2 * kPi * std::round(p / (2 * kPi)) / p);
   }
   const Eigen::Vector3d axis = r / theta;
-  // Members: (theta + 2*pi*k) * axis. The nearest to previous along the axis line.
+  // Members: (theta + 2*pi*k) * axis. The nearest to previous along the axis line...
   const double along = previous.dot(axis);
   const double k = std::round((along - theta) / (2 * kPi));
-  return (theta + 2 * kPi * k) * axis;
+  const Eigen::Vector3d nearest = (theta + 2 * kPi * k) * axis;
+  // ...unless it has wandered towards the singular shell |r| = 2*pi (a near-identity rotation
+  // written as a 2*pi turn, after a glitch or a long excursion past pi): then back to the
+  // canonical map. The jump this makes is rare and better than a sequence stuck near 2*pi.
+  if (nearest.norm() > kBranchLimit) return r;
+  return nearest;
 }
 
 }  // namespace groovenet::motion

@@ -38,7 +38,9 @@ Eigen::Vector3d quaternion_to_euler_near(const Eigen::Quaterniond& q, const Eule
 Eigen::Quaterniond exp_map_to_quaternion(const Eigen::Vector3d& r);
 // The canonical exp map, |r| <= pi.
 Eigen::Vector3d quaternion_to_exp_map(const Eigen::Quaterniond& q);
-// Grassia's reparameterisation for sequences: the member of q's exp-map family nearest previous.
+// Grassia's reparameterisation for sequences: the member of q's exp-map family nearest previous,
+// as long as its length stays below 1.5*pi (away from the singular shell at 2*pi); beyond that,
+// the canonical map.
 Eigen::Vector3d exp_map_closest_to(const Eigen::Quaterniond& q, const Eigen::Vector3d& previous);
 
 }  // namespace groovenet::motion

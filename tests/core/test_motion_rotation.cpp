@@ -114,3 +114,14 @@ TEST_CASE("rotation: Grassia's reparameterisation keeps a sequence through pi co
   CHECK(largest_step == doctest::Approx(kPi / 180).epsilon(1e-9));
   CHECK(previous.norm() == doctest::Approx(190 * kPi / 180));
 }
+
+TEST_CASE("rotation: a sequence never settles near the singular 2*pi shell") {
+  // Previous frame at 1.6*pi about X; the rotation it stands for is -0.4*pi about X. The nearest
+  // member (1.6*pi) is past the 1.5*pi limit, so the canonical map comes back.
+  const Eigen::Vector3d previous(1.6 * kPi, 0, 0);
+  const Eigen::Vector3d r = exp_map_closest_to(exp_map_to_quaternion(previous), previous);
+  CHECK(r.x() == doctest::Approx(-0.4 * kPi));
+  // At 1.4*pi the sequence keeps its branch.
+  const Eigen::Vector3d kept(1.4 * kPi, 0, 0);
+  CHECK(exp_map_closest_to(exp_map_to_quaternion(kept), kept).x() == doctest::Approx(1.4 * kPi));
+}
