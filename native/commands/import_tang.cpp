@@ -1,6 +1,7 @@
 // `groovenet import-tang <dir> -o <out>`: fits one rotational skeleton to the "Dance with
 // Melody" takes (23 joint positions per frame) and writes, per take, a BVH at 25 fps and a JSON
-// with the matching audio span and the fitting error. Also writes the skeleton and a summary.
+// with the matching audio span and the fitting error. Also writes skeleton.json (the dataset's
+// median skeleton, as a model file stores it) and takes.json (every take's JSON in one list).
 #include "commands.hpp"
 #include "dataset/tang.hpp"
 #include "motion/bvh.hpp"
@@ -25,7 +26,10 @@ struct ImportTangOptions {
   std::string output;
   int gauss_newton_steps = 3;
   std::vector<std::string> only;
-  std::string proportions = "dataset";
+  // Bone lengths per take by default: the data holds three bodies (thighs 44.5, 45 and 54 cm),
+  // and one set of lengths leaves the long-legged takes at 2.6-3.6 cm mean error. Topology,
+  // channels and rest orientation are shared, and skeleton.json holds the dataset medians.
+  std::string proportions = "take";
 };
 
 void run_import_tang(const ImportTangOptions& options) {
@@ -90,12 +94,16 @@ void run_import_tang(const ImportTangOptions& options) {
         {"fps", dataset::kTangFps},
         {"fit_error_cm",
          {{"mean", e.mean_cm}, {"worst", e.worst_cm}, {"worst_frame", e.worst_frame}, {"worst_point", e.worst_point},
-          {"point_mean", e.point_mean_cm}}}};
+          {"point_mean", e.point_mean_cm}, {"frames_over_8cm", e.frames_over_8cm},
+          {"largest_bone_stretch_in_data", e.largest_bone_stretch_cm}}}};
     write_file_atomically((out / (take.name + ".json")).string(), info.dump(1) + "\n");
     summary.push_back(info);
-    std::fprintf(stderr, "\n  %s: %lld frames, error mean %.3f cm, worst %.3f cm (frame %lld, point %d)", take.name.c_str(),
-                 static_cast<long long>(take.frame_count()), e.mean_cm, e.worst_cm,
-                 static_cast<long long>(e.worst_frame), e.worst_point);
+    std::fprintf(stderr,
+                 "\n  %s: %lld frames, error mean %.3f cm, worst %.3f cm (frame %lld, point %d), %lld frames over 8 cm, "
+                 "data's largest bone stretch %.1f cm\n",
+                 take.name.c_str(), static_cast<long long>(take.frame_count()), e.mean_cm, e.worst_cm,
+                 static_cast<long long>(e.worst_frame), e.worst_point, static_cast<long long>(e.frames_over_8cm),
+                 e.largest_bone_stretch_cm);
   }
   write_file_atomically((out / "takes.json").string(), summary.dump(1) + "\n");
   std::fprintf(stderr, "\nimport-tang: %zu takes written to %s; largest mean error %.3f cm, worst point %.3f cm\n",
