@@ -4,7 +4,7 @@
 // result is a folder of static files that any static host can serve.
 //   node scripts/build-site.mjs [--wasm-dir build/wasm/wasm] [--out build/wasm/site]
 // The WASM build runs it as its `site` target.
-import { cpSync, existsSync, mkdirSync, readdirSync, rmSync, renameSync } from 'node:fs';
+import { cpSync, existsSync, mkdirSync, readdirSync, rmSync, renameSync, statSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
@@ -40,7 +40,16 @@ cpSync(path.join(root, 'wasm', 'groovenet.js'), path.join(staging, 'wasm', 'groo
 mkdirSync(path.join(staging, 'vendor', 'three'), { recursive: true });
 for (const file of ['three.module.js', 'three.core.js']) cpSync(path.join(three, file), path.join(staging, 'vendor', 'three', file));
 cpSync(path.join(root, 'node_modules', 'three', 'LICENSE'), path.join(staging, 'vendor', 'three', 'LICENSE'));
-if (existsSync(path.join(root, 'models'))) cpSync(path.join(root, 'models'), path.join(staging, 'models'), { recursive: true });
+// models/: every shipped model with its card, and an index the page reads to offer the choice.
+mkdirSync(path.join(staging, 'models'));
+const models = [];
+if (existsSync(path.join(root, 'models'))) {
+  for (const file of readdirSync(path.join(root, 'models')).sort()) {
+    cpSync(path.join(root, 'models', file), path.join(staging, 'models', file), { recursive: true });
+    if (file.endsWith('.gnm')) models.push({ file, name: file.replace(/\.gnm$/, ''), bytes: statSync(path.join(root, 'models', file)).size });
+  }
+}
+writeFileSync(path.join(staging, 'models', 'index.json'), `${JSON.stringify(models, null, 1)}\n`);
 rmSync(out, { recursive: true, force: true });
 renameSync(staging, out);
 console.log(`build-site: ${out}`);

@@ -165,6 +165,10 @@ void register_train(CLI::App& app) {
   command->add_option("--epochs", options->training.epochs, "training epochs")->capture_default_str();
   command->add_option("--cd", options->training.cd_steps, "CD-k steps")->capture_default_str();
   command->add_option("--batch", options->training.batch_size, "mini-batch size in frames")->capture_default_str();
+  command->add_option("--lr", options->training.lr_factors, "learning rate of the three-way factors, B factors and biases")
+      ->each([options](const std::string&) { options->training.lr_b_factors = options->training.lr_biases = options->training.lr_factors; })
+      ->capture_default_str();
+  command->add_option("--lr-a", options->training.lr_a_factors, "learning rate of the autoregressive A factors")->capture_default_str();
   command->add_option("--seed", options->training.seed, "random seed")->capture_default_str();
   command->add_option("--threads", options->training.threads, "training threads")->capture_default_str();
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");

@@ -1,14 +1,15 @@
-// AudioWorkletProcessor: computes descriptor frames in WASM as the audio plays and posts each
-// frame to the main thread. The WASM module is compiled on the main thread and handed over in
-// processorOptions, then instantiated synchronously here. Chrome's AudioWorkletGlobalScope has
-// no URL, fetch, TextDecoder or performance: the loader gets a locateFile that needs none.
-// process() allocates nothing in steady state; a {type: 'stop'} message lets it return false.
+// AudioWorkletProcessor: computes the model's descriptor frames in WASM as the audio plays and
+// posts each frame to the main thread. The WASM module is compiled on the main thread and handed
+// over in processorOptions, then instantiated synchronously here. Chrome's
+// AudioWorkletGlobalScope has no URL, fetch, TextDecoder or performance: the loader gets a
+// locateFile that needs none. process() allocates nothing in WASM and no views in steady state;
+// each completed frame is posted as a copy. A {type: 'stop'} message lets process() return false.
 import createGrooveNetWorklet from '../wasm/groovenet-worklet.mjs';
 
 class DescriptorProcessor extends AudioWorkletProcessor {
   constructor(options) {
     super();
-    const { wasmModule, windowSeconds, fps } = options.processorOptions;
+    const { wasmModule, fps, windowSeconds, lowpassHz } = options.processorOptions;
     this.module = createGrooveNetWorklet({
       locateFile: (file) => file,
       instantiateWasm(imports, receiveInstance) {
@@ -17,30 +18,33 @@ class DescriptorProcessor extends AudioWorkletProcessor {
         return instance.exports;
       },
     });
-    const window = Math.round(windowSeconds * sampleRate);
-    const hop = Math.round(sampleRate / fps);
-    this.meter = new this.module.RmsMeter(window, hop, 128);
-    this.input = this.meter.inputView();
-    this.output = this.meter.outputView();
+    const config = { ...this.module.defaultDescriptorConfig(), sampleRate, fps, windowSeconds, lowpassHz };
+    this.extractor = new this.module.DescriptorExtractor(config, 128);
+    this.dimension = this.extractor.dimension;
+    this.input = this.extractor.inputView();
+    this.output = this.extractor.outputView();
     this.frame = 0;
     this.stopped = false;
     this.port.onmessage = (event) => {
       if (event.data?.type === 'stop') this.stopped = true;
     };
-    this.port.postMessage({ type: 'ready', sampleRate, window, hop });
+    this.port.postMessage({
+      type: 'ready', sampleRate, fps, dimension: this.dimension,
+      names: this.module.descriptorNames(), latencySeconds: this.extractor.latencySeconds,
+    });
   }
 
   process(inputs) {
     if (this.stopped) {
-      this.meter.delete();
+      this.extractor.delete();
       this.port.postMessage({ type: 'stopped', frames: this.frame });
       return false;
     }
     const channels = inputs[0];
     if (channels.length === 0) return true;  // nothing connected yet
-    if (this.input.byteLength === 0) {        // WASM memory grew: views are detached
-      this.input = this.meter.inputView();
-      this.output = this.meter.outputView();
+    if (this.input.byteLength === 0 || this.output.byteLength === 0) {  // WASM memory grew
+      this.input = this.extractor.inputView();
+      this.output = this.extractor.outputView();
     }
     const n = channels[0].length;
     const input = this.input;
@@ -50,9 +54,10 @@ class DescriptorProcessor extends AudioWorkletProcessor {
       for (let c = 0; c < channels.length; ++c) sum += channels[c][i];
       input[i] = sum * scale;
     }
-    const produced = this.meter.push(n);
+    const produced = this.extractor.push(n);
     for (let k = 0; k < produced; ++k) {
-      this.port.postMessage({ type: 'frame', frame: this.frame++, time: currentTime, rms: this.output[k] });
+      const values = this.output.slice(k * this.dimension, (k + 1) * this.dimension);
+      this.port.postMessage({ type: 'frame', frame: this.frame++, time: currentTime, values }, [values.buffer]);
     }
     return true;
   }

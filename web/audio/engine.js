@@ -3,7 +3,8 @@
 const WORKLET_URL = new URL('./descriptor-worklet.js', import.meta.url);
 const WORKLET_WASM_URL = new URL('../wasm/groovenet-worklet.wasm', import.meta.url);
 
-export const ANALYSIS = { windowSeconds: 0.0667, fps: 60 };
+// The descriptor settings when no model says otherwise (a model brings its own).
+export const DEFAULT_ANALYSIS = { windowSeconds: 0.0667, fps: 60, lowpassHz: 5 };
 
 export class AudioEngine {
   constructor({ onFrame = () => {}, onError = () => {}, onStopped = () => {} } = {}) {
@@ -13,7 +14,15 @@ export class AudioEngine {
     this.context = null;
     this.wasmModule = null;
     this.source = null;
-    this.analyser = null;
+    this.analysis = DEFAULT_ANALYSIS;
+    this.latencySeconds = 0;
+  }
+
+  // The descriptor settings of the model that dances (fps, windowSeconds, lowpassHz), and the
+  // extractor's latency: what is heard is delayed by it, so that dance and music stay in sync.
+  configure(analysis, latencySeconds) {
+    this.analysis = analysis;
+    this.latencySeconds = latencySeconds;
   }
 
   async start() {
@@ -32,7 +41,7 @@ export class AudioEngine {
     await this.start();
     const node = new AudioWorkletNode(this.context, 'groovenet-descriptors', {
       numberOfInputs: 1, numberOfOutputs: 1, outputChannelCount: [1],
-      processorOptions: { wasmModule: this.wasmModule, ...ANALYSIS },
+      processorOptions: { wasmModule: this.wasmModule, ...this.analysis },
     });
     node.port.onmessage = (event) => onFrame(event.data);
     node.onprocessorerror = (event) => this.onError(new Error(`descriptor worklet failed: ${event.message ?? 'processor error'}`));
@@ -57,16 +66,27 @@ export class AudioEngine {
 
   get sourceKind() { return this.source?.kind ?? null; }
 
+  // The context's sample rate (48 kHz until a context exists: the usual rate of a sound card).
+  get sampleRate() { return this.context?.sampleRate ?? 48000; }
+
+  // How late descriptor frame k arrives against the moment its audio is heard, in seconds: the
+  // audio/motion sync. Heard: start + k / fps + the playback delay; arrived: now.
+  lateness(frame, fps) {
+    if (!this.source?.startedAt) return 0;
+    return this.context.currentTime - (this.source.startedAt + frame / fps + this.latencySeconds);
+  }
+
   async play(buffer) {
     this.stop();
     await this.context.resume();
     const node = await this.createDescriptorNode();
     const source = new AudioBufferSourceNode(this.context, { buffer });
+    const delay = new DelayNode(this.context, { maxDelayTime: Math.max(1, this.latencySeconds), delayTime: this.latencySeconds });
     source.connect(node);
-    source.connect(this.context.destination);
+    source.connect(delay).connect(this.context.destination);
     source.onended = () => { if (this.source?.source === source) this.stop(); };
     source.start();
-    this.source = { kind: 'file', source, node };
+    this.source = { kind: 'file', source, node, delay, startedAt: this.context.currentTime };
   }
 
   // Live input: the microphone feeds the descriptor worklet but is not played back (no feedback).
@@ -93,11 +113,12 @@ export class AudioEngine {
 
   stop() {
     if (!this.source) return;
-    const { source, node, stream } = this.source;
+    const { source, node, stream, delay } = this.source;
     this.source = null;
     source.onended = null;
     try { source.stop?.(); } catch { /* already stopped */ }
     source.disconnect();
+    delay?.disconnect();
     stream?.getTracks().forEach((track) => track.stop());
     node.port.postMessage({ type: 'stop' });
     node.disconnect();

@@ -22,7 +22,7 @@ export class Avatar {
     this.joints = skeleton.names.map((name) => {
       const mesh = new THREE.Mesh(jointGeometry, joint);
       mesh.name = `joint:${name}`;
-      mesh.scale.setScalar(name === 'head' ? 0.07 : 0.022);
+      mesh.scale.setScalar(/^head$/i.test(name) ? 0.07 : 0.022);
       this.group.add(mesh);
       return mesh;
     });

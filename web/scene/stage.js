@@ -46,6 +46,15 @@ export class Stage {
 
   onFrame(callback) { this.frameCallbacks.push(callback); }
 
+  // Replaces the avatar, for a model with another skeleton.
+  setSkeleton(skeleton) {
+    const visible = this.avatar.group.visible;
+    this.avatar.dispose();
+    this.avatar = new Avatar(skeleton);
+    this.avatar.group.visible = visible;
+    this.scene.add(this.avatar.group);
+  }
+
   frame(now) {
     const dt = Math.min((now - this.last) / 1000, 0.1);
     this.last = now;

@@ -2,6 +2,12 @@
 // light-painting look of the installation. Buffers are allocated once; each frame shifts them.
 import * as THREE from '../vendor/three/three.module.js';
 
+// The joints worth a trail: the ends of the chains (head, hands, feet), as the parents list tells.
+export function leafJoints(parents) {
+  const hasChild = new Set(parents.filter((p) => p >= 0));
+  return parents.map((_, j) => j).filter((j) => !hasChild.has(j));
+}
+
 export class Trails {
   constructor(jointIndices, { length = 48, color = new THREE.Color(0x4ff3ff) } = {}) {
     this.jointIndices = jointIndices;

@@ -1,0 +1,83 @@
+// The dancer loop on the main thread: each descriptor frame from the worklet steps the model's
+// Performer (WASM) once; the avatar is drawn at display rate, interpolating between the two
+// newest model frames. Keeps the HUD's figures: ms per model step and the audio/motion sync.
+export class DanceLoop {
+  constructor(grooveNet, modelBytes, { gibbs, seed = 1 } = {}) {
+    this.grooveNet = grooveNet;
+    this.bytes = modelBytes;
+    this.seed = seed;
+    this.performer = new grooveNet.Performer(modelBytes, gibbs ?? 30, seed);
+    const skeleton = JSON.parse(this.performer.skeletonJson());
+    this.skeleton = {
+      names: skeleton.joints.map((j) => j.name),
+      parents: skeleton.joints.map((j) => j.parent),
+    };
+    const joints = this.performer.jointCount;
+    this.previous = new Float32Array(3 * joints);
+    this.next = new Float32Array(3 * joints);
+    this.blended = new Float32Array(3 * joints);
+    this.nextArrival = 0;
+    this.stepTimes = [];
+    this.syncErrors = [];
+    this.frames = 0;
+    // The rest of the model's seed: one step from neutral input, then back to the start.
+    this.restPose = new Float32Array(this.stepOnce(null));
+    this.performer.reset();
+    this.skeleton.positions = this.restPose;
+    this.previous.set(this.restPose);
+    this.next.set(this.restPose);
+  }
+
+  get fps() { return this.performer.fps; }
+  get gibbs() { return this.performer.gibbs; }
+  get analysis() { return { fps: this.performer.fps, windowSeconds: this.performer.windowSeconds, lowpassHz: this.performer.lowpassHz }; }
+
+  stepOnce(values) {
+    const input = this.performer.inputView();
+    if (values) input.set(values); else input.fill(0);
+    this.performer.step();
+    return this.performer.positionsView();
+  }
+
+  // One descriptor frame (Float32Array) that the worklet posted; `lateBy` is how late it arrived
+  // relative to when its audio is heard (seconds, positive = dance behind the music).
+  onDescriptorFrame(values, now, lateBy) {
+    const started = performance.now();
+    const positions = this.stepOnce(values);
+    this.stepTimes.push(performance.now() - started);
+    if (this.stepTimes.length > 120) this.stepTimes.shift();
+    this.previous.set(this.blendAt(now));
+    this.next.set(positions);
+    this.nextArrival = now;
+    this.frames += 1;
+    this.syncErrors.push(lateBy);
+    if (this.syncErrors.length > 120) this.syncErrors.shift();
+  }
+
+  // Joint positions to draw at time `now` (seconds, the page clock).
+  blendAt(now) {
+    const alpha = Math.min(1, Math.max(0, (now - this.nextArrival) * this.performer.fps));
+    for (let i = 0; i < this.blended.length; ++i) this.blended[i] = this.previous[i] + alpha * (this.next[i] - this.previous[i]);
+    return this.blended;
+  }
+
+  reset() {
+    this.performer.reset();
+    this.previous.set(this.restPose);
+    this.next.set(this.restPose);
+    this.frames = 0;
+    this.syncErrors.length = 0;
+  }
+
+  medianStepMs() { return median(this.stepTimes); }
+  medianSyncMs() { return 1000 * median(this.syncErrors); }
+  bvh() { return this.performer.bvh(); }
+
+  dispose() { this.performer?.delete(); this.performer = null; }
+}
+
+function median(values) {
+  if (values.length === 0) return NaN;
+  const sorted = [...values].sort((a, b) => a - b);
+  return sorted[Math.floor(sorted.length / 2)];
+}
