@@ -53,8 +53,9 @@ Dancer::Dancer(const Fcrbm& model, DancerOptions options) : dims_(model.dims), o
   Eigen::MatrixXf z(dims_.factors, std::size_t(k) * d);
   for (int kk = 0; kk < k; ++kk)
     for (int i = 0; i < d; ++i) z.col(kk * d + i) = p.Wy.row(kk).transpose().cwiseProduct(p.Wv.row(i).transpose());
-  basis_.resize(Eigen::Index(h) * d, k);
-  Eigen::Map<Eigen::MatrixXf>(basis_.data(), h, Eigen::Index(k) * d).noalias() = p.Wh * z;
+  Eigen::MatrixXf basis(Eigen::Index(h) * d, k);
+  Eigen::Map<Eigen::MatrixXf>(basis.data(), h, Eigen::Index(k) * d).noalias() = p.Wh * z;
+  basis_ = basis;
   labels_ = p.L;
 
   past_ = Eigen::VectorXf::Zero(dims_.past());

@@ -54,7 +54,11 @@ class Dancer {
   Eigen::MatrixXf av_, bh_;             // D x FA, H x FB
   Eigen::MatrixXf past_factors_;        // ND x (FA + FB): [Ap Bp]
   Eigen::MatrixXf context_factors_;     // K x (FA + FB): [Ay By]
-  Eigen::MatrixXf basis_;               // (H*D) x K: column k is M_k, column-major H x D
+  // (H*D) x K, row-major: column k is M_k (column-major H x D). Row-major makes M = basis * y
+  // a run of contiguous length-K dot products, measured ~1.8x faster than the column-major
+  // axpy form here: this product streams 4*K*H*D bytes (8.7 MB in the paper's configuration)
+  // per frame and is bound by memory bandwidth.
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> basis_;
   Eigen::MatrixXf labels_;              // labels x K (label mode)
   // Per-frame state.
   Eigen::VectorXf past_, context_, last_context_, projected_, gated_, m_flat_;
