@@ -1,7 +1,7 @@
 // CD-k training: it lowers the reconstruction error, it is deterministic for a seed whatever the
 // thread count, and it resumes from (parameters, increments, epoch) with nothing lost.
 #include "model/cd_trainer.hpp"
-#include "synthetic_oscillators.hpp"
+#include "model/synthetic_oscillators.hpp"
 #include "util/error.hpp"
 
 #include <doctest/doctest.h>
@@ -36,7 +36,7 @@ bool same_params(const FcrbmParams& x, const FcrbmParams& y) {
 }  // namespace
 
 TEST_CASE("CD-1 lowers the reconstruction error and the one-step error on oscillators") {
-  const auto data = testing::oscillator_sequences(false, 2, 6, 50);
+  const auto data = synthetic::oscillator_sequences(false, 2, 6, 50);
   Fcrbm model = Fcrbm::initialised(small_dims(), 3, 0.1f);
   const double before = evaluate(model, data, 5).one_step_mse;
   CdTrainer trainer(model, data, fast_options());
@@ -52,7 +52,7 @@ TEST_CASE("CD-1 lowers the reconstruction error and the one-step error on oscill
 }
 
 TEST_CASE("CD training is deterministic for a seed, the same with 1 or 2 threads, and differs for another seed") {
-  const auto data = testing::oscillator_sequences(false, 2, 4, 40);
+  const auto data = synthetic::oscillator_sequences(false, 2, 4, 40);
   auto train = [&](int threads, std::uint64_t seed) {
     Fcrbm model = Fcrbm::initialised(small_dims(), 3, 0.1f);
     TrainingOptions o = fast_options();
@@ -73,7 +73,7 @@ TEST_CASE("CD training is deterministic for a seed, the same with 1 or 2 threads
 }
 
 TEST_CASE("CD training resumed from its increments and epoch count equals an uninterrupted run") {
-  const auto data = testing::oscillator_sequences(false, 2, 4, 40);
+  const auto data = synthetic::oscillator_sequences(false, 2, 4, 40);
   Fcrbm straight = Fcrbm::initialised(small_dims(), 3, 0.1f);
   CdTrainer full(straight, data, fast_options());
   for (int e = 0; e < 4; ++e) full.run_epoch();
@@ -93,7 +93,7 @@ TEST_CASE("CD training resumed from its increments and epoch count equals an uni
 }
 
 TEST_CASE("training rejects data that does not fit the model, naming the sequence") {
-  auto data = testing::oscillator_sequences(false, 2, 2, 20);
+  auto data = synthetic::oscillator_sequences(false, 2, 2, 20);
   data[1].context.resize(3, data[1].context.cols());
   Fcrbm model = Fcrbm::initialised(small_dims(), 3);
   CHECK_THROWS_WITH_AS(CdTrainer(model, data, fast_options()),

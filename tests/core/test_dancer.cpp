@@ -4,7 +4,7 @@
 #include "allocation_counter.hpp"
 #include "model/cd_trainer.hpp"
 #include "model/dancer.hpp"
-#include "synthetic_oscillators.hpp"
+#include "model/synthetic_oscillators.hpp"
 #include "util/error.hpp"
 
 #include <doctest/doctest.h>
@@ -34,14 +34,14 @@ Fcrbm trained_oscillator_model(bool labels, int epochs) {
   o.lr_factors = o.lr_b_factors = o.lr_biases = o.lr_a_factors = o.lr_labels = 0.05f;
   o.momentum_delay_epochs = 1;
   o.past_noise = 0.1f;
-  CdTrainer trainer(model, testing::oscillator_sequences(labels, 2, 8, 60), o);
+  CdTrainer trainer(model, synthetic::oscillator_sequences(labels, 2, 8, 60), o);
   for (int e = 0; e < epochs; ++e) trainer.run_epoch();
   return model;
 }
 
 // Generates `frames` frames for a fixed context (or label) from a clean history.
 Eigen::MatrixXf generate(const Fcrbm& model, int which, int frames, std::uint32_t seed) {
-  const auto data = testing::oscillator_sequences(model.dims.label_mode(), 1, 2, 60);
+  const auto data = synthetic::oscillator_sequences(model.dims.label_mode(), 1, 2, 60);
   const Eigen::MatrixXf history = history_from(data[0], model.dims.order, 60);
   DancerOptions options;
   options.seed = seed;
@@ -152,20 +152,20 @@ TEST_CASE("Dancer rejects a wrong history, label or mode with a clear message") 
 
 TEST_CASE("a model trained on context-driven oscillators follows the context when generating") {
   const Fcrbm model = trained_oscillator_model(false, 60);
-  const double fast = testing::mean_phase_step(generate(model, 0, 120, 1));
-  const double slow = testing::mean_phase_step(generate(model, 1, 120, 1));
-  MESSAGE("phase step per frame: context -1 -> " << fast << " (data " << testing::oscillator_speed(0)
-          << "), context +1 -> " << slow << " (data " << testing::oscillator_speed(1) << ")");
-  CHECK(std::abs(fast) == doctest::Approx(testing::oscillator_speed(0)).epsilon(0.15));
-  CHECK(std::abs(slow) == doctest::Approx(testing::oscillator_speed(1)).epsilon(0.15));
+  const double fast = synthetic::mean_phase_step(generate(model, 0, 120, 1));
+  const double slow = synthetic::mean_phase_step(generate(model, 1, 120, 1));
+  MESSAGE("phase step per frame: context -1 -> " << fast << " (data " << synthetic::oscillator_speed(0)
+          << "), context +1 -> " << slow << " (data " << synthetic::oscillator_speed(1) << ")");
+  CHECK(std::abs(fast) == doctest::Approx(synthetic::oscillator_speed(0)).epsilon(0.15));
+  CHECK(std::abs(slow) == doctest::Approx(synthetic::oscillator_speed(1)).epsilon(0.15));
 }
 
 TEST_CASE("label mode: changing the label changes the generated pattern") {
   const Fcrbm model = trained_oscillator_model(true, 60);
-  const double fast = testing::mean_phase_step(generate(model, 0, 120, 1));
-  const double slow = testing::mean_phase_step(generate(model, 1, 120, 1));
-  MESSAGE("phase step per frame: label 0 -> " << fast << " (data " << testing::oscillator_speed(0) << "), label 1 -> "
-          << slow << " (data " << testing::oscillator_speed(1) << ")");
-  CHECK(std::abs(fast) == doctest::Approx(testing::oscillator_speed(0)).epsilon(0.15));
-  CHECK(std::abs(slow) == doctest::Approx(testing::oscillator_speed(1)).epsilon(0.15));
+  const double fast = synthetic::mean_phase_step(generate(model, 0, 120, 1));
+  const double slow = synthetic::mean_phase_step(generate(model, 1, 120, 1));
+  MESSAGE("phase step per frame: label 0 -> " << fast << " (data " << synthetic::oscillator_speed(0) << "), label 1 -> "
+          << slow << " (data " << synthetic::oscillator_speed(1) << ")");
+  CHECK(std::abs(fast) == doctest::Approx(synthetic::oscillator_speed(0)).epsilon(0.15));
+  CHECK(std::abs(slow) == doctest::Approx(synthetic::oscillator_speed(1)).epsilon(0.15));
 }

@@ -1,5 +1,5 @@
 #pragma once
-// A synthetic conditional dynamical system for the FCRBM tests: a 2-D oscillator (sin, cos of a
+// A synthetic conditional dynamical system for the FCRBM's tests and `groovenet train-synthetic`: a 2-D oscillator (sin, cos of a
 // phase) whose angular speed is set by the context. Context (c, 1) with c in {-1, +1} (or label
 // 0/1) selects the period, so a model that learned the system must follow the context. The
 // constant second component matters: every gate is linear in y, so with y = c alone the two
@@ -10,9 +10,11 @@
 #include <cmath>
 #include <vector>
 
-namespace groovenet::testing {
+namespace groovenet::synthetic {
 
-inline double oscillator_speed(int which) { return which == 0 ? 2 * M_PI / 10.0 : 2 * M_PI / 20.0; }
+constexpr double kPi = 3.14159265358979323846;
+
+inline double oscillator_speed(int which) { return which == 0 ? 2 * kPi / 10.0 : 2 * kPi / 20.0; }
 
 // Alternating segments of each speed; phase is continuous across segments.
 inline std::vector<TrainingSequence> oscillator_sequences(bool labels, int sequences, int segments, int segment_frames) {
@@ -40,11 +42,11 @@ inline double mean_phase_step(const Eigen::MatrixXf& frames) {
   double sum = 0;
   for (Eigen::Index t = 1; t < frames.cols(); ++t) {
     double d = std::atan2(frames(0, t), frames(1, t)) - std::atan2(frames(0, t - 1), frames(1, t - 1));
-    while (d > M_PI) d -= 2 * M_PI;
-    while (d < -M_PI) d += 2 * M_PI;
+    while (d > kPi) d -= 2 * kPi;
+    while (d < -kPi) d += 2 * kPi;
     sum += d;
   }
   return sum / double(frames.cols() - 1);
 }
 
-}  // namespace groovenet::testing
+}  // namespace groovenet::synthetic
