@@ -32,7 +32,7 @@ int run_training_session(const TrainingSession& session, const std::vector<Train
     if (session.stop_after_epochs >= 0 && trainer.epoch() >= session.stop_after_epochs) return trainer.epoch();
     const EpochReport report = trainer.run_epoch();
     ValidationReport validation_report;
-    if (!validation.empty()) validation_report = evaluate(model, validation);
+    if (!validation.empty()) validation_report = validate(model, training, validation);
     if (!session.checkpoint_path.empty())
       save_model_file(session.checkpoint_path, make_checkpoint(model, trainer, session.metadata));
     if (on_epoch) on_epoch(report, validation.empty() ? nullptr : &validation_report);

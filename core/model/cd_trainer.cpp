@@ -171,4 +171,27 @@ ValidationReport evaluate(const Fcrbm& model, const std::vector<TrainingSequence
   return {squared_error / (double(frames) * dims.visible), energy / double(frames)};
 }
 
+ValidationReport validate(const Fcrbm& model, const std::vector<TrainingSequence>& training,
+                          const std::vector<TrainingSequence>& validation, int iterations) {
+  ValidationReport report = evaluate(model, validation, iterations);
+  long budget = 0;
+  for (const TrainingSequence& s : validation) budget += std::max<long>(0, long(s.motion.cols()) - model.dims.order);
+  std::vector<TrainingSequence> subset;
+  for (const TrainingSequence& s : training) {
+    if (budget <= 0) break;
+    const long usable = std::max<long>(0, long(s.motion.cols()) - model.dims.order);
+    if (usable == 0) continue;
+    const long take = std::min(usable, budget);
+    const Eigen::Index frames = Eigen::Index(take + model.dims.order);
+    TrainingSequence part;
+    part.motion = s.motion.leftCols(frames);
+    if (s.context.size() > 0) part.context = s.context.leftCols(frames);
+    if (!s.labels.empty()) part.labels.assign(s.labels.begin(), s.labels.begin() + frames);
+    subset.push_back(std::move(part));
+    budget -= take;
+  }
+  report.free_energy_gap = report.mean_free_energy - evaluate(model, subset, 0).mean_free_energy;
+  return report;
+}
+
 }  // namespace groovenet

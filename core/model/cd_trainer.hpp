@@ -43,6 +43,9 @@ struct EpochReport {
 struct ValidationReport {
   double one_step_mse = 0.0;      // mean-field one-step prediction from the true history
   double mean_free_energy = 0.0;  // mean F(v | p, y) over the frames
+  // Mean F on the validation frames minus mean F on as many training frames (Hinton's
+  // overfitting monitor: it grows when the model starts to prefer the training data).
+  double free_energy_gap = 0.0;
 };
 
 class CdTrainer {
@@ -79,5 +82,10 @@ class CdTrainer {
 // One-step prediction error and mean free energy of `sequences` under `model` (no noise).
 // The prediction starts from the previous frame and runs `iterations` mean-field passes.
 ValidationReport evaluate(const Fcrbm& model, const std::vector<TrainingSequence>& sequences, int iterations = 10);
+
+// evaluate() on the validation set, plus the free-energy gap against a training subset of the
+// same number of frames (the first frames of the training sequences, in order).
+ValidationReport validate(const Fcrbm& model, const std::vector<TrainingSequence>& training,
+                          const std::vector<TrainingSequence>& validation, int iterations = 10);
 
 }  // namespace groovenet

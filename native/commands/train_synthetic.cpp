@@ -29,8 +29,8 @@ void run_train_synthetic(SyntheticOptions o) {
   const auto training = synthetic::oscillator_sequences(o.labels, 2, 8, 60);
   const auto validation = synthetic::oscillator_sequences(o.labels, 1, 4, 60);
   const int done = run_training_session(s, training, validation, [](const EpochReport& r, const ValidationReport* v) {
-    std::printf("epoch %d: reconstruction mse %.6f, validation one-step mse %.6f, mean free energy %.4f\n", r.epoch,
-                r.reconstruction_mse, v->one_step_mse, v->mean_free_energy);
+    std::printf("epoch %d: reconstruction mse %.6f, validation one-step mse %.6f, free-energy gap %.4f\n", r.epoch,
+                r.reconstruction_mse, v->one_step_mse, v->free_energy_gap);
     std::fflush(stdout);
   });
   std::printf("%d epochs done\n", done);

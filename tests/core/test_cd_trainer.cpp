@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <thread>
 
 namespace {
@@ -90,6 +91,25 @@ TEST_CASE("CD training resumed from its increments and epoch count equals an uni
   after.run_epoch();
   CHECK(after.epoch() == 4);
   CHECK(same_params(resumed.params, straight.params));
+}
+
+TEST_CASE("validation: the free-energy gap is zero on the training data itself and positive on unseen dynamics") {
+  const auto data = synthetic::oscillator_sequences(false, 2, 6, 50);
+  Fcrbm model = Fcrbm::initialised(small_dims(), 3, 0.1f);
+  CdTrainer trainer(model, data, fast_options());
+  for (int e = 0; e < 20; ++e) trainer.run_epoch();
+  const ValidationReport same = validate(model, data, data);
+  CHECK(same.free_energy_gap == doctest::Approx(0.0).scale(1.0).epsilon(1e-9));
+  // Unseen dynamics: a third, faster oscillator speed the model never saw.
+  auto unseen = synthetic::oscillator_sequences(false, 1, 2, 50);
+  for (Eigen::Index t = 0; t < unseen[0].motion.cols(); ++t) {
+    unseen[0].motion(0, t) = float(1.4 * std::sin(1.9 * double(t)));
+    unseen[0].motion(1, t) = float(1.4 * std::cos(1.9 * double(t)));
+  }
+  const ValidationReport other = validate(model, data, unseen);
+  MESSAGE("free-energy gap on unseen dynamics: " << other.free_energy_gap << ", one-step mse " << other.one_step_mse);
+  CHECK(other.free_energy_gap > 1.0);
+  CHECK(other.one_step_mse > 10 * same.one_step_mse);
 }
 
 TEST_CASE("training rejects data that does not fit the model, naming the sequence") {
