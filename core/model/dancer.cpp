@@ -25,8 +25,11 @@ void start_from_previous(Rng& rng, const Eigen::VectorXf& past, int d, float noi
   v = past.tail(d);
   for (int i = 0; i < d; ++i) v[i] += noise * rng.normal();
 }
-void sample_binary(Rng& rng, const Eigen::VectorXf& probabilities, Eigen::VectorXf& h) {
-  for (Eigen::Index j = 0; j < probabilities.size(); ++j) h[j] = rng.uniform() < probabilities[j] ? 1.0f : 0.0f;
+// Draws all uniforms first, then compares in one vectorised, branch-free pass (a per-unit
+// branch on a random outcome mispredicts half the time). `uniforms` is scratch of size H.
+void sample_binary(Rng& rng, const Eigen::VectorXf& probabilities, Eigen::VectorXf& uniforms, Eigen::VectorXf& h) {
+  for (Eigen::Index j = 0; j < uniforms.size(); ++j) uniforms[j] = rng.uniform();
+  h = (uniforms.array() < probabilities.array()).cast<float>().matrix();
 }
 void sigmoid(Eigen::VectorXf& x) { x = (1.0f + (-x.array()).exp()).inverse().matrix(); }
 void push_history(Eigen::VectorXf& past, const Eigen::VectorXf& v) {
@@ -69,6 +72,7 @@ Dancer::Dancer(const Fcrbm& model, DancerOptions options) : dims_(model.dims), o
   v_.resize(d);
   x_.resize(h);
   h_.resize(h);
+  uniforms_.resize(h);
   pose_.resize(d);
 }
 
@@ -108,7 +112,7 @@ const float* Dancer::generate() {
     x_ = b_hat_;
     x_.noalias() += m * v_;
     sigmoid(x_);
-    sample_binary(rng_, x_, h_);
+    sample_binary(rng_, x_, uniforms_, h_);
     v_ = a_hat_;
     v_.noalias() += m.transpose() * h_;
   }
@@ -156,12 +160,13 @@ const float* ReferenceDancer::step(const float* context) {
   b_hat_ = p.b.col(0) + p.Bh * ((p.Bp.transpose() * past_).cwiseProduct(p.By.transpose() * context_));
   start_from_previous(rng_, past_, d, options_.init_noise, v_);
   h_.resize(model_.dims.hidden);
+  uniforms_.resize(model_.dims.hidden);
   for (int it = 0; it <= options_.gibbs_iterations; ++it) {
     factor_ = (p.Wv.transpose() * v_).cwiseProduct(gy_);
     x_ = b_hat_ + p.Wh * factor_;
     sigmoid(x_);
     const bool last = it == options_.gibbs_iterations;
-    if (!last) sample_binary(rng_, x_, h_);
+    if (!last) sample_binary(rng_, x_, uniforms_, h_);
     factor_ = (p.Wh.transpose() * (last ? x_ : h_)).cwiseProduct(gy_);
     v_ = a_hat_ + p.Wv * factor_;
   }

@@ -62,7 +62,7 @@ class Dancer {
   Eigen::MatrixXf labels_;              // labels x K (label mode)
   // Per-frame state.
   Eigen::VectorXf past_, context_, last_context_, projected_, gated_, m_flat_;
-  Eigen::VectorXf a_hat_, b_hat_, v_, x_, h_, pose_;
+  Eigen::VectorXf a_hat_, b_hat_, v_, x_, h_, uniforms_, pose_;
   bool have_last_context_ = false;
 };
 
@@ -79,7 +79,7 @@ class ReferenceDancer {
   const Fcrbm& model_;
   DancerOptions options_;
   Rng rng_;
-  Eigen::VectorXf past_, context_, gy_, a_hat_, b_hat_, factor_, v_, x_, h_;
+  Eigen::VectorXf past_, context_, gy_, a_hat_, b_hat_, factor_, v_, x_, h_, uniforms_;
 };
 
 }  // namespace groovenet

@@ -33,6 +33,7 @@ struct BenchOptions {
   float init_scale = 0.05f;
   std::uint32_t seed = 1;
   bool skip_training = false;
+  bool skip_reference = false;
   std::string model_path, save_model, save_frames, numpy_script;
 };
 
@@ -138,14 +139,16 @@ void run_bench(const BenchOptions& o) {
   ReferenceDancer reference(model, dancer_options);
   Eigen::MatrixXf fast_frames(d.visible, o.frames), reference_frames(d.visible, o.frames);
   const Timing fast = time_frames(dancer, d, o.frames, o.rounds, &fast_frames);
-  const Timing slow = time_frames(reference, d, o.frames, std::max(1, o.rounds / 2), &reference_frames);
+  const Timing slow = o.skip_reference ? Timing{} : time_frames(reference, d, o.frames, std::max(1, o.rounds / 2), &reference_frames);
   const double fast_ms = fast.wall_ms;
   const double difference = (fast_frames - reference_frames).cwiseAbs().maxCoeff();
   std::printf("generation, Dancer (folded):    %.4f ms/frame wall, %.4f ms/frame CPU (median of %d rounds of %d frames; setup %.1f ms)\n",
               fast.wall_ms, fast.cpu_ms, o.rounds, o.frames, build.count());
+  if (!o.skip_reference) {
   std::printf("generation, reference factored: %.4f ms/frame wall, %.4f ms/frame CPU (%.1fx the Dancer's CPU time)\n",
               slow.wall_ms, slow.cpu_ms, slow.cpu_ms / fast.cpu_ms);
   std::printf("max |Dancer - reference| over %d frames: %.3g\n", o.frames, difference);
+  }
 
   if (!o.skip_training) {
     const double one = time_training(model, o.train_batches, 1, o.seed);
@@ -188,6 +191,7 @@ void register_bench(CLI::App& app) {
   command->add_option("--init-scale", o->init_scale, "std of the random weights")->capture_default_str();
   command->add_option("--seed", o->seed, "model and Dancer seed")->capture_default_str();
   command->add_flag("--no-training", o->skip_training, "skip the training timing");
+  command->add_flag("--no-reference", o->skip_reference, "skip the reference factored step");
   command->add_option("--model", o->model_path, "time this model file instead of a random model");
   command->add_option("--save-model", o->save_model, "write the model used (atomically)");
   command->add_option("--save-frames", o->save_frames, "write the Dancer's frames of the first round as JSON");
