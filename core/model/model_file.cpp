@@ -248,7 +248,9 @@ ModelFile decode_model_file(const std::uint8_t* bytes, std::size_t size, const s
                             double(d.context) * (d.factors + d.factors_a + d.factors_b) +
                             double(d.past()) * (d.factors_a + d.factors_b) + double(d.visible) * d.factors_a +
                             double(d.labels) * d.context;
-  if (parameters * 4 > double(size)) fail("truncated: the dims need " + std::to_string(parameters * 4) + " bytes of tensors, the file has " + std::to_string(size));
+  if (parameters * 4 > double(size))
+    fail("truncated: dims " + dims.dump() + " need at least " + std::to_string((unsigned long long)(parameters * 4)) +
+         " bytes of tensors, the file has " + std::to_string(size));
 
   ModelMetadata& m = file.metadata;
   m.fps = r.number(header, "", "fps");

@@ -47,6 +47,7 @@ void register_train_synthetic(CLI::App& app) {
   command->add_option("--stop-after", o->session.stop_after_epochs, "stop after this many epochs, as if killed");
   command->add_flag("--labels", o->labels, "label mode (one-hot pattern labels) instead of a real-valued context");
   o->session.options.epochs = 40;
+  o->session.options.threads = 2;  // the result does not depend on it (see CdTrainer)
   command->callback([o] { run_train_synthetic(*o); });
 }
 }  // namespace

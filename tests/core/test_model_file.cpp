@@ -161,6 +161,8 @@ TEST_CASE("model file: wrong names, shapes, offsets and values are reported prec
                        doctest::Contains("m.gnm: tensor 'Bh' (offset"), Error);
   CHECK_THROWS_WITH_AS(decode(with_header(bytes, [](json& h) { h["dims"]["hidden"] = 6; })),
                        "m.gnm: tensor 'b' has shape [5], expected [6]", Error);
+  CHECK_THROWS_WITH_AS(decode(with_header(bytes, [](json& h) { h["dims"]["hidden"] = 500000; })),
+                       doctest::Contains("need at least 1000"), Error);
   CHECK_THROWS_WITH_AS(decode(with_header(bytes, [](json& h) { h["dims"].erase("order"); })),
                        "m.gnm: header field 'dims.order' is missing", Error);
   CHECK_THROWS_WITH_AS(decode(with_header(bytes, [](json& h) { h["dims"]["order"] = "two"; })),
