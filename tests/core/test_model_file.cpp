@@ -162,7 +162,9 @@ TEST_CASE("model file: wrong names, shapes, offsets and values are reported prec
   CHECK_THROWS_WITH_AS(decode(with_header(bytes, [](json& h) { h["dims"]["hidden"] = 6; })),
                        "m.gnm: tensor 'b' has shape [5], expected [6]", Error);
   CHECK_THROWS_WITH_AS(decode(with_header(bytes, [](json& h) { h["dims"]["hidden"] = 500000; })),
-                       doctest::Contains("need at least 1000"), Error);
+                       "m.gnm: truncated: dims {\"context\":2,\"factors\":4,\"factors_a\":6,\"factors_b\":7,\"hidden\":500000,"
+                       "\"labels\":0,\"order\":2,\"visible\":3} need at least 22000568 bytes of tensors, the file has 2176",
+                       Error);
   CHECK_THROWS_WITH_AS(decode(with_header(bytes, [](json& h) { h["dims"].erase("order"); })),
                        "m.gnm: header field 'dims.order' is missing", Error);
   CHECK_THROWS_WITH_AS(decode(with_header(bytes, [](json& h) { h["dims"]["order"] = "two"; })),
