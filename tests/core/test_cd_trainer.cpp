@@ -1,11 +1,12 @@
 // CD-k training: it lowers the reconstruction error, it is deterministic for a seed whatever the
 // thread count, and it resumes from (parameters, increments, epoch) with nothing lost.
 #include "model/cd_trainer.hpp"
-#include "synthetic_oscillators.hpp"
+#include "model/synthetic_oscillators.hpp"
 #include "util/error.hpp"
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <thread>
 
 namespace {
@@ -36,7 +37,7 @@ bool same_params(const FcrbmParams& x, const FcrbmParams& y) {
 }  // namespace
 
 TEST_CASE("CD-1 lowers the reconstruction error and the one-step error on oscillators") {
-  const auto data = testing::oscillator_sequences(false, 2, 6, 50);
+  const auto data = synthetic::oscillator_sequences(false, 2, 6, 50);
   Fcrbm model = Fcrbm::initialised(small_dims(), 3, 0.1f);
   const double before = evaluate(model, data, 5).one_step_mse;
   CdTrainer trainer(model, data, fast_options());
@@ -52,7 +53,7 @@ TEST_CASE("CD-1 lowers the reconstruction error and the one-step error on oscill
 }
 
 TEST_CASE("CD training is deterministic for a seed, the same with 1 or 2 threads, and differs for another seed") {
-  const auto data = testing::oscillator_sequences(false, 2, 4, 40);
+  const auto data = synthetic::oscillator_sequences(false, 2, 4, 40);
   auto train = [&](int threads, std::uint64_t seed) {
     Fcrbm model = Fcrbm::initialised(small_dims(), 3, 0.1f);
     TrainingOptions o = fast_options();
@@ -73,7 +74,7 @@ TEST_CASE("CD training is deterministic for a seed, the same with 1 or 2 threads
 }
 
 TEST_CASE("CD training resumed from its increments and epoch count equals an uninterrupted run") {
-  const auto data = testing::oscillator_sequences(false, 2, 4, 40);
+  const auto data = synthetic::oscillator_sequences(false, 2, 4, 40);
   Fcrbm straight = Fcrbm::initialised(small_dims(), 3, 0.1f);
   CdTrainer full(straight, data, fast_options());
   for (int e = 0; e < 4; ++e) full.run_epoch();
@@ -92,8 +93,27 @@ TEST_CASE("CD training resumed from its increments and epoch count equals an uni
   CHECK(same_params(resumed.params, straight.params));
 }
 
+TEST_CASE("validation: the free-energy gap is zero on the training data itself and positive on unseen dynamics") {
+  const auto data = synthetic::oscillator_sequences(false, 2, 6, 50);
+  Fcrbm model = Fcrbm::initialised(small_dims(), 3, 0.1f);
+  CdTrainer trainer(model, data, fast_options());
+  for (int e = 0; e < 20; ++e) trainer.run_epoch();
+  const ValidationReport same = validate(model, data, data);
+  CHECK(same.free_energy_gap == doctest::Approx(0.0).scale(1.0).epsilon(1e-9));
+  // Unseen dynamics: a third, faster oscillator speed the model never saw.
+  auto unseen = synthetic::oscillator_sequences(false, 1, 2, 50);
+  for (Eigen::Index t = 0; t < unseen[0].motion.cols(); ++t) {
+    unseen[0].motion(0, t) = float(1.4 * std::sin(1.9 * double(t)));
+    unseen[0].motion(1, t) = float(1.4 * std::cos(1.9 * double(t)));
+  }
+  const ValidationReport other = validate(model, data, unseen);
+  MESSAGE("free-energy gap on unseen dynamics: " << other.free_energy_gap << ", one-step mse " << other.one_step_mse);
+  CHECK(other.free_energy_gap > 1.0);
+  CHECK(other.one_step_mse > 10 * same.one_step_mse);
+}
+
 TEST_CASE("training rejects data that does not fit the model, naming the sequence") {
-  auto data = testing::oscillator_sequences(false, 2, 2, 20);
+  auto data = synthetic::oscillator_sequences(false, 2, 2, 20);
   data[1].context.resize(3, data[1].context.cols());
   Fcrbm model = Fcrbm::initialised(small_dims(), 3);
   CHECK_THROWS_WITH_AS(CdTrainer(model, data, fast_options()),
