@@ -4,9 +4,15 @@
 
 namespace groovenet::dance {
 
+std::vector<std::string> context_layout() {
+  std::vector<std::string> layout = DescriptorConfig::names();
+  layout.push_back(kConstantContextName);
+  return layout;
+}
+
 DescriptorConfig descriptor_config_for(const ModelFile& file, const std::string& source) {
   if (file.model.dims.label_mode()) throw Error(source + ": a label-mode model takes no descriptors");
-  const std::vector<std::string> ours = DescriptorConfig::names();
+  const std::vector<std::string> ours = context_layout();
   const std::vector<std::string>& theirs = file.metadata.descriptor_layout;
   if (theirs != ours) {
     std::size_t i = 0;
@@ -24,7 +30,7 @@ DescriptorConfig descriptor_config_for(const ModelFile& file, const std::string&
 
 void store_descriptor_config(const DescriptorConfig& config, ModelFile& file) {
   file.metadata.fps = config.fps;
-  file.metadata.descriptor_layout = DescriptorConfig::names();
+  file.metadata.descriptor_layout = context_layout();
   file.metadata.provenance["descriptor_window_seconds"] = config.window_seconds;
   file.metadata.provenance["lowpass_hz"] = config.lowpass_hz;
 }

@@ -9,8 +9,14 @@
 
 namespace groovenet::dance {
 
+// The FCRBM's every gate is linear in its context, so with z-scored descriptors the average
+// music frame would switch the whole model off (gates of zero: no dynamics at all). A dancing
+// model's context is therefore the descriptors followed by one unit that is always 1.
+constexpr const char* kConstantContextName = "constant_one";
+std::vector<std::string> context_layout();  // DescriptorConfig::names() + kConstantContextName
+
 // sample_rate is left for the caller to set. Throws groovenet::Error naming `source` when the
-// model's layout differs from DescriptorConfig::names().
+// model's layout differs from context_layout().
 DescriptorConfig descriptor_config_for(const ModelFile& file, const std::string& source);
 
 // Stores the settings in the provenance header entry (the inverse of the above).

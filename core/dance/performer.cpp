@@ -35,9 +35,12 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   const std::size_t visible = std::size_t(dims.visible);
   motion_mean_ = statistics(file.metadata.motion.mean, visible, "motion normaliser mean", source, 0.0f);
   motion_std_ = statistics(file.metadata.motion.std, visible, "motion normaliser std", source, 1.0f);
+  // The context is the descriptors and the constant unit (model_descriptors.hpp).
   const std::size_t context = dims.label_mode() ? 0 : std::size_t(dims.context);
-  audio_mean_ = statistics(file.metadata.audio.mean, context, "audio normaliser mean", source, 0.0f);
-  audio_std_ = statistics(file.metadata.audio.std, context, "audio normaliser std", source, 1.0f);
+  if (context == 1) throw Error(source + ": a context of one unit leaves no room for descriptors");
+  const std::size_t descriptors = context ? context - 1 : 0;
+  audio_mean_ = statistics(file.metadata.audio.mean, descriptors, "audio normaliser mean", source, 0.0f);
+  audio_std_ = statistics(file.metadata.audio.std, descriptors, "audio normaliser std", source, 1.0f);
   if ((motion_std_.array() <= 0).any() || (audio_std_.array() <= 0).any()) throw Error(source + ": a normaliser std is not positive");
   context_.resize(Eigen::Index(context));
   features_.resize(dims.visible);
@@ -56,11 +59,12 @@ void Performer::reset() {
 
 const float* Performer::step(const float* descriptors) {
   if (labels_ > 0) throw Error("performer: this model is driven by labels, not descriptors");
-  for (Eigen::Index k = 0; k < context_.size(); ++k) {
+  for (Eigen::Index k = 0; k < audio_mean_.size(); ++k) {
     // A non-finite descriptor (it should not happen) must not poison the history forever.
     const float x = std::isfinite(descriptors[k]) ? descriptors[k] : audio_mean_[k];
     context_[k] = (x - audio_mean_[k]) / audio_std_[k];
   }
+  context_[audio_mean_.size()] = 1.0f;
   return finish(dancer_.step(context_.data()));
 }
 

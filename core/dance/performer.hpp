@@ -1,7 +1,7 @@
 #pragma once
 // A trained model dancing: raw descriptor frames in (exactly what the extractor emits), global
 // joint positions out, one model frame per call. It chains the audio normaliser, the FCRBM
-// Dancer, the motion normaliser's inverse, the representation's streaming decoder (which
+// Dancer (context: the z-scored descriptors and a constant 1), the motion normaliser's inverse, the representation's streaming decoder (which
 // integrates the root's velocities) and forward kinematics. The CLI's `generate` and the page
 // run this same object. Everything is allocated in the constructor; step() allocates nothing.
 #include "dance/motion_block.hpp"

@@ -100,10 +100,11 @@ TrainingSet build_training_set(const std::vector<DanceTake>& train, const std::v
       RowFrames audio = descriptor_rows(takes[i], frames).cast<double>();
       Eigen::VectorXd mean = audio_mean, deviation = audio_std;
       if (options.per_song_context) row_statistics(audio, mean, deviation);
-      sequence.context = ((audio.rowwise() - mean.transpose()).array().rowwise() / deviation.transpose().array())
-                             .matrix()
-                             .transpose()
-                             .cast<float>();
+      // The descriptors, z-scored, then the constant unit (model_descriptors.hpp says why).
+      sequence.context.resize(Eigen::Index(dimension) + 1, frames);
+      sequence.context.topRows(Eigen::Index(dimension)) =
+          ((audio.rowwise() - mean.transpose()).array().rowwise() / deviation.transpose().array()).matrix().transpose().cast<float>();
+      sequence.context.row(Eigen::Index(dimension)).setOnes();
       frame_total += std::size_t(frames);
       out.push_back(std::move(sequence));
     }

@@ -68,7 +68,7 @@ void run_train(const TrainCommandOptions& options) {
 
   FcrbmDims dims = options.dims;
   dims.visible = int(set.motion_block.representation.dimension());
-  dims.context = int(DescriptorConfig::size());
+  dims.context = int(DescriptorConfig::size()) + 1;  // and the constant unit
   std::fprintf(stderr, "train: %zu training takes (%zu frames), %zu validation takes (%zu frames); D=%d K=%d H=%d F=%d N=%d\n",
                set.train.size(), set.train_frames, set.validation.size(), set.validation_frames, dims.visible, dims.context,
                dims.hidden, dims.factors, dims.order);
