@@ -1,5 +1,7 @@
 #include "model_io.hpp"
 
+#include "text_files.hpp"
+
 #include "util/error.hpp"
 
 #include <cerrno>
@@ -24,31 +26,7 @@ std::vector<std::uint8_t> read_file_bytes(const std::string& path) {
 }
 
 void write_file_atomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw Error(path + ": cannot create " + temporary + ": " + std::strerror(errno));
-  std::size_t written = 0;
-  while (written < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + written, bytes.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string reason = std::strerror(errno);
-      ::close(fd);
-      ::unlink(temporary.c_str());
-      throw Error(path + ": write failed: " + reason);
-    }
-    written += std::size_t(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    const std::string reason = std::strerror(errno);
-    ::unlink(temporary.c_str());
-    throw Error(path + ": cannot flush " + temporary + ": " + reason);
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    ::unlink(temporary.c_str());
-    throw Error(path + ": cannot rename " + temporary + " over it: " + reason);
-  }
+  write_file_atomically(path, bytes.data(), bytes.size());
 }
 
 ModelFile load_model_file(const std::string& path) {

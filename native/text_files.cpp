@@ -1,5 +1,8 @@
 #include "text_files.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "util/error.hpp"
 
 #include <cerrno>
@@ -23,25 +26,38 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string temporary = path + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(path + ": cannot open for writing (" + std::strerror(errno) + ")");
-    out.write(content.data(), std::streamsize(content.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(temporary.c_str());
-      throw Error(path + ": write failed");
+void write_file_atomically(const std::string& path, const void* data, std::size_t size) {
+  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw Error(path + ": cannot create " + temporary + ": " + std::strerror(errno));
+  const auto* bytes = static_cast<const char*>(data);
+  std::size_t written = 0;
+  while (written < size) {
+    const ssize_t n = ::write(fd, bytes + written, size - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const std::string reason = std::strerror(errno);
+      ::close(fd);
+      ::unlink(temporary.c_str());
+      throw Error(path + ": write failed: " + reason);
     }
+    written += std::size_t(n);
   }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::remove(temporary.c_str());
-    throw Error(path + ": cannot rename the finished file into place (" + error.message() + ")");
+  // fsync before the rename: after a crash the file is either the old one or the whole new one.
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(temporary.c_str());
+    throw Error(path + ": cannot flush " + temporary + ": " + reason);
   }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    const std::string reason = std::strerror(errno);
+    ::unlink(temporary.c_str());
+    throw Error(path + ": cannot rename " + temporary + " over it: " + reason);
+  }
+}
+
+void write_file_atomically(const std::string& path, const std::string& content) {
+  write_file_atomically(path, content.data(), content.size());
 }
 
 }  // namespace groovenet::cli

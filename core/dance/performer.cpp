@@ -39,8 +39,8 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   const std::size_t context = dims.label_mode() ? 0 : std::size_t(dims.context);
   if (context == 1) throw Error(source + ": a context of one unit leaves no room for descriptors");
   const std::size_t descriptors = context ? context - 1 : 0;
-  audio_mean_ = statistics(file.metadata.audio.mean, descriptors, "audio normaliser mean", source, 0.0f);
-  audio_std_ = statistics(file.metadata.audio.std, descriptors, "audio normaliser std", source, 1.0f);
+  audio_mean_ = statistics(file.metadata.audio.mean, context, "audio normaliser mean", source, 0.0f).head(Eigen::Index(descriptors));
+  audio_std_ = statistics(file.metadata.audio.std, context, "audio normaliser std", source, 1.0f).head(Eigen::Index(descriptors));
   if ((motion_std_.array() <= 0).any() || (audio_std_.array() <= 0).any()) throw Error(source + ": a normaliser std is not positive");
   context_.resize(Eigen::Index(context));
   features_.resize(dims.visible);

@@ -86,6 +86,9 @@ TrainingSet build_training_set(const std::vector<DanceTake>& train, const std::v
   row_statistics(all_audio, audio_mean, audio_std);
   set.motion = to_normalizer(motion_mean, motion_std);
   set.audio = to_normalizer(audio_mean, audio_std);
+  // The model file holds one statistic per context unit: the constant unit passes as it is.
+  set.audio.mean.push_back(0.0f);
+  set.audio.std.push_back(1.0f);
 
   auto sequences = [&](const std::vector<DanceTake>& takes, const std::vector<RowFrames>& encoded, std::size_t& frame_total) {
     std::vector<TrainingSequence> out;

@@ -32,7 +32,7 @@ struct TrainingSetOptions {
 
 struct TrainingSet {
   MotionBlock motion_block;  // representation, seed history, units, feet
-  Normalizer motion, audio;  // z-score statistics stored in the model (audio: descriptors only)
+  Normalizer motion, audio;  // z-score statistics stored in the model (audio: K + 1, the constant last)
   std::vector<TrainingSequence> train, validation;
   std::size_t train_frames = 0, validation_frames = 0;
 };

@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/performer.hpp"
+#include "model_io.hpp"
 #include "motion/bvh.hpp"
 #include "text_files.hpp"
 #include "util/error.hpp"
@@ -49,8 +50,7 @@ void write_wav_atomically(const std::string& path, const float* samples, std::si
 }
 
 void run_generate(const GenerateOptions& options) {
-  const std::string bytes = read_text_file(options.model);
-  const ModelFile file = decode_model_file(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), options.model);
+  const ModelFile file = load_model_file(options.model);
   DancerOptions dancer;
   dancer.gibbs_iterations = options.gibbs;
   dancer.seed = options.seed;

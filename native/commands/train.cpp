@@ -10,6 +10,7 @@
 #include "line_chart_svg.hpp"
 #include "model/cd_trainer.hpp"
 #include "model/model_file.hpp"
+#include "model_io.hpp"
 #include "tang_takes.hpp"
 #include "text_files.hpp"
 #include "util/error.hpp"
@@ -40,13 +41,6 @@ struct TrainCommandOptions {
 std::string bar(int done, int total) {
   const int width = 24, filled = total ? done * width / total : width;
   return "[" + std::string(std::size_t(filled), '#') + std::string(std::size_t(width - filled), '.') + "]";
-}
-
-std::string bytes_of(const std::vector<std::uint8_t>& bytes) { return std::string(bytes.begin(), bytes.end()); }
-
-ModelFile load_checkpoint(const std::string& path) {
-  const std::string bytes = read_text_file(path);
-  return decode_model_file(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size(), path);
 }
 
 void run_train(const TrainCommandOptions& options) {
@@ -91,7 +85,7 @@ void run_train(const TrainCommandOptions& options) {
   nlohmann::json curve = nlohmann::json::array();
   CdTrainer trainer(file.model, set.train, options.training);
   if (fs::exists(checkpoint)) {
-    ModelFile saved = load_checkpoint(checkpoint);
+    ModelFile saved = load_model_file(checkpoint);
     if (!(saved.model.dims == dims) || !saved.training) {
       throw Error(checkpoint + ": a checkpoint of a different model or options; delete it to start again");
     }
@@ -121,13 +115,13 @@ void run_train(const TrainCommandOptions& options) {
     ModelFile state = file;
     state.training = TrainingState{trainer.epoch(), trainer.options(), trainer.increments()};
     state.metadata.provenance["curve"] = curve;
-    write_file_atomically(checkpoint, bytes_of(encode_model_file(state)));
+    save_model_file(checkpoint, state);
   }
 
   file.metadata.provenance["curve"] = curve;
   file.metadata.provenance["epochs"] = epochs;
   file.metadata.provenance["training"] = training_options_to_json(options.training);
-  write_file_atomically(options.output, bytes_of(encode_model_file(file)));
+  save_model_file(options.output, file);
 
   std::vector<ChartSeries> series(4);
   series[0].name = "reconstruction MSE (CD)";

@@ -38,12 +38,12 @@ test('WebGL draws the avatar: its glow pixels appear on a screenshot, and go whe
   assert.ok(visible - hidden > 400, `avatar glow pixels: ${visible} shown, ${hidden} hidden`);
 });
 
-test('an AudioWorklet running the WASM module posts RMS frames of a tone', async () => {
+test('an AudioWorklet running the WASM module posts descriptor frames: the RMS of a tone', async () => {
   const amplitude = 0.5;
-  const { frames, sampleRate } = await page.evaluate((a) => window.grooveNetDebug.probeWorklet({ amplitude: a, seconds: 0.8 }), amplitude);
+  const { frames, sampleRate } = await page.evaluate((a) => window.grooveNetDebug.probeWorklet({ amplitude: a, seconds: 2 }), amplitude);
   assert.ok(sampleRate >= 8000);
-  // 0.8 s at 60 frames per second, less the first window and the start-up of the graph.
-  assert.ok(frames.length >= 20, `${frames.length} frames`);
+  // 2 s at the model's 25 frames per second, less the filter's delay and the graph's start-up.
+  assert.ok(frames.length >= 30, `${frames.length} frames`);
   const expected = amplitude / Math.SQRT2;
   const steady = frames.filter((rms) => Math.abs(rms - expected) < 0.01 * expected);
   assert.ok(steady.length >= 15, `frames within 1% of ${expected.toFixed(4)}: ${steady.length} of ${frames.length}: ${frames.map((v) => v.toFixed(3)).join(' ')}`);

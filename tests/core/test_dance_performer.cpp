@@ -1,0 +1,141 @@
+#include "audio/descriptor_config.hpp"
+#include "dance/model_descriptors.hpp"
+#include "dance/performer.hpp"
+#include "dance/training_set.hpp"
+#include "model/model_file.hpp"
+#include "motion/kinematics.hpp"
+#include "util/error.hpp"
+
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+using namespace groovenet;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+// A root stepping along z while one arm swings at `hz`; 25 fps, centimetres.
+motion::Motion swinging_walker(int frames, double hz) {
+  std::vector<motion::Joint> joints(3);
+  joints[0].name = "Hips";
+  joints[0].channels = {motion::Channel::x_position, motion::Channel::y_position, motion::Channel::z_position,
+                        motion::Channel::y_rotation, motion::Channel::x_rotation, motion::Channel::z_rotation};
+  joints[1].name = "Arm";
+  joints[1].parent = 0;
+  joints[1].offset = {10, 0, 0};
+  joints[1].channels = {motion::Channel::z_rotation, motion::Channel::x_rotation, motion::Channel::y_rotation};
+  joints[2].name = "Arm_End";
+  joints[2].parent = 1;
+  joints[2].offset = {0, -50, 0};
+  joints[2].end_site = true;
+  motion::Motion m;
+  m.skeleton = motion::Skeleton(joints);
+  m.frame_time = 1.0 / 25;
+  m.frames.setZero(frames, 9);
+  for (int f = 0; f < frames; ++f) {
+    const double t = f * m.frame_time;
+    m.frames(f, 1) = 95 + 3 * std::sin(2 * kPi * hz * t);
+    m.frames(f, 2) = 20 * t;
+    m.frames(f, 3) = 5 * std::sin(2 * kPi * 0.2 * t);
+    m.frames(f, 6) = 40 * std::sin(2 * kPi * hz * t);
+  }
+  return m;
+}
+
+dance::DanceTake take(const std::string& name, int frames, double hz) {
+  dance::DanceTake t;
+  t.name = name;
+  t.motion = swinging_walker(frames, hz);
+  t.descriptor_dimension = DescriptorConfig::size();
+  t.descriptors.resize(std::size_t(frames) * t.descriptor_dimension);
+  for (int f = 0; f < frames; ++f)
+    for (std::size_t k = 0; k < t.descriptor_dimension; ++k)
+      t.descriptors[std::size_t(f) * t.descriptor_dimension + k] = float(std::sin(0.1 * f * (1 + double(k) / 10)) + double(k));
+  return t;
+}
+
+ModelFile model_for(const dance::TrainingSet& set, int order) {
+  ModelFile file;
+  FcrbmDims dims{int(set.motion_block.representation.dimension()), 16, 12, 12, 12, order, int(DescriptorConfig::size()) + 1, 0};
+  file.model = Fcrbm::initialised(dims, 7, 0.05f);
+  DescriptorConfig config;
+  config.fps = 25;
+  dance::store_descriptor_config(config, file);
+  file.metadata.motion = set.motion;
+  file.metadata.audio = set.audio;
+  file.metadata.skeleton = dance::motion_block_to_json(set.motion_block);
+  return file;
+}
+}  // namespace
+
+TEST_CASE("training set: z-scored motion, descriptors plus a constant unit, a seed history") {
+  const int order = 4;
+  const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0), take("b", 90, 2.0)}, {take("v", 60, 1.5)}, order);
+  REQUIRE(set.train.size() == 2);
+  REQUIRE(set.validation.size() == 1);
+  CHECK(set.train_frames == 210);
+  CHECK(set.validation_frames == 60);
+  const Eigen::Index d = Eigen::Index(set.motion_block.representation.dimension());
+  CHECK(set.train[0].motion.rows() == d);
+  CHECK(set.train[0].context.rows() == Eigen::Index(DescriptorConfig::size()) + 1);
+  CHECK((set.train[1].context.row(set.train[1].context.rows() - 1).array() == 1.0f).all());
+  // Training frames are z-scored by the training statistics: pooled mean 0, std 1 per row.
+  Eigen::MatrixXf pooled(d, 210);
+  pooled << set.train[0].motion, set.train[1].motion;
+  for (Eigen::Index r = 0; r < d; ++r) {
+    CHECK(pooled.row(r).mean() == doctest::Approx(0.0).epsilon(1e-4).scale(1));
+  }
+  CHECK(set.motion_block.seed_history.cols() == order);
+  CHECK(set.motion_block.seed_history.col(0).isApprox(set.train[0].motion.col(50)));
+  CHECK_THROWS_WITH(dance::build_training_set({}, {}, order), "training set: no training takes");
+}
+
+TEST_CASE("performer: steps give the forward kinematics of the decoded pose, in metres, deterministically") {
+  const int order = 4;
+  const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0), take("b", 90, 2.0)}, {}, order);
+  const ModelFile file = model_for(set, order);
+  const std::vector<std::uint8_t> bytes = encode_model_file(file);
+  const ModelFile loaded = decode_model_file(bytes.data(), bytes.size(), "performer.gnm");
+
+  dance::Performer performer(loaded, "performer.gnm");
+  dance::Performer twin(loaded, "performer.gnm");
+  CHECK(performer.fps() == 25.0);
+  CHECK(performer.joint_count() == 3);
+  CHECK(performer.descriptor_dimension() == DescriptorConfig::size());
+  const dance::DanceTake music = take("m", 40, 1.0);
+  std::vector<float> first_run;
+  Eigen::Matrix3Xd expected(3, 3);
+  for (int t = 0; t < 40; ++t) {
+    const float* descriptors = music.descriptors.data() + std::size_t(t) * music.descriptor_dimension;
+    const float* positions = performer.step(descriptors);
+    const float* again = twin.step(descriptors);
+    motion::forward_kinematics(performer.skeleton(), performer.channels(), expected);
+    for (int j = 0; j < 3; ++j) {
+      for (int axis = 0; axis < 3; ++axis) {
+        CHECK(std::isfinite(positions[3 * j + axis]));
+        CHECK(positions[3 * j + axis] == doctest::Approx(expected(axis, j) / 100.0).epsilon(1e-5));
+        CHECK(positions[3 * j + axis] == again[3 * j + axis]);
+      }
+    }
+    // The arm's end hangs 50 cm below the shoulder, whatever the pose: the bone length holds.
+    const Eigen::Vector3f shoulder(positions[3], positions[4], positions[5]), hand(positions[6], positions[7], positions[8]);
+    CHECK((hand - shoulder).norm() == doctest::Approx(0.5).epsilon(1e-4));
+    first_run.insert(first_run.end(), positions, positions + 9);
+  }
+  performer.reset();
+  for (int t = 0; t < 40; ++t) {
+    const float* positions = performer.step(music.descriptors.data() + std::size_t(t) * music.descriptor_dimension);
+    for (int i = 0; i < 9; ++i) CHECK(positions[i] == first_run[std::size_t(9 * t + i)]);
+  }
+}
+
+TEST_CASE("performer: a model for other descriptors is refused with the place they differ") {
+  const dance::TrainingSet set = dance::build_training_set({take("a", 60, 1.0)}, {}, 4);
+  ModelFile file = model_for(set, 4);
+  file.metadata.descriptor_layout[3] = "loudness";
+  CHECK_THROWS_WITH(dance::descriptor_config_for(file, "old.gnm"),
+                    doctest::Contains("old.gnm: the model's descriptor layout differs from this build's at value 3 ('loudness' in the model"));
+  ModelFile labels = model_for(set, 4);
+  CHECK_THROWS_AS(dance::Performer(labels, "x.gnm").step_label(0), Error);
+}
