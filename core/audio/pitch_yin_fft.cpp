@@ -21,6 +21,42 @@ PeakDetection::Settings yin_minimum_settings(double sample_rate, std::size_t fra
   return s;
 }
 
+// The spectral weighting of Essentia's PitchYinFFT ('custom', its default, the curve designed
+// for this estimator): dB gains at these frequencies, interpolated per bin.
+constexpr double kMaskHz[] = {0.,     20.,    25.,    31.5,   40.,    50.,    63.,    80.,    100.,
+                              125.,   160.,   200.,   250.,   315.,   400.,   500.,   630.,   800.,
+                              1000.,  1250.,  1600.,  2000.,  2500.,  3150.,  4000.,  5000.,  6300.,
+                              8000.,  9000.,  10000., 12500., 15000., 20000., 25100.};
+constexpr double kMaskDb[] = {-75.8, -70.1, -60.8, -52.1, -44.2, -37.5, -31.3, -25.6, -20.9,
+                              -16.5, -12.6, -9.6,  -7.0,  -4.7,  -3.0,  -1.8,  -0.8,  -0.2,
+                              -0.0,  0.5,   1.6,   3.2,   5.4,   7.8,   8.1,   5.3,   -2.4,
+                              -11.1, -12.8, -12.2, -7.4,  -17.8, -17.8, -17.8};
+constexpr std::size_t kMaskSize = sizeof kMaskHz / sizeof kMaskHz[0];
+
+// Per-bin power weights, following PitchYinFFT::spectralWeights (the same interpolation, kept
+// as Essentia writes it); above the table's last frequency the last gain holds.
+std::vector<float> spectral_weights(double sample_rate, std::size_t frame_size) {
+  std::vector<float> weights(frame_size / 2 + 1);
+  std::size_t j = 1;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    const double freq = double(i) / double(frame_size) * sample_rate;
+    while (j + 1 < kMaskSize && freq > kMaskHz[j]) ++j;
+    const double a0 = kMaskDb[j - 1], f0 = kMaskHz[j - 1], a1 = kMaskDb[j], f1 = kMaskHz[j];
+    double db;
+    if (freq > kMaskHz[kMaskSize - 1]) {
+      db = kMaskDb[kMaskSize - 1];
+    } else if (f0 == f1) {
+      db = a0;
+    } else if (f0 == 0) {
+      db = (a1 - a0) / f1 * freq + a0;
+    } else {
+      db = (a1 - a0) / (f1 - f0) * freq + (a0 - (a1 - a0) / (f1 / f0 - 1.0));
+    }
+    weights[i] = float(std::pow(10.0, db / 20.0));  // db2lin(db / 2): a power gain
+  }
+  return weights;
+}
+
 std::size_t next_power_of_two(std::size_t n) {
   std::size_t p = 4;
   while (p < n) p *= 2;
@@ -33,6 +69,7 @@ PitchYinFft::PitchYinFft(double sample_rate, std::size_t frame_size, double min_
       frame_size_(frame_size),
       fft_(frame_size),
       squared_(frame_size, 0.0f),
+      weights_(spectral_weights(sample_rate, frame_size)),
       transform_(frame_size / 2 + 1),
       yin_(frame_size / 2 + 1),
       minimum_(yin_minimum_settings(sample_rate, frame_size, min_hz, max_hz), frame_size / 2 + 1) {}
@@ -40,10 +77,10 @@ PitchYinFft::PitchYinFft(double sample_rate, std::size_t frame_size, double min_
 PitchEstimate PitchYinFft::estimate(const float* spectrum) {
   const std::size_t bins = frame_size_ / 2 + 1;
   double sum = 0.0;
-  squared_[0] = spectrum[0] * spectrum[0];
+  squared_[0] = spectrum[0] * spectrum[0] * weights_[0];
   sum += squared_[0];
   for (std::size_t l = 1; l < bins; ++l) {
-    squared_[l] = spectrum[l] * spectrum[l];
+    squared_[l] = spectrum[l] * spectrum[l] * weights_[l];
     if (frame_size_ - l != l) squared_[frame_size_ - l] = squared_[l];
     sum += squared_[l];
   }

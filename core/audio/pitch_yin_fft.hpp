@@ -1,6 +1,6 @@
 #pragma once
-// Pitch and its confidence by YIN computed through the FFT (Essentia's PitchYinFFT, no spectral
-// weighting, interpolated minimum): the squared magnitude spectrum's inverse transform is the
+// Pitch and its confidence by YIN computed through the FFT (Essentia's PitchYinFFT with its
+// default spectral weighting and interpolated minimum): the squared magnitude spectrum's inverse transform is the
 // autocorrelation, from which the cumulative-mean-normalised difference follows in O(N log N).
 #include "audio/peak_detection.hpp"
 #include "audio/real_fft.hpp"
@@ -28,6 +28,7 @@ class PitchYinFft {
   std::size_t frame_size_;
   RealFft fft_;
   std::vector<float> squared_;               // frame_size, symmetric
+  std::vector<float> weights_;               // per-bin power weighting (Essentia's 'custom')
   std::vector<std::complex<float>> transform_;
   std::vector<float> yin_;                   // frame_size/2 + 1, negated for peak detection
   PeakDetection minimum_;
