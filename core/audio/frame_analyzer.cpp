@@ -81,7 +81,17 @@ FrameAnalyzer::FrameAnalyzer(const DescriptorConfig& config)
     hann_[i] = float(0.5 - 0.5 * std::cos(2.0 * kPi * double(i) / (double(window_size_) - 1.0)));
     area += hann_[i];
   }
-  for (float& w : hann_) w = float(2.0 * w / area);
+  double square_sum = 0.0;
+  for (float& w : hann_) {
+    w = float(2.0 * w / area);
+    square_sum += double(w) * w;
+  }
+  // Sums of |X_k|^2 depend on the FFT size and the window length, so Essentia's band energies
+  // change by ~9% between 44.1 and 48 kHz (2941 vs 3202 samples in a 4096 FFT). Scaled by
+  // 2 / (N sum w^2) they become the mean square of the signal in the band (Parseval): a sine of
+  // amplitude A gives A^2 / 2 at any rate. A constant factor per configuration, so correlation
+  // with Essentia's values is untouched (docs/audio-descriptors.md).
+  power_scale_ = float(2.0 / (double(padded_.size()) * square_sum));
 
   const std::size_t bins = spectrum_.size();
   const double bin_hz = nyquist(config) / double(bins - 1);
@@ -137,22 +147,31 @@ void FrameAnalyzer::analyze(const float* window, float* out) {
   for (std::size_t b = 0; b < kBarkBands; ++b) {
     float energy = 0.0f;
     for (std::size_t k = bark_bins_[b].begin; k < bark_bins_[b].end; ++k) energy += spectrum_[k] * spectrum_[k];
-    out[kBark + b] = energy;
+    out[kBark + b] = energy * power_scale_;
   }
   for (std::size_t b = 0; b < 4; ++b) {
     float energy = 0.0f;
     for (std::size_t k = energy_bins_[b].begin; k < energy_bins_[b].end; ++k) energy += spectrum_[k] * spectrum_[k];
-    out[kEnergyLow + b] = energy;
+    out[kEnergyLow + b] = energy * power_scale_;
   }
 
   spectral_shape(out);
+  // Crest of the Bark bands, as Essentia's LowLevelSpectralExtractor computes its spectral_crest:
+  // max over mean, 0 for silence.
+  float band_max = 0.0f;
+  double band_sum = 0.0;
+  for (std::size_t b = 0; b < kBarkBands; ++b) {
+    band_max = std::max(band_max, out[kBark + b]);
+    band_sum += out[kBark + b];
+  }
+  out[kCrest] = band_max == 0.0f ? 0.0f : float(band_max / (band_sum / double(kBarkBands)));
 
   double flux = 0.0;
   for (std::size_t k = 0; k < bins; ++k) {
     const double d = double(spectrum_[k]) - previous_spectrum_[k];
     flux += d * d;
   }
-  out[kFlux] = float(std::sqrt(flux));
+  out[kFlux] = float(std::sqrt(flux * power_scale_));
   std::copy(spectrum_.begin(), spectrum_.end(), previous_spectrum_.begin());
 
   out[kComplexity] = float(complexity_peaks_.detect(spectrum_.data(), bins));
@@ -184,7 +203,7 @@ void FrameAnalyzer::analyze(const float* window, float* out) {
 }
 
 // Centroid, central moments (Essentia's 'pdf' mode over 0..Nyquist) with spread, skewness and
-// kurtosis (DistributionShape), roll-off and crest, all of the magnitude spectrum.
+// kurtosis (DistributionShape), and roll-off, all of the magnitude spectrum.
 void FrameAnalyzer::spectral_shape(float* out) const {
   using namespace descriptor_index;
   const std::size_t bins = spectrum_.size();
@@ -192,13 +211,11 @@ void FrameAnalyzer::spectral_shape(float* out) const {
   double norm = 0.0;
   double weighted = 0.0;
   double energy = 0.0;
-  float peak = 0.0f;
   for (std::size_t k = 0; k < bins; ++k) {
     const double x = spectrum_[k];
     norm += x;
     weighted += double(k) * x;
     energy += x * x;
-    peak = std::max(peak, spectrum_[k]);
   }
   double spread = 0.0, skewness = 0.0, kurtosis = -3.0, centroid = 0.0;
   if (norm > 0.0) {
@@ -239,7 +256,6 @@ void FrameAnalyzer::spectral_shape(float* out) const {
     }
   }
   out[kRolloff] = float(rolloff * range / double(bins - 1));
-  out[kCrest] = peak == 0.0f ? 0.0f : float(peak / (norm / double(bins)));
 }
 
 }  // namespace groovenet

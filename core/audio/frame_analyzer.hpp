@@ -26,6 +26,8 @@ class FrameAnalyzer {
 
   // The magnitude spectrum of the last analyze() (spectrum_size() values), for tests and plots.
   const float* spectrum() const { return spectrum_.data(); }
+  // The factor from Essentia's band energies (sums of |X_k|^2) to the ones computed here.
+  float power_scale() const { return power_scale_; }
   std::size_t spectrum_size() const { return spectrum_.size(); }
 
  private:
@@ -44,6 +46,7 @@ class FrameAnalyzer {
   std::vector<float> spectrum_;
   std::vector<float> previous_spectrum_;
   float peak_magnitude_ = 0.0f;
+  float power_scale_ = 1.0f;  // turns sums of |X_k|^2 into mean squares (see the constructor)
   RealFft fft_;
   std::vector<BinRange> bark_bins_;
   std::vector<BinRange> energy_bins_;

@@ -90,6 +90,11 @@ TEST_CASE("descriptors: a 440 Hz sine gives its pitch, RMS, centroid and band") 
   CHECK(f[kBark + 6] / bark_total > 0.99f);
   const float energy_total = f[kEnergyLow] + f[kEnergyLow + 1] + f[kEnergyLow + 2] + f[kEnergyLow + 3];
   CHECK(f[kEnergyLow + 1] / energy_total > 0.99f);
+  // Band energies are mean squares (Parseval): a sine of amplitude A holds A^2 / 2 = 0.125.
+  CHECK(f[kEnergyLow + 1] == doctest::Approx(0.125).epsilon(0.01));
+  CHECK(f[kBark + 6] == doctest::Approx(0.125).epsilon(0.01));
+  // One band holds everything: crest of the 27 Bark bands is 27 / (1 + leakage), nearly 27.
+  CHECK(f[kCrest] == doctest::Approx(27.0).epsilon(0.02));
   // A pure tone: the first harmonic holds the harmonic energy, no inharmonicity.
   CHECK(f[kTristimulus] > 0.99f);
   CHECK(f[kInharmonicity] < 0.01f);
@@ -134,8 +139,12 @@ TEST_CASE("descriptors: white noise has the moments of a flat spectrum") {
   CHECK(std::fabs(f[kSkewness]) < 0.1f);
   CHECK(f[kKurtosis] == doctest::Approx(-1.2).epsilon(0.08));
   CHECK(f[kRolloff] == doctest::Approx(0.85 * nyquist).epsilon(0.03));
-  // RMS of uniform noise in [-a, a) is a / sqrt(3).
+  // RMS of uniform noise in [-a, a) is a / sqrt(3); the Bark bands (0 Hz to beyond Nyquist)
+  // share its mean square a^2 / 3 between them.
   CHECK(f[kRms] == doctest::Approx(0.5 / std::sqrt(3.0)).epsilon(0.03));
+  float bark_total = 0;
+  for (std::size_t b = 0; b < kBarkBands; ++b) bark_total += f[kBark + b];
+  CHECK(bark_total == doctest::Approx(0.25 / 3.0).epsilon(0.05));
   CHECK(f[kComplexity] > 20.0f);  // many peaks between 100 Hz and 5 kHz
 }
 
@@ -164,7 +173,9 @@ TEST_CASE("descriptors: 44.1 and 48 kHz copies of a tone agree") {
   const std::vector<double> amplitudes{0.3, 0.2, 0.1};
   const auto a = middle_frame(harmonic_tone(330.0, amplitudes, 44100, 1.0), raw_config(44100));
   const auto b = middle_frame(harmonic_tone(330.0, amplitudes, 48000, 1.0), raw_config(48000));
-  for (std::size_t d : {kRms, kCentroid, kPitch, kPitchConfidence, kTristimulus, kTristimulus + 1}) {
+  // 330, 660 and 990 Hz fall in Bark bands 5, 7 and 9.
+  for (std::size_t d : {kRms, kBark + 5, kBark + 7, kBark + 9, kEnergyLow + 1, kCentroid, kCrest, kPitch,
+                        kPitchConfidence, kTristimulus, kTristimulus + 1}) {
     CAPTURE(DescriptorConfig::names()[d]);
     CHECK(a[d] == doctest::Approx(b[d]).epsilon(0.02));
   }

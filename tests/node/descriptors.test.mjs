@@ -154,13 +154,13 @@ test('errors from C++ arrive as JavaScript Errors with their message', () => {
 
 const GOLDEN_FRAME_60 = {
   rms: 0.14801988,
-  bark_03: 1.7607434e-05,
-  energy_middle_low: 0.087952778,
+  bark_03: 4.5867023e-06,
+  energy_middle_low: 0.022911523,
   spectral_centroid: 4474.4932,
   spectral_spread: 47455464,
   spectral_kurtosis: 0.8574993,
   spectral_rolloff: 440.33707,
-  spectral_flux: 0.039656505,
+  spectral_flux: 0.020240285,
   spectral_complexity: 2.9999998,
   mfcc_00: -814.91309,
   mfcc_03: 24.065895,

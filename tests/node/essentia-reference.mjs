@@ -29,6 +29,13 @@ export function essentiaFrames(essentia, samples, sampleRate, { fps = 60, window
   const out = new Float32Array(count * 61);
   const frame = new Float32Array(window);
   let previous = new Float32Array(bins);
+  // The core reports band energies as mean squares: Essentia's sums of |X_k|^2 times
+  // 2 / (N sum w^2) for Essentia's normalised Hann window w (docs/audio-descriptors.md).
+  let area = 0, squares = 0;
+  const hann = Array.from({ length: window }, (_, i) => 0.5 - 0.5 * Math.cos((2 * Math.PI * i) / (window - 1)));
+  for (const h of hann) area += h;
+  for (const h of hann) squares += (2 * h / area) ** 2;
+  const powerScale = 2 / (fft * squares);
   const vec = (a) => essentia.arrayToVector(a);
   const arr = (v) => essentia.vectorToArray(v);
   for (let k = 0; k < count; ++k) {
@@ -43,9 +50,10 @@ export function essentiaFrames(essentia, samples, sampleRate, { fps = 60, window
     const windowed = essentia.Windowing(frameVector, true, window, 'hann', fft - window, true).frame;
     const spectrumVector = essentia.Spectrum(windowed, fft).spectrum;
     const spectrum = arr(spectrumVector);
-    f.set(arr(essentia.BarkBands(spectrumVector, 27, sampleRate).bands), 1);
+    const barkVector = essentia.BarkBands(spectrumVector, 27, sampleRate).bands;
+    f.set(arr(barkVector).map((e) => e * powerScale), 1);
     [[20, 150], [150, 800], [800, 4000], [4000, 20000]].forEach(([lo, hi], b) => {
-      f[28 + b] = lo < nyquist ? essentia.EnergyBand(spectrumVector, sampleRate, lo, Math.min(hi, nyquist)).energyBand : 0;
+      f[28 + b] = lo < nyquist ? powerScale * essentia.EnergyBand(spectrumVector, sampleRate, lo, Math.min(hi, nyquist)).energyBand : 0;
     });
     f[32] = essentia.Centroid(spectrumVector, nyquist).centroid;
     const shape = essentia.DistributionShape(essentia.CentralMoments(spectrumVector, 'pdf', nyquist).centralMoments);
@@ -53,12 +61,12 @@ export function essentiaFrames(essentia, samples, sampleRate, { fps = 60, window
     f[34] = shape.skewness;
     f[35] = shape.kurtosis;
     f[36] = essentia.RollOff(spectrumVector, 0.85, sampleRate).rollOff;
-    f[37] = essentia.Crest(spectrumVector).crest;
+    f[37] = essentia.Crest(barkVector).crest; // as Essentia's LowLevelSpectralExtractor: of the Bark bands
     // essentia.js builds a fresh Flux per call (no memory): the L2 difference with the previous
     // spectrum is computed here, as Essentia's Flux defines it.
     let flux = 0;
     for (let i = 0; i < bins; ++i) flux += (spectrum[i] - previous[i]) ** 2;
-    f[38] = Math.sqrt(flux);
+    f[38] = Math.sqrt(flux * powerScale);
     previous = spectrum;
     f[39] = essentia.SpectralComplexity(spectrumVector, 0.005, sampleRate).spectralComplexity;
     const mfcc = essentia.MFCC(spectrumVector, 2, Math.min(11000, 0.95 * nyquist), bins, 0, 'dbamp', 0, 'unit_sum', 40, 13, sampleRate);
