@@ -95,12 +95,20 @@ FrameAnalyzer::FrameAnalyzer(const DescriptorConfig& config)
 
   const std::size_t bins = spectrum_.size();
   const double bin_hz = nyquist(config) / double(bins - 1);
-  // FrequencyBands: bins [round(lo/bin_hz), round(hi/bin_hz)), clipped to the spectrum.
+  // Bark bands with fractional edge bins: bin k stands for [k - 1/2, k + 1/2] bin widths and
+  // counts with the share of that interval inside the band. Essentia's FrequencyBands rounds the
+  // edges to whole bins instead; with bins 10.8 Hz (44.1 kHz) or 11.7 Hz (48 kHz) wide, its
+  // 50 Hz-wide low bands then cover different spans at the two rates (up to 50% apart).
   for (std::size_t b = 0; b < descriptor_index::kBarkBands; ++b) {
-    const double hi = b + 1 < 28 ? kBarkEdges[b + 1] : kBarkLastEdge;
-    const auto begin = std::min(std::size_t(kBarkEdges[b] / bin_hz + 0.5), bins);
-    const auto end = std::min(std::size_t(hi / bin_hz + 0.5), bins);
-    bark_bins_.push_back({begin, std::max(begin, end)});
+    const double lo = kBarkEdges[b] / bin_hz;
+    const double hi = std::min((b + 1 < 28 ? kBarkEdges[b + 1] : kBarkLastEdge) / bin_hz, double(bins - 1) + 0.5);
+    BandWeights band{std::min(std::size_t(std::max(0.0, std::floor(lo + 0.5))), bins), bark_weights_.size(), 0};
+    for (std::size_t k = band.first_bin; k < bins && double(k) - 0.5 < hi; ++k) {
+      const double share = std::min(hi, double(k) + 0.5) - std::max(lo, double(k) - 0.5);
+      bark_weights_.push_back(float(std::max(0.0, std::min(1.0, share))));
+    }
+    band.count = bark_weights_.size() - band.offset;
+    bark_bands_.push_back(band);
   }
   // EnergyBand: bins round(lo/nyquist*(n-1)) ..= round(hi/nyquist*(n-1)); empty above Nyquist.
   for (const auto& edge : kEnergyEdges) {
@@ -146,7 +154,10 @@ void FrameAnalyzer::analyze(const float* window, float* out) {
 
   for (std::size_t b = 0; b < kBarkBands; ++b) {
     float energy = 0.0f;
-    for (std::size_t k = bark_bins_[b].begin; k < bark_bins_[b].end; ++k) energy += spectrum_[k] * spectrum_[k];
+    const BandWeights& band = bark_bands_[b];
+    const float* x = spectrum_.data() + band.first_bin;
+    const float* w = bark_weights_.data() + band.offset;
+    for (std::size_t k = 0; k < band.count; ++k) energy += x[k] * x[k] * w[k];
     out[kBark + b] = energy * power_scale_;
   }
   for (std::size_t b = 0; b < 4; ++b) {

@@ -48,7 +48,13 @@ class FrameAnalyzer {
   float peak_magnitude_ = 0.0f;
   float power_scale_ = 1.0f;  // turns sums of |X_k|^2 into mean squares (see the constructor)
   RealFft fft_;
-  std::vector<BinRange> bark_bins_;
+  struct BandWeights {
+    std::size_t first_bin;
+    std::size_t offset;  // into bark_weights_
+    std::size_t count;
+  };
+  std::vector<BandWeights> bark_bands_;
+  std::vector<float> bark_weights_;
   std::vector<BinRange> energy_bins_;
   MelFilterbank mel_;
   std::vector<float> mel_bands_;

@@ -181,6 +181,28 @@ TEST_CASE("descriptors: 44.1 and 48 kHz copies of a tone agree") {
   }
 }
 
+TEST_CASE("descriptors: white noise has the same mean Bark energies at 44.1 and 48 kHz") {
+  // Uniform noise of the same amplitude has the same power density at both rates below 22 kHz:
+  // mean squares per band agree, including the 50 Hz-wide low bands (fractional edge bins).
+  auto mean_bands = [](double rate) {
+    const auto x = white_noise(0.5, std::size_t(rate * 4), 5);
+    const auto frames = extract_descriptors(x.data(), x.size(), raw_config(rate));
+    std::vector<double> mean(kBarkBands, 0.0);
+    const std::size_t count = frames.size() / DescriptorConfig::size();
+    for (std::size_t k = 2; k + 2 < count; ++k) {
+      for (std::size_t b = 0; b < kBarkBands; ++b) mean[b] += frames[k * DescriptorConfig::size() + kBark + b];
+    }
+    return mean;
+  };
+  const auto a = mean_bands(44100), b = mean_bands(48000);
+  const double frames_ratio = double(4 * 48000 / 800 - 3) / double(4 * 44100 / 735 - 3);
+  for (std::size_t band = 0; band < 26; ++band) {  // band 26 (20.5-27 kHz) is cut by Nyquist
+    CAPTURE(band);
+    // Power density of the noise: a^2/3 over the Nyquist band, i.e. (a^2/3) / (rate/2) per Hz.
+    CHECK(a[band] / (2.0 / 44100) == doctest::Approx(b[band] / frames_ratio / (2.0 / 48000)).epsilon(0.08));
+  }
+}
+
 TEST_CASE("descriptors: 8 kHz and 192 kHz input give finite frames") {
   for (double rate : {8000.0, 192000.0}) {
     CAPTURE(rate);

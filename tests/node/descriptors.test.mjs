@@ -154,7 +154,7 @@ test('errors from C++ arrive as JavaScript Errors with their message', () => {
 
 const GOLDEN_FRAME_60 = {
   rms: 0.14801988,
-  bark_03: 4.5867023e-06,
+  bark_03: 0.00025113462,
   energy_middle_low: 0.022911523,
   spectral_centroid: 4474.4932,
   spectral_spread: 47455464,

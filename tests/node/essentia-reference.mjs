@@ -36,6 +36,20 @@ export function essentiaFrames(essentia, samples, sampleRate, { fps = 60, window
   for (const h of hann) area += h;
   for (const h of hann) squares += (2 * h / area) ** 2;
   const powerScale = 2 / (fft * squares);
+  // Bark bands: the core counts edge bins fractionally instead of rounding the edges as
+  // Essentia's BarkBands does (docs/audio-descriptors.md), so they are formed here from
+  // Essentia's spectrum the same way (Essentia's Crest then takes them, as in its extractor).
+  const edges = [0, 50, 100, 150, 200, 300, 400, 510, 630, 770, 920, 1080, 1270, 1480, 1720, 2000, 2320, 2700, 3150, 3700, 4400, 5300, 6400, 7700, 9500, 12000, 15500, 20500, 27000];
+  const binHz = nyquist / (bins - 1);
+  const barkBand = (spectrum, b) => {
+    const lo = edges[b] / binHz, hi = Math.min(edges[b + 1] / binHz, bins - 1 + 0.5);
+    let energy = 0;
+    for (let k = Math.min(Math.floor(lo + 0.5), bins); k < bins && k - 0.5 < hi; ++k) {
+      const share = Math.max(0, Math.min(1, Math.min(hi, k + 0.5) - Math.max(lo, k - 0.5)));
+      energy += spectrum[k] * spectrum[k] * share;
+    }
+    return energy * powerScale;
+  };
   const vec = (a) => essentia.arrayToVector(a);
   const arr = (v) => essentia.vectorToArray(v);
   for (let k = 0; k < count; ++k) {
@@ -50,8 +64,7 @@ export function essentiaFrames(essentia, samples, sampleRate, { fps = 60, window
     const windowed = essentia.Windowing(frameVector, true, window, 'hann', fft - window, true).frame;
     const spectrumVector = essentia.Spectrum(windowed, fft).spectrum;
     const spectrum = arr(spectrumVector);
-    const barkVector = essentia.BarkBands(spectrumVector, 27, sampleRate).bands;
-    f.set(arr(barkVector).map((e) => e * powerScale), 1);
+    for (let b = 0; b < 27; ++b) f[1 + b] = barkBand(spectrum, b);
     [[20, 150], [150, 800], [800, 4000], [4000, 20000]].forEach(([lo, hi], b) => {
       f[28 + b] = lo < nyquist ? powerScale * essentia.EnergyBand(spectrumVector, sampleRate, lo, Math.min(hi, nyquist)).energyBand : 0;
     });
@@ -61,7 +74,7 @@ export function essentiaFrames(essentia, samples, sampleRate, { fps = 60, window
     f[34] = shape.skewness;
     f[35] = shape.kurtosis;
     f[36] = essentia.RollOff(spectrumVector, 0.85, sampleRate).rollOff;
-    f[37] = essentia.Crest(barkVector).crest; // as Essentia's LowLevelSpectralExtractor: of the Bark bands
+    f[37] = essentia.Crest(vec(f.subarray(1, 28))).crest; // as Essentia's LowLevelSpectralExtractor: of the Bark bands
     // essentia.js builds a fresh Flux per call (no memory): the L2 difference with the previous
     // spectrum is computed here, as Essentia's Flux defines it.
     let flux = 0;
