@@ -2,6 +2,7 @@
 
 #include "util/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -40,11 +41,17 @@ std::size_t DescriptorConfig::hop_samples() const {
   return static_cast<std::size_t>(std::lround(sample_rate / fps));
 }
 
-std::size_t DescriptorConfig::fft_size() const {
-  std::size_t n = 64;
-  while (n < window_samples()) n *= 2;
-  return n;
+std::size_t fast_fft_size(std::size_t n) {
+  for (std::size_t m = std::max<std::size_t>(4, (n + 3) / 4 * 4);; m += 4) {
+    std::size_t r = m;
+    for (std::size_t p : {2u, 3u, 5u}) {
+      while (r % p == 0) r /= p;
+    }
+    if (r == 1) return m;
+  }
 }
+
+std::size_t DescriptorConfig::fft_size() const { return fast_fft_size(window_samples()); }
 
 std::size_t DescriptorConfig::delay_frames() const {
   if (lowpass_hz <= 0.0) return 0;

@@ -20,7 +20,10 @@ struct DescriptorConfig {
 
   std::size_t window_samples() const;  // round(window_seconds * sample_rate)
   std::size_t hop_samples() const;     // round(sample_rate / fps)
-  std::size_t fft_size() const;        // next power of two >= window (zero padded)
+  // Zero padded to the smallest multiple of 4 >= window with no prime factor above 5 (kissfft's
+  // fast radices; Eigen's real FFT needs a multiple of 4): 3000 at 44.1 kHz, 3240 at 48 kHz.
+  // Close to the window, so bins per Hz differ little between rates, and cheaper than 4096.
+  std::size_t fft_size() const;
   std::size_t spectrum_size() const { return fft_size() / 2 + 1; }
   // Group delay of the FIR in frames (0 with the filter off). Streaming frame k is emitted once
   // input frame k + delay_frames() is complete.
@@ -30,6 +33,9 @@ struct DescriptorConfig {
   static std::vector<std::string> names();
   static std::size_t size();
 };
+
+// The smallest multiple of 4 >= n whose prime factors are 2, 3 and 5.
+std::size_t fast_fft_size(std::size_t n);
 
 // Offsets of the descriptor groups inside a frame (the order of names()).
 namespace descriptor_index {

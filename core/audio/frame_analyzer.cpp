@@ -148,7 +148,8 @@ void FrameAnalyzer::analyze(const float* window, float* out) {
   fft_.forward(padded_.data(), bins_.data());
   peak_magnitude_ = 0.0f;
   for (std::size_t k = 0; k < bins; ++k) {
-    spectrum_[k] = std::abs(bins_[k]);
+    // sqrt of the squares, not std::abs (hypot guards against overflow that cannot happen here).
+    spectrum_[k] = std::sqrt(bins_[k].real() * bins_[k].real() + bins_[k].imag() * bins_[k].imag());
     peak_magnitude_ = std::max(peak_magnitude_, spectrum_[k]);
   }
 

@@ -1,5 +1,6 @@
 #include "audio/pitch_yin_fft.hpp"
 
+#include "audio/descriptor_config.hpp"
 #include "util/error.hpp"
 
 #include <algorithm>
@@ -57,11 +58,6 @@ std::vector<float> spectral_weights(double sample_rate, std::size_t frame_size) 
   return weights;
 }
 
-std::size_t next_power_of_two(std::size_t n) {
-  std::size_t p = 4;
-  while (p < n) p *= 2;
-  return p;
-}
 }  // namespace
 
 PitchYinFft::PitchYinFft(double sample_rate, std::size_t frame_size, double min_hz, double max_hz)
@@ -112,7 +108,7 @@ PitchSalience::PitchSalience(double sample_rate, std::size_t spectrum_size, doub
     : spectrum_size_(spectrum_size),
       low_index_(std::size_t(low_hz * double(spectrum_size) / (sample_rate / 2.0))),
       high_index_(std::size_t(high_hz * double(spectrum_size) / (sample_rate / 2.0))),
-      fft_(next_power_of_two(spectrum_size + high_index_ + 1)),
+      fft_(fast_fft_size(spectrum_size + high_index_ + 1)),
       padded_(fft_.size(), 0.0f),
       transform_(fft_.size() / 2 + 1) {
   if (!(low_hz < high_hz) || high_index_ >= spectrum_size || low_index_ >= high_index_) {

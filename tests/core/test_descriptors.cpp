@@ -61,7 +61,9 @@ TEST_CASE("descriptors: config sizes at 44.1 and 48 kHz, and errors naming the f
   c.sample_rate = 44100;
   CHECK(c.window_samples() == 2941);  // 66.7 ms
   CHECK(c.hop_samples() == 735);      // 60 fps
-  CHECK(c.fft_size() == 4096);
+  CHECK(c.fft_size() == 3000);       // 2^3 * 3 * 5^3
+  CHECK(fast_fft_size(3202) == 3240);  // 2^3 * 3^4 * 5
+  CHECK(fast_fft_size(2476) == 2500);
   CHECK(c.delay_frames() == 12);      // ceil(60 / 5)
   c.sample_rate = 48000;
   CHECK(c.window_samples() == 3202);

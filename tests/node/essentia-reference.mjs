@@ -18,11 +18,18 @@ export function loadEssentia() {
 
 const DISSONANCE_PEAK_FLOOR = 0.0316227766; // -30 dB below the spectrum maximum, as the core
 
+// The core's FFT size rule (DescriptorConfig::fft_size): a multiple of 4, factors 2, 3 and 5.
+function isFastSize(n) {
+  if (n % 4 !== 0) return false;
+  for (const p of [2, 3, 5]) while (n % p === 0) n /= p;
+  return n === 1;
+}
+
 export function essentiaFrames(essentia, samples, sampleRate, { fps = 60, windowSeconds = 0.0667 } = {}) {
   const window = Math.round(windowSeconds * sampleRate);
   const hop = Math.round(sampleRate / fps);
-  let fft = 64;
-  while (fft < window) fft *= 2;
+  let fft = 4;
+  while (!isFastSize(fft) || fft < window) fft += 4;
   const bins = fft / 2 + 1;
   const nyquist = sampleRate / 2;
   const count = Math.floor(samples.length / hop) + 1;
