@@ -87,14 +87,14 @@ TEST_CASE("descriptor streaming: pushing and finishing allocate nothing") {
   DescriptorConfig c;
   const auto x = changing_signal(48000, 1.0);
   DescriptorExtractor extractor(c, 128);
-  const std::size_t before = groovenet::testing::allocations();
+  const std::size_t before = groovenet::testing::allocation_count();
   std::size_t frames = 0;
   for (std::size_t start = 0; start + 128 <= x.size(); start += 128) {
     std::copy_n(x.data() + start, 128, extractor.input());
     frames += extractor.push(128);
   }
   frames += extractor.finish();
-  CHECK(groovenet::testing::allocations() == before);
+  CHECK(groovenet::testing::allocation_count() == before);
   CHECK(frames == (x.size() / 128 * 128) / 800 + 1);
 }
 
