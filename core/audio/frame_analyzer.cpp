@@ -81,16 +81,34 @@ FrameAnalyzer::FrameAnalyzer(const DescriptorConfig& config)
     hann_[i] = float(0.5 - 0.5 * std::cos(2.0 * kPi * double(i) / (double(window_size_) - 1.0)));
     area += hann_[i];
   }
-  for (float& w : hann_) w = float(2.0 * w / area);
+  double square_sum = 0.0;
+  for (float& w : hann_) {
+    w = float(2.0 * w / area);
+    square_sum += double(w) * w;
+  }
+  // Sums of |X_k|^2 depend on the FFT size and the window length, so Essentia's band energies
+  // change by ~9% between 44.1 and 48 kHz (2941 vs 3202 samples in a 4096 FFT). Scaled by
+  // 2 / (N sum w^2) they become the mean square of the signal in the band (Parseval): a sine of
+  // amplitude A gives A^2 / 2 at any rate. A constant factor per configuration, so correlation
+  // with Essentia's values is untouched (docs/audio-descriptors.md).
+  power_scale_ = float(2.0 / (double(padded_.size()) * square_sum));
 
   const std::size_t bins = spectrum_.size();
   const double bin_hz = nyquist(config) / double(bins - 1);
-  // FrequencyBands: bins [round(lo/bin_hz), round(hi/bin_hz)), clipped to the spectrum.
+  // Bark bands with fractional edge bins: bin k stands for [k - 1/2, k + 1/2] bin widths and
+  // counts with the share of that interval inside the band. Essentia's FrequencyBands rounds the
+  // edges to whole bins instead; with bins 10.8 Hz (44.1 kHz) or 11.7 Hz (48 kHz) wide, its
+  // 50 Hz-wide low bands then cover different spans at the two rates (up to 50% apart).
   for (std::size_t b = 0; b < descriptor_index::kBarkBands; ++b) {
-    const double hi = b + 1 < 28 ? kBarkEdges[b + 1] : kBarkLastEdge;
-    const auto begin = std::min(std::size_t(kBarkEdges[b] / bin_hz + 0.5), bins);
-    const auto end = std::min(std::size_t(hi / bin_hz + 0.5), bins);
-    bark_bins_.push_back({begin, std::max(begin, end)});
+    const double lo = kBarkEdges[b] / bin_hz;
+    const double hi = std::min((b + 1 < 28 ? kBarkEdges[b + 1] : kBarkLastEdge) / bin_hz, double(bins - 1) + 0.5);
+    BandWeights band{std::min(std::size_t(std::max(0.0, std::floor(lo + 0.5))), bins), bark_weights_.size(), 0};
+    for (std::size_t k = band.first_bin; k < bins && double(k) - 0.5 < hi; ++k) {
+      const double share = std::min(hi, double(k) + 0.5) - std::max(lo, double(k) - 0.5);
+      bark_weights_.push_back(float(std::max(0.0, std::min(1.0, share))));
+    }
+    band.count = bark_weights_.size() - band.offset;
+    bark_bands_.push_back(band);
   }
   // EnergyBand: bins round(lo/nyquist*(n-1)) ..= round(hi/nyquist*(n-1)); empty above Nyquist.
   for (const auto& edge : kEnergyEdges) {
@@ -130,29 +148,42 @@ void FrameAnalyzer::analyze(const float* window, float* out) {
   fft_.forward(padded_.data(), bins_.data());
   peak_magnitude_ = 0.0f;
   for (std::size_t k = 0; k < bins; ++k) {
-    spectrum_[k] = std::abs(bins_[k]);
+    // sqrt of the squares, not std::abs (hypot guards against overflow that cannot happen here).
+    spectrum_[k] = std::sqrt(bins_[k].real() * bins_[k].real() + bins_[k].imag() * bins_[k].imag());
     peak_magnitude_ = std::max(peak_magnitude_, spectrum_[k]);
   }
 
   for (std::size_t b = 0; b < kBarkBands; ++b) {
     float energy = 0.0f;
-    for (std::size_t k = bark_bins_[b].begin; k < bark_bins_[b].end; ++k) energy += spectrum_[k] * spectrum_[k];
-    out[kBark + b] = energy;
+    const BandWeights& band = bark_bands_[b];
+    const float* x = spectrum_.data() + band.first_bin;
+    const float* w = bark_weights_.data() + band.offset;
+    for (std::size_t k = 0; k < band.count; ++k) energy += x[k] * x[k] * w[k];
+    out[kBark + b] = energy * power_scale_;
   }
   for (std::size_t b = 0; b < 4; ++b) {
     float energy = 0.0f;
     for (std::size_t k = energy_bins_[b].begin; k < energy_bins_[b].end; ++k) energy += spectrum_[k] * spectrum_[k];
-    out[kEnergyLow + b] = energy;
+    out[kEnergyLow + b] = energy * power_scale_;
   }
 
   spectral_shape(out);
+  // Crest of the Bark bands, as Essentia's LowLevelSpectralExtractor computes its spectral_crest:
+  // max over mean, 0 for silence.
+  float band_max = 0.0f;
+  double band_sum = 0.0;
+  for (std::size_t b = 0; b < kBarkBands; ++b) {
+    band_max = std::max(band_max, out[kBark + b]);
+    band_sum += out[kBark + b];
+  }
+  out[kCrest] = band_max == 0.0f ? 0.0f : float(band_max / (band_sum / double(kBarkBands)));
 
   double flux = 0.0;
   for (std::size_t k = 0; k < bins; ++k) {
     const double d = double(spectrum_[k]) - previous_spectrum_[k];
     flux += d * d;
   }
-  out[kFlux] = float(std::sqrt(flux));
+  out[kFlux] = float(std::sqrt(flux * power_scale_));
   std::copy(spectrum_.begin(), spectrum_.end(), previous_spectrum_.begin());
 
   out[kComplexity] = float(complexity_peaks_.detect(spectrum_.data(), bins));
@@ -184,7 +215,7 @@ void FrameAnalyzer::analyze(const float* window, float* out) {
 }
 
 // Centroid, central moments (Essentia's 'pdf' mode over 0..Nyquist) with spread, skewness and
-// kurtosis (DistributionShape), roll-off and crest, all of the magnitude spectrum.
+// kurtosis (DistributionShape), and roll-off, all of the magnitude spectrum.
 void FrameAnalyzer::spectral_shape(float* out) const {
   using namespace descriptor_index;
   const std::size_t bins = spectrum_.size();
@@ -192,13 +223,11 @@ void FrameAnalyzer::spectral_shape(float* out) const {
   double norm = 0.0;
   double weighted = 0.0;
   double energy = 0.0;
-  float peak = 0.0f;
   for (std::size_t k = 0; k < bins; ++k) {
     const double x = spectrum_[k];
     norm += x;
     weighted += double(k) * x;
     energy += x * x;
-    peak = std::max(peak, spectrum_[k]);
   }
   double spread = 0.0, skewness = 0.0, kurtosis = -3.0, centroid = 0.0;
   if (norm > 0.0) {
@@ -239,7 +268,6 @@ void FrameAnalyzer::spectral_shape(float* out) const {
     }
   }
   out[kRolloff] = float(rolloff * range / double(bins - 1));
-  out[kCrest] = peak == 0.0f ? 0.0f : float(peak / (norm / double(bins)));
 }
 
 }  // namespace groovenet

@@ -26,6 +26,8 @@ class FrameAnalyzer {
 
   // The magnitude spectrum of the last analyze() (spectrum_size() values), for tests and plots.
   const float* spectrum() const { return spectrum_.data(); }
+  // The factor from Essentia's band energies (sums of |X_k|^2) to the ones computed here.
+  float power_scale() const { return power_scale_; }
   std::size_t spectrum_size() const { return spectrum_.size(); }
 
  private:
@@ -44,8 +46,15 @@ class FrameAnalyzer {
   std::vector<float> spectrum_;
   std::vector<float> previous_spectrum_;
   float peak_magnitude_ = 0.0f;
+  float power_scale_ = 1.0f;  // turns sums of |X_k|^2 into mean squares (see the constructor)
   RealFft fft_;
-  std::vector<BinRange> bark_bins_;
+  struct BandWeights {
+    std::size_t first_bin;
+    std::size_t offset;  // into bark_weights_
+    std::size_t count;
+  };
+  std::vector<BandWeights> bark_bands_;
+  std::vector<float> bark_weights_;
   std::vector<BinRange> energy_bins_;
   MelFilterbank mel_;
   std::vector<float> mel_bands_;

@@ -61,7 +61,9 @@ TEST_CASE("descriptors: config sizes at 44.1 and 48 kHz, and errors naming the f
   c.sample_rate = 44100;
   CHECK(c.window_samples() == 2941);  // 66.7 ms
   CHECK(c.hop_samples() == 735);      // 60 fps
-  CHECK(c.fft_size() == 4096);
+  CHECK(c.fft_size() == 3000);       // 2^3 * 3 * 5^3
+  CHECK(fast_fft_size(3202) == 3240);  // 2^3 * 3^4 * 5
+  CHECK(fast_fft_size(2476) == 2500);
   CHECK(c.delay_frames() == 12);      // ceil(60 / 5)
   c.sample_rate = 48000;
   CHECK(c.window_samples() == 3202);
@@ -90,6 +92,11 @@ TEST_CASE("descriptors: a 440 Hz sine gives its pitch, RMS, centroid and band") 
   CHECK(f[kBark + 6] / bark_total > 0.99f);
   const float energy_total = f[kEnergyLow] + f[kEnergyLow + 1] + f[kEnergyLow + 2] + f[kEnergyLow + 3];
   CHECK(f[kEnergyLow + 1] / energy_total > 0.99f);
+  // Band energies are mean squares (Parseval): a sine of amplitude A holds A^2 / 2 = 0.125.
+  CHECK(f[kEnergyLow + 1] == doctest::Approx(0.125).epsilon(0.01));
+  CHECK(f[kBark + 6] == doctest::Approx(0.125).epsilon(0.01));
+  // One band holds everything: crest of the 27 Bark bands is 27 / (1 + leakage), nearly 27.
+  CHECK(f[kCrest] == doctest::Approx(27.0).epsilon(0.02));
   // A pure tone: the first harmonic holds the harmonic energy, no inharmonicity.
   CHECK(f[kTristimulus] > 0.99f);
   CHECK(f[kInharmonicity] < 0.01f);
@@ -134,8 +141,12 @@ TEST_CASE("descriptors: white noise has the moments of a flat spectrum") {
   CHECK(std::fabs(f[kSkewness]) < 0.1f);
   CHECK(f[kKurtosis] == doctest::Approx(-1.2).epsilon(0.08));
   CHECK(f[kRolloff] == doctest::Approx(0.85 * nyquist).epsilon(0.03));
-  // RMS of uniform noise in [-a, a) is a / sqrt(3).
+  // RMS of uniform noise in [-a, a) is a / sqrt(3); the Bark bands (0 Hz to beyond Nyquist)
+  // share its mean square a^2 / 3 between them.
   CHECK(f[kRms] == doctest::Approx(0.5 / std::sqrt(3.0)).epsilon(0.03));
+  float bark_total = 0;
+  for (std::size_t b = 0; b < kBarkBands; ++b) bark_total += f[kBark + b];
+  CHECK(bark_total == doctest::Approx(0.25 / 3.0).epsilon(0.05));
   CHECK(f[kComplexity] > 20.0f);  // many peaks between 100 Hz and 5 kHz
 }
 
@@ -164,9 +175,33 @@ TEST_CASE("descriptors: 44.1 and 48 kHz copies of a tone agree") {
   const std::vector<double> amplitudes{0.3, 0.2, 0.1};
   const auto a = middle_frame(harmonic_tone(330.0, amplitudes, 44100, 1.0), raw_config(44100));
   const auto b = middle_frame(harmonic_tone(330.0, amplitudes, 48000, 1.0), raw_config(48000));
-  for (std::size_t d : {kRms, kCentroid, kPitch, kPitchConfidence, kTristimulus, kTristimulus + 1}) {
+  // 330, 660 and 990 Hz fall in Bark bands 5, 7 and 9.
+  for (std::size_t d : {kRms, kBark + 5, kBark + 7, kBark + 9, kEnergyLow + 1, kCentroid, kCrest, kPitch,
+                        kPitchConfidence, kTristimulus, kTristimulus + 1}) {
     CAPTURE(DescriptorConfig::names()[d]);
     CHECK(a[d] == doctest::Approx(b[d]).epsilon(0.02));
+  }
+}
+
+TEST_CASE("descriptors: white noise has the same mean Bark energies at 44.1 and 48 kHz") {
+  // Uniform noise of the same amplitude has the same power density at both rates below 22 kHz:
+  // mean squares per band agree, including the 50 Hz-wide low bands (fractional edge bins).
+  auto mean_bands = [](double rate) {
+    const auto x = white_noise(0.5, std::size_t(rate * 4), 5);
+    const auto frames = extract_descriptors(x.data(), x.size(), raw_config(rate));
+    std::vector<double> mean(kBarkBands, 0.0);
+    const std::size_t count = frames.size() / DescriptorConfig::size();
+    for (std::size_t k = 2; k + 2 < count; ++k) {
+      for (std::size_t b = 0; b < kBarkBands; ++b) mean[b] += frames[k * DescriptorConfig::size() + kBark + b];
+    }
+    return mean;
+  };
+  const auto a = mean_bands(44100), b = mean_bands(48000);
+  const double frames_ratio = double(4 * 48000 / 800 - 3) / double(4 * 44100 / 735 - 3);
+  for (std::size_t band = 0; band < 26; ++band) {  // band 26 (20.5-27 kHz) is cut by Nyquist
+    CAPTURE(band);
+    // Power density of the noise: a^2/3 over the Nyquist band, i.e. (a^2/3) / (rate/2) per Hz.
+    CHECK(a[band] / (2.0 / 44100) == doctest::Approx(b[band] / frames_ratio / (2.0 / 48000)).epsilon(0.08));
   }
 }
 
