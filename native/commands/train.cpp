@@ -36,6 +36,7 @@ struct TrainCommandOptions {
   TrainingOptions training;
   bool per_song_context = false;
   int validation_iterations = 10;
+  float init_scale = 0.01f;
 };
 
 std::string bar(int done, int total) {
@@ -80,7 +81,7 @@ void run_train(const TrainCommandOptions& options) {
                               {"per_song_context", options.per_song_context},
                               {"groovenet_version", version()}};
   dance::store_descriptor_config(descriptors, file);
-  file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed));
+  file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
 
   nlohmann::json curve = nlohmann::json::array();
   CdTrainer trainer(file.model, set.train, options.training);
@@ -121,6 +122,8 @@ void run_train(const TrainCommandOptions& options) {
   file.metadata.provenance["curve"] = curve;
   file.metadata.provenance["epochs"] = epochs;
   file.metadata.provenance["training"] = training_options_to_json(options.training);
+  file.metadata.provenance["init_scale"] = options.init_scale;
+  file.metadata.provenance["dims"] = {{"hidden", dims.hidden}, {"factors", dims.factors}, {"order", dims.order}, {"visible", dims.visible}, {"context", dims.context}};
   save_model_file(options.output, file);
 
   std::vector<ChartSeries> series(4);
@@ -165,6 +168,9 @@ void register_train(CLI::App& app) {
   command->add_option("--lr-a", options->training.lr_a_factors, "learning rate of the autoregressive A factors")->capture_default_str();
   command->add_option("--seed", options->training.seed, "random seed")->capture_default_str();
   command->add_option("--threads", options->training.threads, "training threads")->capture_default_str();
+  command->add_option("--init-scale", options->init_scale,
+                      "std of the initial weights (Taylor: 0.01; three-way products of such small factors learn slowly)")
+      ->capture_default_str();
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
   command->callback([options] { run_train(*options); });
 }
