@@ -116,7 +116,10 @@ window.addEventListener('drop', (e) => {
   dropZone.classList.remove('dragging');
   playFile(e.dataTransfer?.files?.[0]);
 });
-$('file-input').addEventListener('change', (e) => playFile(e.target.files[0]));
+$('file-input').addEventListener('change', (e) => {
+  playFile(e.target.files[0]);
+  e.target.value = '';  // so that choosing the same file again plays it again
+});
 $('play-pause').addEventListener('click', async () => {
   if (engine.state === 'paused') await engine.resume(); else await engine.pause();
   updateControls();

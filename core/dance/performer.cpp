@@ -3,6 +3,7 @@
 #include "motion/kinematics.hpp"
 #include "util/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace groovenet::dance {
@@ -15,13 +16,17 @@ Eigen::VectorXf statistics(const std::vector<float>& values, std::size_t expecte
   }
   return Eigen::Map<const Eigen::VectorXf>(values.data(), Eigen::Index(values.size()));
 }
+DancerOptions with_pose_limit(DancerOptions options) {
+  if (options.pose_limit == 0) options.pose_limit = kPerformerLimit;
+  return options;
+}
 }  // namespace
 
 Performer::Performer(const ModelFile& file, const std::string& source, DancerOptions options)
     : fps_(file.metadata.fps),
       labels_(file.model.dims.labels),
       block_(motion_block_from_json(file.metadata.skeleton, source)),
-      dancer_(file.model, options),
+      dancer_(file.model, with_pose_limit(options)),
       decoder_(block_.representation, 1.0 / file.metadata.fps) {
   const FcrbmDims& dims = file.model.dims;
   if (std::size_t(dims.visible) != block_.representation.dimension()) {
@@ -62,7 +67,7 @@ const float* Performer::step(const float* descriptors) {
   for (Eigen::Index k = 0; k < audio_mean_.size(); ++k) {
     // A non-finite descriptor (it should not happen) must not poison the history forever.
     const float x = std::isfinite(descriptors[k]) ? descriptors[k] : audio_mean_[k];
-    context_[k] = (x - audio_mean_[k]) / audio_std_[k];
+    context_[k] = std::clamp((x - audio_mean_[k]) / audio_std_[k], -kPerformerLimit, kPerformerLimit);
   }
   context_[audio_mean_.size()] = 1.0f;
   return finish(dancer_.step(context_.data()));

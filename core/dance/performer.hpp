@@ -14,6 +14,11 @@
 
 namespace groovenet::dance {
 
+// Descriptors are clipped to this many training standard deviations, and so are generated poses
+// before they join the history (DancerOptions::pose_limit): music unlike the training songs, or
+// a weak model, then bends the dance instead of blowing it up.
+constexpr float kPerformerLimit = 5.0f;
+
 class Performer {
  public:
   // `source` names the model in error messages.

@@ -14,6 +14,7 @@ void check_history(const FcrbmDims& dims, const float* frames, int frame_count) 
 }
 void check_options(const DancerOptions& options) {
   if (options.gibbs_iterations < 0) throw Error("dancer: gibbs_iterations must be >= 0");
+  if (!(options.pose_limit >= 0)) throw Error("dancer: pose_limit must be >= 0");
 }
 void check_label(const FcrbmDims& dims, int label) {
   if (!dims.label_mode()) throw Error("dancer: the model has a real-valued context, not labels");
@@ -121,6 +122,7 @@ const float* Dancer::generate() {
   sigmoid(x_);
   pose_ = a_hat_;
   pose_.noalias() += m.transpose() * x_;
+  if (options_.pose_limit > 0) pose_ = pose_.cwiseMax(-options_.pose_limit).cwiseMin(options_.pose_limit);
   push_history(past_, pose_);
   return pose_.data();
 }

@@ -24,6 +24,10 @@ struct DancerOptions {
   int gibbs_iterations = 30;
   float init_noise = 0.05f;
   std::uint32_t seed = 1;
+  // Each generated value is clipped to [-pose_limit, pose_limit] (z-scored units) before it joins
+  // the history, so that one wild frame cannot feed a runaway; 0 turns the clip off. Real poses
+  // lie well inside 5 standard deviations.
+  float pose_limit = 0.0f;
 };
 
 class Dancer {

@@ -35,6 +35,8 @@ const debug = (name, ...args) => page.evaluate(([n, a]) => window.grooveNetDebug
 // Plays a song until the model has stepped `frames` times; returns the BVH of that dance.
 async function dance(song, frames) {
   await page.setInputFiles('#file-input', song);
+  // The dance restarts when this song starts playing: wait for that before counting its frames.
+  await page.waitForFunction((name) => window.grooveNetDebug.state().status.startsWith(`Playing ${name}`), path.basename(song), { timeout: 30000 });
   await page.waitForFunction((n) => window.grooveNetDebug.danceFrames() >= n, frames, { timeout: 30000 });
   const bvh = await debug('bvh');
   await page.click('#stop');
