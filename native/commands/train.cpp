@@ -155,16 +155,14 @@ void register_train(CLI::App& app) {
   command->add_option("--checkpoint", options->checkpoint, "checkpoint file (default: <output>.checkpoint)");
   command->add_option("--only", options->only, "train on these takes only (folder names)");
   command->add_option("--hidden", options->dims.hidden, "hidden units")->capture_default_str();
-  command->add_option("--factors", options->dims.factors, "factors of each interaction")
-      ->each([options](const std::string&) { options->dims.factors_a = options->dims.factors_b = options->dims.factors; })
-      ->capture_default_str();
+  command->add_option("--factors", options->dims.factors, "factors of the visible-hidden interaction")->capture_default_str();
+  command->add_option("--factors-a", options->dims.factors_a, "factors of the past-to-visible interaction")->capture_default_str();
+  command->add_option("--factors-b", options->dims.factors_b, "factors of the past-to-hidden interaction")->capture_default_str();
   command->add_option("--order", options->dims.order, "frames of history")->capture_default_str();
   command->add_option("--epochs", options->training.epochs, "training epochs")->capture_default_str();
   command->add_option("--cd", options->training.cd_steps, "CD-k steps")->capture_default_str();
   command->add_option("--batch", options->training.batch_size, "mini-batch size in frames")->capture_default_str();
-  command->add_option("--lr", options->training.lr_factors, "learning rate of the three-way factors, B factors and biases")
-      ->each([options](const std::string&) { options->training.lr_b_factors = options->training.lr_biases = options->training.lr_factors; })
-      ->capture_default_str();
+  command->add_option("--lr", options->training.lr_factors, "learning rate of the visible-hidden factors")->capture_default_str();
   command->add_option("--lr-a", options->training.lr_a_factors, "learning rate of the autoregressive A factors")->capture_default_str();
   command->add_option("--seed", options->training.seed, "random seed")->capture_default_str();
   command->add_option("--threads", options->training.threads, "training threads")->capture_default_str();
