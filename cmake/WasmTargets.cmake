@@ -63,4 +63,5 @@ set(GROOVENET_NATIVE_BUILD_DIR ${CMAKE_SOURCE_DIR}/build/native CACHE PATH "Nati
 set_tests_properties(node:wasm-api e2e:chromium PROPERTIES ENVIRONMENT
   "GROOVENET_WASM_DIR=${GROOVENET_WASM_OUT};GROOVENET_NATIVE_BUILD_DIR=${GROOVENET_NATIVE_BUILD_DIR};GROOVENET_SITE_DIR=${GROOVENET_SITE_DIR}")
 set_tests_properties(node:wasm-api PROPERTIES LABELS node)
-set_tests_properties(e2e:chromium PROPERTIES LABELS e2e TIMEOUT 300)
+# Alone: its frame-rate check measures software rendering, which other tests would slow down.
+set_tests_properties(e2e:chromium PROPERTIES LABELS e2e TIMEOUT 600 RUN_SERIAL TRUE)

@@ -63,3 +63,12 @@ export async function countGlowPixels(page) {
     return glow;
   }, png);
 }
+
+// One served page in one browser, ready (WASM loaded, model chosen): what every e2e file opens.
+export async function startSession() {
+  const server = await startServer();
+  const browser = await launchBrowser();
+  const { page, errors } = await openPage(browser, server.url);
+  await page.evaluate(() => window.grooveNetDebug.ready);
+  return { page, errors, async close() { await browser.close(); await server.close(); } };
+}

@@ -7,26 +7,23 @@ import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { launchBrowser, openPage, startServer } from './browser.mjs';
+import { startSession } from './browser.mjs';
 
 const songs = ['/usr/share/games/etr/music/race1-jt.ogg', '/usr/share/games/etr/music/freezingpoint.ogg'];
 const nativeCli = path.join(process.env.GROOVENET_NATIVE_BUILD_DIR ?? 'build/native', 'bin', 'groovenet');
 const missing = songs.find((song) => !existsSync(song));
 const skip = missing ? `${missing} is missing: install extremetuxracer-data (scripts/setup does)` : false;
 
-let server, browser, page, errors, scratch;
+let session, page, errors, scratch;
 
 before(async () => {
   scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-dance-'));
-  server = await startServer();
-  browser = await launchBrowser();
-  ({ page, errors } = await openPage(browser, server.url));
-  await page.evaluate(() => window.grooveNetDebug.ready);
+  session = await startSession();
+  ({ page, errors } = session);
 });
 
 after(async () => {
-  await browser?.close();
-  await server?.close();
+  await session?.close();
   rmSync(scratch, { recursive: true, force: true });
 });
 

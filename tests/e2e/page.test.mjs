@@ -2,23 +2,19 @@
 // the WASM module delivers descriptor frames, and nothing is logged as an error.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { countGlowPixels, launchBrowser, openPage, startServer } from './browser.mjs';
+import { countGlowPixels, startSession } from './browser.mjs';
 
-let server;
-let browser;
+let session;
 let page;
 let errors;
 
 before(async () => {
-  server = await startServer();
-  browser = await launchBrowser();
-  ({ page, errors } = await openPage(browser, server.url));
-  await page.evaluate(() => window.grooveNetDebug.ready);
+  session = await startSession();
+  ({ page, errors } = session);
 });
 
 after(async () => {
-  await browser?.close();
-  await server?.close();
+  await session?.close();
 });
 
 test('the page loads the WASM core and reports its version', async () => {

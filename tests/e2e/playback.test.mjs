@@ -5,25 +5,22 @@ import assert from 'node:assert/strict';
 import { existsSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { launchBrowser, openPage, startServer } from './browser.mjs';
+import { startSession } from './browser.mjs';
 
 // Free music from Debian's extremetuxracer-data (scripts/setup installs it), read in place.
 const song = '/usr/share/games/etr/music/race1-jt.ogg';
 const skip = existsSync(song) ? false : `${song} is missing: install extremetuxracer-data (scripts/setup does)`;
 
-let server, browser, page, errors, scratch;
+let session, page, errors, scratch;
 
 before(async () => {
   scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-e2e-'));
-  server = await startServer();
-  browser = await launchBrowser();
-  ({ page, errors } = await openPage(browser, server.url));
-  await page.evaluate(() => window.grooveNetDebug.ready);
+  session = await startSession();
+  ({ page, errors } = session);
 });
 
 after(async () => {
-  await browser?.close();
-  await server?.close();
+  await session?.close();
   rmSync(scratch, { recursive: true, force: true });
 });
 
