@@ -2,10 +2,13 @@
 
 #include "audio/descriptor_extractor.hpp"
 #include "audio_file.hpp"
+#include "tang_take_cache.hpp"
 #include "text_files.hpp"
 #include "util/error.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <optional>
 #include <filesystem>
 
 namespace groovenet::cli {
@@ -43,13 +46,23 @@ std::vector<float> describe_audio_file(const std::string& path, DescriptorConfig
 }
 
 LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& config, const std::vector<std::string>& only,
-                            const Progress& progress) {
+                            const Progress& progress, const std::string& cache_folder) {
   std::vector<std::string> names = list_tang_folders(root).with_motion;
   if (!only.empty()) {
     names.erase(std::remove_if(names.begin(), names.end(),
                                [&](const std::string& n) { return std::find(only.begin(), only.end(), n) == only.end(); }),
                 names.end());
     if (names.empty()) throw Error(root + ": none of the requested takes has motion");
+  }
+  std::string cache;
+  if (!cache_folder.empty()) {
+    cache = tang_cache_path(cache_folder, root, names, config);
+    std::string why;
+    if (std::optional<LoadedTakes> cached = read_tang_cache(cache, &why)) {
+      progress("loaded from cache", names.size(), names.size());
+      return std::move(*cached);
+    }
+    if (why != "no cache yet") std::fprintf(stderr, "train: cache %s %s\n", cache.c_str(), why.c_str());
   }
   std::vector<dataset::TangTake> takes;
   for (std::size_t i = 0; i < names.size(); ++i) {
@@ -64,9 +77,10 @@ LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& con
     if (!is_validation_take(take.name)) training_takes.push_back(&take);
   if (training_takes.empty()) throw Error(root + ": only validation takes were selected; training needs others");
 
-  LoadedTakes loaded{dataset::TangFitter::build(training_takes), {}, {}, {}};
+  const dataset::TangFitter fitter = dataset::TangFitter::build(training_takes);
+  LoadedTakes loaded;
   // The foot points (10, 11 and 19, 20) define contact with the floor.
-  for (int point : {10, 11, 19, 20}) loaded.foot_joints.push_back(loaded.fitter.point_joints()[std::size_t(point)]);
+  for (int point : {10, 11, 19, 20}) loaded.foot_joints.push_back(fitter.point_joints()[std::size_t(point)]);
 
   const std::size_t dimension = DescriptorConfig::size();
   for (std::size_t i = 0; i < takes.size(); ++i) {
@@ -76,8 +90,8 @@ LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& con
     dance_take.name = take.name;
     // Each take's own proportions fit its points best; the motion then lives on the shared
     // skeleton, so that every take's rotations mean the same.
-    dance_take.motion = loaded.fitter.with_proportions_of(take).fit(take);
-    dance_take.motion.skeleton = loaded.fitter.skeleton();
+    dance_take.motion = fitter.with_proportions_of(take).fit(take);
+    dance_take.motion.skeleton = fitter.skeleton();
     if (std::abs(config.fps - dataset::kTangFps) > 1e-9) {
       throw Error("training at " + std::to_string(config.fps) + " fps: the Tang data is 25 fps and resampling is not wired in yet");
     }
@@ -89,9 +103,17 @@ LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& con
     dance_take.motion.frames.conservativeResize(Eigen::Index(frames), Eigen::NoChange);
     dance_take.descriptors.assign(song.begin() + std::ptrdiff_t(first * dimension), song.begin() + std::ptrdiff_t((first + frames) * dimension));
     dance_take.descriptor_dimension = dimension;
+    dance_take.song_offset_frames = first;
     (is_validation_take(take.name) ? loaded.validation : loaded.train).push_back(std::move(dance_take));
   }
   progress("loaded", takes.size(), takes.size());
+  if (!cache.empty()) {
+    try {
+      write_tang_cache(cache, loaded);
+    } catch (const std::exception& e) {  // a cache that cannot be written only costs time
+      std::fprintf(stderr, "train: could not write the cache %s: %s\n", cache.c_str(), e.what());
+    }
+  }
   return loaded;
 }
 

@@ -19,6 +19,9 @@ struct DanceTake {
   // rows as motion frames.
   std::vector<float> descriptors;
   std::size_t descriptor_dimension = 0;
+  // Where the motion starts in its song, in frames: row 0 of the descriptors is song frame
+  // song_offset_frames (the evaluation cuts the same span out of the audio).
+  std::size_t song_offset_frames = 0;
 };
 
 struct TrainingSetOptions {

@@ -4,6 +4,8 @@
 #include "model/rng.hpp"
 #include "util/error.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <thread>
 
@@ -54,6 +56,11 @@ void CdTrainer::run_shard(Shard& shard, const BatchRange& batch, int begin, int 
                shard.context, shard.labels);
   for (Eigen::Index j = 0; j < shard.past.cols(); ++j)
     for (Eigen::Index i = 0; i < shard.past.rows(); ++i) shard.past(i, j) += options_.past_noise * rng.normal();
+  if (options_.context_noise > 0.0f) {
+    const Eigen::Index noisy = std::min<Eigen::Index>(options_.context_noise_dims, shard.context.rows());
+    for (Eigen::Index j = 0; j < shard.context.cols(); ++j)
+      for (Eigen::Index i = 0; i < noisy; ++i) shard.context(i, j) += options_.context_noise * rng.normal();
+  }
   const int* labels = dims.label_mode() ? shard.labels.data() : nullptr;
 
   condition(p, shard.past, shard.context, shard.conditioning);
@@ -136,6 +143,12 @@ EpochReport CdTrainer::run_epoch() {
       const float decay = group == TensorGroup::bias ? 0.0f : options_.weight_decay;
       FcrbmParams::Matrix& inc = *incs[i];
       inc = momentum * inc + lr * (inv_batch * *grads[i] - decay * w);
+      if (options_.max_update_ratio > 0.0f) {
+        // A floor keeps tensors that start at zero (the biases) from being frozen by the cap.
+        const float limit = options_.max_update_ratio * std::max(w.norm(), std::sqrt(float(w.size())) * 1e-2f);
+        const float step = inc.norm();
+        if (step > limit) inc *= limit / step;
+      }
       w += inc;
       ++i;
     });

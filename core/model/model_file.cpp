@@ -122,6 +122,8 @@ json training_options_to_json(const TrainingOptions& o) {
           {"lr_b_factors", o.lr_b_factors}, {"lr_biases", o.lr_biases}, {"lr_a_factors", o.lr_a_factors},
           {"lr_labels", o.lr_labels}, {"weight_decay", o.weight_decay}, {"momentum", o.momentum},
           {"momentum_delay_epochs", o.momentum_delay_epochs}, {"past_noise", o.past_noise},
+          {"context_noise", o.context_noise}, {"context_noise_dims", o.context_noise_dims},
+          {"max_update_ratio", o.max_update_ratio},
           {"seed", std::to_string(o.seed)}, {"shards", o.shards}, {"threads", o.threads}};
 }
 
@@ -141,6 +143,10 @@ TrainingOptions training_options_from_json(const json& j, const std::string& whe
   o.momentum = float(r.number(j, p, "momentum"));
   o.momentum_delay_epochs = r.integer(j, p, "momentum_delay_epochs");
   o.past_noise = float(r.number(j, p, "past_noise"));
+  // Added after the first checkpoints were written: absent means off.
+  if (j.contains("context_noise")) o.context_noise = float(r.number(j, p, "context_noise"));
+  if (j.contains("context_noise_dims")) o.context_noise_dims = r.integer(j, p, "context_noise_dims");
+  if (j.contains("max_update_ratio")) o.max_update_ratio = float(r.number(j, p, "max_update_ratio"));
   const json& seed = r.field(j, p + "seed", "seed");
   if (!seed.is_string()) r.fail("header field '" + p + "seed' must be a decimal string");
   try {

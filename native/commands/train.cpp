@@ -11,6 +11,7 @@
 #include "model/cd_trainer.hpp"
 #include "model/model_file.hpp"
 #include "model_io.hpp"
+#include "tang_take_cache.hpp"
 #include "tang_takes.hpp"
 #include "text_files.hpp"
 #include "util/error.hpp"
@@ -35,6 +36,8 @@ struct TrainCommandOptions {
   FcrbmDims dims{0, 200, 200, 200, 200, 12, 0, 0};
   TrainingOptions training;
   bool per_song_context = false;
+  std::string cache = default_cache_folder();
+  bool no_cache = false;
   int validation_iterations = 10;
   float init_scale = 0.01f;
 };
@@ -55,7 +58,7 @@ void run_train(const TrainCommandOptions& options) {
     if (done == total) std::fputc('\n', stderr);
     std::fflush(stderr);
   };
-  LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress);
+  LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress, options.no_cache ? "" : options.cache);
   dance::TrainingSetOptions set_options;
   set_options.per_song_context = options.per_song_context;
   set_options.foot_joints = takes.foot_joints;
@@ -64,6 +67,8 @@ void run_train(const TrainCommandOptions& options) {
   FcrbmDims dims = options.dims;
   dims.visible = int(set.motion_block.representation.dimension());
   dims.context = int(DescriptorConfig::size()) + 1;  // and the constant unit
+  TrainingOptions training = options.training;
+  training.context_noise_dims = dims.context - 1;  // never the constant unit
   std::fprintf(stderr, "train: %zu training takes (%zu frames), %zu validation takes (%zu frames); D=%d K=%d H=%d F=%d N=%d\n",
                set.train.size(), set.train_frames, set.validation.size(), set.validation_frames, dims.visible, dims.context,
                dims.hidden, dims.factors, dims.order);
@@ -84,7 +89,7 @@ void run_train(const TrainCommandOptions& options) {
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
 
   nlohmann::json curve = nlohmann::json::array();
-  CdTrainer trainer(file.model, set.train, options.training);
+  CdTrainer trainer(file.model, set.train, training);
   if (fs::exists(checkpoint)) {
     ModelFile saved = load_model_file(checkpoint);
     if (!(saved.model.dims == dims) || !saved.training) {
@@ -96,7 +101,7 @@ void run_train(const TrainCommandOptions& options) {
     std::fprintf(stderr, "train: resuming %s after epoch %d\n", checkpoint.c_str(), saved.training->epochs_done);
   }
 
-  const int epochs = options.training.epochs;
+  const int epochs = training.epochs;
   while (trainer.epoch() < epochs) {
     const auto epoch_started = std::chrono::steady_clock::now();
     const EpochReport report = trainer.run_epoch();
@@ -121,7 +126,7 @@ void run_train(const TrainCommandOptions& options) {
 
   file.metadata.provenance["curve"] = curve;
   file.metadata.provenance["epochs"] = epochs;
-  file.metadata.provenance["training"] = training_options_to_json(options.training);
+  file.metadata.provenance["training"] = training_options_to_json(training);
   file.metadata.provenance["init_scale"] = options.init_scale;
   file.metadata.provenance["dims"] = {{"hidden", dims.hidden}, {"factors", dims.factors}, {"order", dims.order}, {"visible", dims.visible}, {"context", dims.context}};
   save_model_file(options.output, file);
@@ -164,11 +169,21 @@ void register_train(CLI::App& app) {
   command->add_option("--batch", options->training.batch_size, "mini-batch size in frames")->capture_default_str();
   command->add_option("--lr", options->training.lr_factors, "learning rate of the visible-hidden factors")->capture_default_str();
   command->add_option("--lr-a", options->training.lr_a_factors, "learning rate of the autoregressive A factors")->capture_default_str();
+  command->add_option("--momentum", options->training.momentum, "momentum after the first --momentum-delay epochs")->capture_default_str();
+  command->add_option("--momentum-delay", options->training.momentum_delay_epochs, "epochs trained without momentum")->capture_default_str();
+  command->add_option("--max-update-ratio", options->training.max_update_ratio,
+                      "cap on each tensor's update as a fraction of its norm (0 = none)")
+      ->capture_default_str();
+  command->add_option("--past-noise", options->training.past_noise, "std of the noise on the past inputs")->capture_default_str();
+  command->add_option("--context-noise", options->training.context_noise, "std of the noise on the descriptors (not the constant unit)")
+      ->capture_default_str();
   command->add_option("--seed", options->training.seed, "random seed")->capture_default_str();
   command->add_option("--threads", options->training.threads, "training threads")->capture_default_str();
   command->add_option("--init-scale", options->init_scale,
                       "std of the initial weights (Taylor: 0.01; three-way products of such small factors learn slowly)")
       ->capture_default_str();
+  command->add_option("--cache", options->cache, "folder of the cache of fitted takes and descriptors")->capture_default_str();
+  command->add_flag("--no-cache", options->no_cache, "fit and describe every take again, and store nothing");
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
   command->callback([options] { run_train(*options); });
 }

@@ -36,4 +36,19 @@ inline std::vector<float> white_noise(double amplitude, std::size_t n, std::uint
   return x;
 }
 
+// Decaying 1 kHz bursts every `period` seconds from `first`, over quiet noise: a metronome.
+inline std::vector<float> click_train(double sample_rate, double seconds, double period, double first) {
+  std::vector<float> x(std::size_t(sample_rate * seconds));
+  std::uint32_t state = 1;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    state = state * 1664525u + 1013904223u;
+    x[i] = 1e-3f * (float(state >> 8) / float(1u << 24) - 0.5f);
+    const double t = double(i) / sample_rate;
+    if (t < first) continue;
+    const double since = std::fmod(t - first, period);
+    x[i] += float(0.5 * std::exp(-since / 0.02) * std::sin(2.0 * M_PI * 1000.0 * t));
+  }
+  return x;
+}
+
 }  // namespace groovenet::testing

@@ -1,0 +1,50 @@
+#include "metrics/dance_evaluation.hpp"
+
+#include "metrics/beat_alignment.hpp"
+#include "metrics/kinetic_features.hpp"
+#include "metrics/onset_envelope.hpp"
+
+#include <cmath>
+
+namespace groovenet::metrics {
+
+MusicAnalysis analyse_music(const float* samples, std::size_t count, double sample_rate) {
+  MusicAnalysis music;
+  const OnsetSettings settings;
+  music.onset = onset_envelope(samples, count, sample_rate, settings);
+  music.onset_fps = settings.fps;
+  music.period = dominant_period(music.onset, music.onset_fps, kMinPeriodS, kMaxPeriodS);
+  music.beats = track_beats(music.onset, music.onset_fps);
+  return music;
+}
+
+ClipMetrics measure_clip(const JointPositions& motion, const MusicAnalysis& music, const std::vector<std::size_t>& foot_joints,
+                         const StabilityReference& reference) {
+  motion.require(8, "clip metrics");
+  ClipMetrics m;
+  m.seconds = double(motion.frames) / motion.fps;
+  m.stability = stability(motion, reference);
+  if (!m.stability.finite) return m;  // nothing else means anything on NaN poses
+  m.beat_align = beat_align_score(motion_beats(motion), music.beats.beats_s);
+  m.motion_period = dominant_period(kinematic_envelope(motion), motion.fps, kMinPeriodS, kMaxPeriodS);
+  m.tempo_match = period_matches(m.motion_period.period_s, music.period.period_s);
+  m.foot_skating = foot_skating(motion, foot_joints);
+  m.jerk = mean_jerk(motion);
+  return m;
+}
+
+Eigen::MatrixXd windowed_kinetic_features(const JointPositions& motion, double window_s) {
+  const auto window = std::size_t(std::lround(window_s * motion.fps));
+  std::vector<Eigen::VectorXd> rows;
+  for (std::size_t first = 0; window >= 8 && first + window / 2 <= motion.frames; first += window) {
+    const std::size_t frames = std::min(window, motion.frames - first);
+    if (frames < window / 2 || frames < 8) break;
+    const JointPositions part{motion.xyz + 3 * first * motion.joints, frames, motion.joints, motion.fps};
+    rows.push_back(kinetic_features(part));
+  }
+  Eigen::MatrixXd out(Eigen::Index(rows.size()), rows.empty() ? 0 : rows.front().size());
+  for (std::size_t i = 0; i < rows.size(); ++i) out.row(Eigen::Index(i)) = rows[i].transpose();
+  return out;
+}
+
+}  // namespace groovenet::metrics

@@ -1,0 +1,44 @@
+#include "time_stretch.hpp"
+
+#include "util/error.hpp"
+
+#include <rubberband/RubberBandStretcher.h>
+
+#include <algorithm>
+#include <string>
+
+namespace groovenet::cli {
+
+std::vector<float> change_tempo(const std::vector<float>& mono, double sample_rate, double tempo_factor) {
+  if (!(tempo_factor > 0.25 && tempo_factor < 4.0)) throw Error("tempo change: factor " + std::to_string(tempo_factor) + " is outside (0.25, 4)");
+  if (mono.empty()) return {};
+  using RubberBand::RubberBandStretcher;
+  const std::size_t block = 16384;
+  RubberBandStretcher stretcher(std::size_t(sample_rate), 1,
+                                RubberBandStretcher::OptionProcessOffline | RubberBandStretcher::OptionThreadingNever,
+                                1.0 / tempo_factor, 1.0);
+  stretcher.setExpectedInputDuration(mono.size());
+  stretcher.setMaxProcessSize(block);
+  for (std::size_t at = 0; at < mono.size(); at += block) {
+    const float* in = mono.data() + at;
+    stretcher.study(&in, std::min(block, mono.size() - at), at + block >= mono.size());
+  }
+  std::vector<float> out, chunk(block);
+  out.reserve(std::size_t(double(mono.size()) / tempo_factor) + block);
+  auto drain = [&] {
+    for (int available; (available = stretcher.available()) > 0;) {
+      float* buffer = chunk.data();
+      const std::size_t got = stretcher.retrieve(&buffer, std::min<std::size_t>(std::size_t(available), block));
+      out.insert(out.end(), chunk.begin(), chunk.begin() + std::ptrdiff_t(got));
+    }
+  };
+  for (std::size_t at = 0; at < mono.size(); at += block) {
+    const float* in = mono.data() + at;
+    stretcher.process(&in, std::min(block, mono.size() - at), at + block >= mono.size());
+    drain();
+  }
+  drain();
+  return out;
+}
+
+}  // namespace groovenet::cli
