@@ -1,0 +1,297 @@
+// `groovenet eval <tang-dir> -m <model.gnm> -o <report-dir>`: measures a model's dances against
+// real ones on songs it was not trained on (the validation takes and the songs without motion,
+// plus any --song), with the metrics of ../shared/notes/references.md, every figure beside its
+// baselines: the real motion, the real motion of another take set against the song, the model
+// driven by another song's descriptors, and the model with its context zeroed (the training
+// mean: a motion-only model). Also: stability over --long-seconds of generation per song, tempo
+// following when the song is played 10% faster and slower, and FID_k / Div_k against the real
+// data, beside the FID_k between two halves of the real data. Writes report.md, report.json and
+// report.html (tables and plots).
+#include "audio/descriptor_extractor.hpp"
+#include "audio_file.hpp"
+#include "commands.hpp"
+#include "dance/model_descriptors.hpp"
+#include "dance/performer.hpp"
+#include "evaluation_report.hpp"
+#include "metrics/dance_evaluation.hpp"
+#include "metrics/beat_alignment.hpp"
+#include "metrics/kinetic_features.hpp"
+#include "model_io.hpp"
+#include "motion/kinematics.hpp"
+#include "tang_take_cache.hpp"
+#include "tang_takes.hpp"
+#include "time_stretch.hpp"
+#include "util/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <memory>
+
+namespace groovenet::cli {
+namespace {
+namespace fs = std::filesystem;
+using metrics::JointPositions;
+
+struct EvalOptions {
+  std::string data, model, output;
+  std::vector<std::string> songs;  // extra audio files
+  double seconds = 120, long_seconds = 600, stretch = 0.10, window_s = 10.0;
+  int gibbs = 30;
+  std::uint32_t seed = 1;
+  std::string cache = default_cache_folder();
+  bool no_cache = false;
+};
+
+// Frame-major x y z per joint, metres: what the metrics read.
+struct Clip {
+  std::vector<float> xyz;
+  std::size_t joints = 0;
+  double fps = 0;
+  JointPositions view() const { return {xyz.data(), joints ? xyz.size() / (3 * joints) : 0, joints, fps}; }
+};
+
+Clip real_clip(const dance::DanceTake& take, double units_per_metre, double fps, std::size_t max_frames) {
+  const Eigen::MatrixXd p = motion::joint_positions(take.motion);  // 3J x frames, skeleton units
+  const std::size_t frames = std::min<std::size_t>(std::size_t(p.cols()), max_frames);
+  Clip clip{std::vector<float>(std::size_t(p.rows()) * frames), std::size_t(p.rows() / 3), fps};
+  for (std::size_t t = 0; t < frames; ++t)
+    for (Eigen::Index i = 0; i < p.rows(); ++i) clip.xyz[t * std::size_t(p.rows()) + std::size_t(i)] = float(p(i, Eigen::Index(t)) / units_per_metre);
+  return clip;
+}
+
+// The performer danced for `frames` frames; descriptor frame t comes from `frame(t)`.
+Clip perform(dance::Performer& performer, std::size_t frames, const std::function<const float*(std::size_t)>& frame) {
+  performer.reset();
+  Clip clip{std::vector<float>(), performer.joint_count(), performer.fps()};
+  clip.xyz.reserve(frames * 3 * clip.joints);
+  for (std::size_t t = 0; t < frames; ++t) {
+    const float* positions = performer.step(frame(t));
+    clip.xyz.insert(clip.xyz.end(), positions, positions + 3 * clip.joints);
+  }
+  return clip;
+}
+
+struct Song {
+  std::string name;
+  std::vector<float> descriptors;  // raw, frames x K
+  std::size_t frames = 0;
+  std::vector<float> audio;        // the span the descriptors cover
+  double sample_rate = 0;
+  metrics::MusicAnalysis music;
+  const dance::DanceTake* take = nullptr;  // real motion, when the song has some
+};
+
+Song make_song(std::string name, std::vector<float> audio, double sample_rate, const DescriptorConfig& model_config) {
+  Song song;
+  song.name = std::move(name);
+  DescriptorConfig config = model_config;
+  config.sample_rate = sample_rate;
+  song.descriptors = extract_descriptors(audio.data(), audio.size(), config);
+  song.frames = song.descriptors.size() / DescriptorConfig::size();
+  song.music = metrics::analyse_music(audio.data(), audio.size(), sample_rate);
+  song.audio = std::move(audio);
+  song.sample_rate = sample_rate;
+  if (song.frames < 50) throw Error(song.name + ": shorter than 2 seconds; too short to evaluate a dance on");
+  return song;
+}
+
+void run_eval(const EvalOptions& options) {
+  const ModelFile file = load_model_file(options.model);
+  DancerOptions dancer;
+  dancer.gibbs_iterations = options.gibbs;
+  dancer.seed = options.seed;
+  dance::Performer performer(file, options.model, dancer);
+  const DescriptorConfig config = dance::descriptor_config_for(file, options.model);
+  const double fps = performer.fps();
+  const std::size_t dimension = DescriptorConfig::size();
+  if (performer.descriptor_dimension() != dimension) throw Error(options.model + ": the model's descriptors are not the extractor's layout");
+
+  auto progress = [](const std::string& what, std::size_t done, std::size_t total) {
+    std::fprintf(stderr, "\reval: %-24s %zu/%zu", what.c_str(), done, total);
+    if (done == total) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  };
+  DescriptorConfig take_config = config;
+  const LoadedTakes takes = load_tang_takes(options.data, take_config, {}, progress, options.no_cache ? "" : options.cache);
+  const double units = performer.motion_block().units_per_metre;
+  std::vector<std::size_t> feet(performer.motion_block().foot_joints.begin(), performer.motion_block().foot_joints.end());
+
+  // The real data: every take, for the reference figures, stability bounds and FID_k.
+  std::vector<Clip> real_all;
+  for (const auto* set : {&takes.train, &takes.validation})
+    for (const auto& take : *set) real_all.push_back(real_clip(take, units, fps, std::size_t(-1)));
+  if (real_all.front().joints != performer.joint_count())
+    throw Error(options.model + ": its skeleton has " + std::to_string(performer.joint_count()) + " joints, the data's " +
+                std::to_string(real_all.front().joints) + "; was it trained on this data?");
+  std::vector<JointPositions> real_views;
+  for (const Clip& c : real_all) real_views.push_back(c.view());
+  const metrics::StabilityReference reference = metrics::stability_reference(real_views);
+
+  // The songs it was not trained on.
+  std::vector<Song> songs;
+  const TangFolders folders = list_tang_folders(options.data);
+  for (const auto& take : takes.validation) {
+    const MonoAudio audio = read_mono_audio((fs::path(options.data) / take.name / "audio.mp3").string());
+    const auto begin = std::size_t(std::lround(double(take.song_offset_frames) / fps * audio.sample_rate));
+    const auto end = std::min(audio.samples.size(), begin + std::size_t(std::lround(double(take.motion.frames.rows()) / fps * audio.sample_rate)));
+    songs.push_back(make_song(take.name, std::vector<float>(audio.samples.begin() + std::ptrdiff_t(begin), audio.samples.begin() + std::ptrdiff_t(end)),
+                              audio.sample_rate, config));
+    songs.back().take = &take;
+    progress("describing songs", songs.size(), takes.validation.size() + folders.songs_only.size() + options.songs.size());
+  }
+  std::vector<std::string> paths;
+  for (const auto& name : folders.songs_only) paths.push_back((fs::path(options.data) / name / "audio.mp3").string());
+  paths.insert(paths.end(), options.songs.begin(), options.songs.end());
+  for (const auto& path : paths) {
+    MonoAudio audio = read_mono_audio(path);
+    const fs::path p(path);
+    const std::string name = p.filename() == "audio.mp3" ? p.parent_path().filename().string() : p.filename().string();
+    songs.push_back(make_song(name, std::move(audio.samples), audio.sample_rate, config));
+    progress("describing songs", songs.size(), takes.validation.size() + paths.size());
+  }
+  if (songs.size() < 2) throw Error(options.data + ": the evaluation needs at least two songs");
+
+  std::vector<float> zero_context(file.metadata.audio.mean.begin(), file.metadata.audio.mean.begin() + std::ptrdiff_t(dimension));
+  const auto clip_frames = [&](const Song& s) { return std::min(s.frames, std::size_t(std::lround(options.seconds * fps))); };
+  const auto looped = [&](const Song& s) {
+    return [&s, dimension](std::size_t t) { return s.descriptors.data() + (t % s.frames) * dimension; };
+  };
+
+  EvaluationReport report;
+  report.model = options.model;
+  report.fps = fps;
+  report.gibbs = options.gibbs;
+  report.seconds = options.seconds;
+  report.long_seconds = options.long_seconds;
+  report.stretch = options.stretch;
+  Eigen::MatrixXd model_windows, other_windows, zero_windows;
+  auto append_rows = [](Eigen::MatrixXd& all, const Eigen::MatrixXd& rows) {
+    if (rows.rows() == 0) return;
+    Eigen::MatrixXd merged(all.rows() + rows.rows(), rows.cols());
+    if (all.rows()) merged.topRows(all.rows()) = all;
+    merged.bottomRows(rows.rows()) = rows;
+    all = std::move(merged);
+  };
+
+  for (std::size_t i = 0; i < songs.size(); ++i) {
+    const Song& song = songs[i];
+    const Song& other = songs[(i + 1) % songs.size()];
+    SongReport row;
+    row.name = song.name;
+    row.music_period_s = song.music.period.period_s;
+    row.music_bpm = song.music.beats.bpm;
+    const std::size_t frames = clip_frames(song);
+    row.seconds = double(frames) / fps;
+    auto measure = [&](const Clip& clip) { return metrics::measure_clip(clip.view(), song.music, feet, reference); };
+
+    std::fprintf(stderr, "eval: %s (%.0f s, music period %.3f s)\n", song.name.c_str(), row.seconds, row.music_period_s);
+    const Clip model = perform(performer, frames, looped(song));
+    row.conditions["model"] = measure(model);
+    append_rows(model_windows, metrics::windowed_kinetic_features(model.view(), options.window_s));
+    const Clip with_other = perform(performer, frames, looped(other));
+    row.conditions["model, another song's descriptors"] = measure(with_other);
+    append_rows(other_windows, metrics::windowed_kinetic_features(with_other.view(), options.window_s));
+    const Clip zero = perform(performer, frames, [&](std::size_t) { return zero_context.data(); });
+    row.conditions["model, context zeroed"] = measure(zero);
+    append_rows(zero_windows, metrics::windowed_kinetic_features(zero.view(), options.window_s));
+    // Autocorrelations for the report's plots: where their peaks fall is the tempo.
+    auto curve = [&](const std::string& name, const std::vector<double>& signal, double rate) {
+      const std::vector<double> r = metrics::autocorrelation(signal, std::size_t(metrics::kMaxPeriodS * rate) + 1);
+      ChartSeries series{name, {}, {}};
+      for (std::size_t lag = 0; lag < r.size(); ++lag) {
+        series.x.push_back(double(lag) / rate);
+        series.y.push_back(r[lag]);
+      }
+      row.autocorrelations.push_back(std::move(series));
+    };
+    curve("music: onset envelope", song.music.onset, song.music.onset_fps);
+    if (song.take) {
+      const Clip real = real_clip(*song.take, units, fps, frames);
+      row.conditions["real motion"] = measure(real);
+      curve("real motion: kinematic envelope", metrics::kinematic_envelope(real.view()), fps);
+    }
+    curve("model: kinematic envelope", metrics::kinematic_envelope(model.view()), fps);
+    // The real motion of another take with motion, set against this song.
+    for (std::size_t k = 1; k < songs.size(); ++k) {
+      const Song& donor = songs[(i + k) % songs.size()];
+      if (!donor.take) continue;
+      row.conditions["real motion of another take"] = measure(real_clip(*donor.take, units, fps, frames));
+      break;
+    }
+
+    // Stability over a long run: the song looped.
+    const Clip long_run = perform(performer, std::size_t(std::lround(options.long_seconds * fps)), looped(song));
+    row.long_run = metrics::stability(long_run.view(), reference);
+    std::vector<double> energy = metrics::motion_energy(long_run.view());
+    row.long_run_energy_median = energy.empty() ? 0 : [&] { std::nth_element(energy.begin(), energy.begin() + std::ptrdiff_t(energy.size() / 2), energy.end()); return energy[energy.size() / 2]; }();
+
+    // Tempo following: the same song faster and slower.
+    for (const double factor : {1.0 + options.stretch, 1.0 - options.stretch}) {
+      const Song stretched = make_song(song.name, change_tempo(song.audio, song.sample_rate, factor), song.sample_rate, config);
+      const Clip dance = perform(performer, clip_frames(stretched), looped(stretched));
+      TempoChange change;
+      change.factor = factor;
+      change.music_period_s = stretched.music.period.period_s;
+      change.motion_period_s = metrics::measure_clip(dance.view(), stretched.music, feet, reference).motion_period.period_s;
+      row.tempo_changes.push_back(change);
+    }
+    report.songs.push_back(std::move(row));
+  }
+
+  // FID_k and Div_k against the real data, normalised by the real data's statistics.
+  Eigen::MatrixXd real_windows, half_a, half_b;
+  for (std::size_t i = 0; i < real_all.size(); ++i) {
+    const Eigen::MatrixXd rows = metrics::windowed_kinetic_features(real_all[i].view(), options.window_s);
+    append_rows(real_windows, rows);
+    append_rows(i % 2 == 0 ? half_a : half_b, rows);
+  }
+  const metrics::FeatureNormaliser normaliser(real_windows);
+  auto fid = [&](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return metrics::frechet_distance(normaliser.apply(a), normaliser.apply(b)); };
+  auto div = [&](const Eigen::MatrixXd& a) { return metrics::diversity(normaliser.apply(a)); };
+  report.distributions = {
+      {"real motion, one half of the takes vs the other", fid(half_a, half_b), div(half_a), std::size_t(half_a.rows())},
+      {"model", fid(real_windows, model_windows), div(model_windows), std::size_t(model_windows.rows())},
+      {"model, another song's descriptors", fid(real_windows, other_windows), div(other_windows), std::size_t(other_windows.rows())},
+      {"model, context zeroed", fid(real_windows, zero_windows), div(zero_windows), std::size_t(zero_windows.rows())},
+  };
+  report.real_diversity = div(real_windows);
+  report.real_windows = std::size_t(real_windows.rows());
+  double skating = 0, jerk = 0;
+  for (const JointPositions& v : real_views) {
+    skating += metrics::foot_skating(v, feet);
+    jerk += metrics::mean_jerk(v);
+  }
+  report.real_foot_skating = skating / double(real_views.size());
+  report.real_jerk = jerk / double(real_views.size());
+  report.real_median_energy = reference.median_energy;
+
+  write_evaluation_report(options.output, report);
+  std::fprintf(stderr, "eval: wrote %s/report.md, report.json, report.html\n", options.output.c_str());
+  std::fputs(evaluation_summary_markdown(report).c_str(), stdout);
+}
+
+void register_eval(CLI::App& app) {
+  auto options = std::make_shared<EvalOptions>();
+  CLI::App* command = app.add_subcommand("eval", "Measure a model's dances on unheard songs against real motion and baselines");
+  command->add_option("data", options->data, "the Tang data folder (DANCE_* takes)")->required()->check(CLI::ExistingDirectory);
+  command->add_option("-m,--model", options->model, "model file (.gnm)")->required();
+  command->add_option("-o,--output", options->output, "report folder to write")->required();
+  command->add_option("--song", options->songs, "more songs to evaluate on (audio files)");
+  command->add_option("--seconds", options->seconds, "clip length per song and condition, seconds")->capture_default_str();
+  command->add_option("--long-seconds", options->long_seconds, "length of the stability run per song, seconds")->capture_default_str();
+  command->add_option("--stretch", options->stretch, "tempo change for the tempo-following test (0.1 = +-10%)")->capture_default_str();
+  command->add_option("--window", options->window_s, "window of the kinetic features for FID_k, seconds")->capture_default_str();
+  command->add_option("--gibbs", options->gibbs, "Gibbs iterations per frame")->check(CLI::PositiveNumber)->capture_default_str();
+  command->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  command->add_option("--cache", options->cache, "folder of the cache of fitted takes and descriptors")->capture_default_str();
+  command->add_flag("--no-cache", options->no_cache, "fit and describe every take again, and store nothing");
+  command->callback([options] { run_eval(*options); });
+}
+}  // namespace
+
+GROOVENET_COMMAND(register_eval);
+
+}  // namespace groovenet::cli

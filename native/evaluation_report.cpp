@@ -1,0 +1,212 @@
+#include "evaluation_report.hpp"
+
+#include "text_files.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace groovenet::cli {
+namespace {
+using json = nlohmann::json;
+
+struct Table {
+  std::string title;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+std::string fixed(double value, int digits) {
+  if (!std::isfinite(value)) return "—";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+  return buffer;
+}
+
+std::string markdown(const Table& table) {
+  std::string out = "### " + table.title + "\n\n|";
+  for (const auto& h : table.header) out += " " + h + " |";
+  out += "\n|";
+  for (std::size_t i = 0; i < table.header.size(); ++i) out += i == 0 ? "---|" : "---:|";
+  out += "\n";
+  for (const auto& row : table.rows) {
+    out += "|";
+    for (const auto& cell : row) out += " " + cell + " |";
+    out += "\n";
+  }
+  return out + "\n";
+}
+
+std::string escape_html(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string html(const Table& table) {
+  std::string out = "<h3>" + escape_html(table.title) + "</h3>\n<table><tr>";
+  for (const auto& h : table.header) out += "<th>" + escape_html(h) + "</th>";
+  out += "</tr>\n";
+  for (const auto& row : table.rows) {
+    out += "<tr>";
+    for (const auto& cell : row) out += "<td>" + escape_html(cell) + "</td>";
+    out += "</tr>\n";
+  }
+  return out + "</table>\n";
+}
+
+double ratio(double value, double reference) { return reference > 0 ? value / reference : NAN; }
+
+std::vector<Table> tables(const EvaluationReport& report) {
+  std::vector<Table> out;
+  Table summary{"Summary over the unheard songs",
+                {"condition", "songs", "tempo matches", "Beat Align Score", "foot skating (m/s)", "× real data", "jerk (m/s³)", "× real data"},
+                {}};
+  for (const std::string& condition : evaluation_conditions()) {
+    int songs = 0, matches = 0;
+    double bas = 0, skating = 0, jerk = 0;
+    for (const SongReport& song : report.songs) {
+      const auto it = song.conditions.find(condition);
+      if (it == song.conditions.end()) continue;
+      ++songs;
+      matches += it->second.tempo_match ? 1 : 0;
+      bas += it->second.beat_align;
+      skating += it->second.foot_skating;
+      jerk += it->second.jerk;
+    }
+    if (songs == 0) continue;
+    summary.rows.push_back({condition, std::to_string(songs), std::to_string(matches) + " / " + std::to_string(songs), fixed(bas / songs, 3),
+                            fixed(skating / songs, 3), fixed(ratio(skating / songs, report.real_foot_skating), 2), fixed(jerk / songs, 1),
+                            fixed(ratio(jerk / songs, report.real_jerk), 2)});
+  }
+  summary.rows.push_back({"real data, all 38 takes (reference)", "—", "—", "—", fixed(report.real_foot_skating, 3), "1.00",
+                          fixed(report.real_jerk, 1), "1.00"});
+  out.push_back(summary);
+
+  Table tempo{"Tempo following when the song is played faster or slower (follows: within 3% of the unchanged period / factor)",
+              {"song", "tempo factor", "music period (s)", "changed", "motion period (s)", "changed", "expected", "follows"},
+              {}};
+  int follows = 0, changes = 0;
+  for (const SongReport& song : report.songs) {
+    const double motion = song.conditions.at("model").motion_period.period_s;
+    for (const TempoChange& c : song.tempo_changes) {
+      const bool ok = follows_tempo(c.motion_period_s, motion, c.factor);
+      follows += ok ? 1 : 0;
+      ++changes;
+      tempo.rows.push_back({song.name, fixed(c.factor, 2), fixed(song.music_period_s, 3), fixed(c.music_period_s, 3), fixed(motion, 3),
+                            fixed(c.motion_period_s, 3), fixed(motion / c.factor, 3), ok ? "yes" : "no"});
+    }
+  }
+  tempo.title += ": " + std::to_string(follows) + " of " + std::to_string(changes);
+  out.push_back(tempo);
+
+  Table stability{"Stability over " + fixed(report.long_seconds / 60, 0) + " minutes of generation per song (freezing: energy under 10% of the real median for over 2 s)",
+                  {"song", "finite", "joint-frames out of the real range", "longest freeze (s)", "median energy (m/s)", "stable"},
+                  {}};
+  for (const SongReport& song : report.songs) {
+    stability.rows.push_back({song.name, song.long_run.finite ? "yes" : "NO", fixed(100 * song.long_run.out_of_range_fraction, 2) + "%",
+                              fixed(song.long_run.longest_freeze_s, 2), fixed(song.long_run_energy_median, 3),
+                              song.long_run.stable() ? "yes" : "NO"});
+  }
+  out.push_back(stability);
+
+  Table distribution{"FID_k and Div_k of kinetic features (" + std::to_string(report.real_windows) + " windows of the real data; Div_k of the real data " +
+                         fixed(report.real_diversity, 2) + ")",
+                     {"set against the real data", "windows", "FID_k", "Div_k"},
+                     {}};
+  for (const DistributionRow& row : report.distributions)
+    distribution.rows.push_back({row.name, std::to_string(row.windows), fixed(row.fid, 2), fixed(row.diversity, 2)});
+  out.push_back(distribution);
+
+  Table songs{"Per song and condition", {"song", "music period (s)", "music BPM", "condition", "motion period (s)", "tempo match", "BAS", "foot skating", "jerk"}, {}};
+  for (const SongReport& song : report.songs) {
+    for (const std::string& condition : evaluation_conditions()) {
+      const auto it = song.conditions.find(condition);
+      if (it == song.conditions.end()) continue;
+      const metrics::ClipMetrics& m = it->second;
+      songs.rows.push_back({song.name, fixed(song.music_period_s, 3), fixed(song.music_bpm, 1), condition, fixed(m.motion_period.period_s, 3),
+                            m.tempo_match ? "yes" : "no", fixed(m.beat_align, 3), fixed(m.foot_skating, 3), fixed(m.jerk, 1)});
+    }
+  }
+  out.push_back(songs);
+  return out;
+}
+
+json clip_json(const metrics::ClipMetrics& m) {
+  return {{"seconds", m.seconds}, {"beat_align_score", m.beat_align}, {"motion_period_s", m.motion_period.period_s},
+          {"motion_period_strength", m.motion_period.strength}, {"tempo_match", m.tempo_match}, {"foot_skating_m_per_s", m.foot_skating},
+          {"jerk_m_per_s3", m.jerk}, {"finite", m.stability.finite}, {"out_of_range_fraction", m.stability.out_of_range_fraction},
+          {"longest_freeze_s", m.stability.longest_freeze_s}};
+}
+
+std::string header(const EvaluationReport& report) {
+  return "Model `" + report.model + "`, " + fixed(report.fps, 0) + " fps, " + std::to_string(report.gibbs) + " Gibbs iterations per frame; clips of up to " +
+         fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + fixed(100 * report.stretch, 0) + "%.\n\n";
+}
+}  // namespace
+
+const std::vector<std::string>& evaluation_conditions() {
+  static const std::vector<std::string> names = {"real motion", "real motion of another take", "model", "model, another song's descriptors",
+                                                 "model, context zeroed"};
+  return names;
+}
+
+bool follows_tempo(double changed_period, double unchanged_period, double factor, double tolerance) {
+  if (!(changed_period > 0) || !(unchanged_period > 0) || !(factor > 0)) return false;
+  return std::abs(changed_period * factor / unchanged_period - 1.0) <= tolerance;
+}
+
+std::string evaluation_summary_markdown(const EvaluationReport& report) {
+  std::string out = "# Evaluation\n\n" + header(report);
+  for (const Table& table : tables(report)) out += markdown(table);
+  return out;
+}
+
+void write_evaluation_report(const std::string& folder, const EvaluationReport& report) {
+  namespace fs = std::filesystem;
+  fs::create_directories(folder);
+  write_file_atomically((fs::path(folder) / "report.md").string(), evaluation_summary_markdown(report));
+
+  json j = {{"model", report.model}, {"fps", report.fps}, {"gibbs", report.gibbs}, {"seconds", report.seconds},
+            {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"real_foot_skating_m_per_s", report.real_foot_skating},
+            {"real_jerk_m_per_s3", report.real_jerk}, {"real_median_energy_m_per_s", report.real_median_energy},
+            {"real_diversity", report.real_diversity}, {"real_windows", report.real_windows}, {"songs", json::array()}, {"distributions", json::array()}};
+  for (const SongReport& song : report.songs) {
+    json s = {{"name", song.name}, {"seconds", song.seconds}, {"music_period_s", song.music_period_s}, {"music_bpm", song.music_bpm},
+              {"conditions", json::object()}, {"tempo_changes", json::array()},
+              {"long_run", {{"finite", song.long_run.finite}, {"out_of_range_fraction", song.long_run.out_of_range_fraction},
+                            {"longest_freeze_s", song.long_run.longest_freeze_s}, {"median_energy_m_per_s", song.long_run_energy_median},
+                            {"stable", song.long_run.stable()}}}};
+    for (const auto& [name, m] : song.conditions) s["conditions"][name] = clip_json(m);
+    for (const TempoChange& c : song.tempo_changes)
+      s["tempo_changes"].push_back({{"factor", c.factor}, {"music_period_s", c.music_period_s}, {"motion_period_s", c.motion_period_s}});
+    j["songs"].push_back(s);
+  }
+  for (const DistributionRow& row : report.distributions)
+    j["distributions"].push_back({{"name", row.name}, {"fid_k", row.fid}, {"div_k", row.diversity}, {"windows", row.windows}});
+  write_file_atomically((fs::path(folder) / "report.json").string(), j.dump(1) + "\n");
+
+  std::string page =
+      "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>GrooveNet evaluation</title>\n"
+      "<style>body{font:14px system-ui,sans-serif;margin:2em;max-width:1100px}table{border-collapse:collapse;margin-bottom:1.5em}"
+      "td,th{border:1px solid #ccc;padding:3px 8px;text-align:right}td:first-child,th:first-child{text-align:left}"
+      "svg{max-width:100%;height:auto}</style></head><body>\n<h1>Evaluation</h1>\n<p>" +
+      escape_html(header(report)) + "</p>\n";
+  for (const Table& table : tables(report)) page += html(table);
+  page += "<h2>Periodicity per song</h2>\n<p>Autocorrelation of the music's onset envelope and of the motion's kinematic envelope over lags up to " +
+          fixed(metrics::kMaxPeriodS, 0) + " s: a dance that follows the music peaks where the music does (or at twice or half its lag).</p>\n";
+  for (const SongReport& song : report.songs) page += line_chart_svg(song.name + ": autocorrelation", "lag (s)", song.autocorrelations) + "\n";
+  page += "</body></html>\n";
+  write_file_atomically((fs::path(folder) / "report.html").string(), page);
+}
+
+}  // namespace groovenet::cli

@@ -1,0 +1,54 @@
+#pragma once
+// The figures `groovenet eval` measures, and how they are written: report.md (tables a person
+// reads), report.json (every figure, for scripts) and report.html (the tables and the plots).
+#include "line_chart_svg.hpp"
+#include "metrics/dance_evaluation.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace groovenet::cli {
+
+struct TempoChange {
+  double factor = 1;            // tempo factor of the song (1.1: 10% faster)
+  double music_period_s = 0;    // of the changed song
+  double motion_period_s = 0;   // of the dance to it
+};
+
+struct SongReport {
+  std::string name;
+  double seconds = 0, music_period_s = 0, music_bpm = 0;
+  std::map<std::string, metrics::ClipMetrics> conditions;  // by condition name
+  metrics::StabilityReport long_run;
+  double long_run_energy_median = 0;
+  std::vector<TempoChange> tempo_changes;
+  std::vector<ChartSeries> autocorrelations;
+};
+
+struct DistributionRow {
+  std::string name;
+  double fid = 0, diversity = 0;
+  std::size_t windows = 0;
+};
+
+struct EvaluationReport {
+  std::string model;
+  double fps = 0, seconds = 0, long_seconds = 0, stretch = 0;
+  int gibbs = 0;
+  std::vector<SongReport> songs;
+  std::vector<DistributionRow> distributions;
+  double real_diversity = 0, real_foot_skating = 0, real_jerk = 0, real_median_energy = 0;
+  std::size_t real_windows = 0;
+};
+
+// The condition names, in table order.
+const std::vector<std::string>& evaluation_conditions();
+// A period that follows a tempo change: within 3% of the unchanged period / factor.
+bool follows_tempo(double changed_period, double unchanged_period, double factor, double tolerance = 0.03);
+
+std::string evaluation_summary_markdown(const EvaluationReport& report);
+// Writes report.md, report.json and report.html under folder (created), each atomically.
+void write_evaluation_report(const std::string& folder, const EvaluationReport& report);
+
+}  // namespace groovenet::cli
