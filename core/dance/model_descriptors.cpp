@@ -35,4 +35,20 @@ void store_descriptor_config(const DescriptorConfig& config, ModelFile& file) {
   file.metadata.provenance["lowpass_hz"] = config.lowpass_hz;
 }
 
+namespace {
+constexpr const char* kRunningSeconds = "context_running_seconds";
+}
+
+double context_running_seconds(const ModelFile& file) {
+  const auto& provenance = file.metadata.provenance;
+  if (!provenance.is_object() || !provenance.contains(kRunningSeconds)) return 0.0;
+  const auto& value = provenance[kRunningSeconds];
+  if (!value.is_number() || !(value.get<double>() >= 0)) throw Error(std::string("model: provenance.") + kRunningSeconds + " must be a number >= 0");
+  return value.get<double>();
+}
+
+void store_context_running_seconds(double seconds, ModelFile& file) {
+  if (seconds > 0) file.metadata.provenance[kRunningSeconds] = seconds;
+}
+
 }  // namespace groovenet::dance

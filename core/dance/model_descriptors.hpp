@@ -22,4 +22,9 @@ DescriptorConfig descriptor_config_for(const ModelFile& file, const std::string&
 // Stores the settings in the provenance header entry (the inverse of the above).
 void store_descriptor_config(const DescriptorConfig& config, ModelFile& file);
 
+// The time constant of the running (per-song) context normalisation, seconds; 0 when the model
+// uses the training set's fixed statistics (context_normaliser.hpp).
+double context_running_seconds(const ModelFile& file);
+void store_context_running_seconds(double seconds, ModelFile& file);
+
 }  // namespace groovenet::dance

@@ -1,5 +1,6 @@
 #include "dance/performer.hpp"
 
+#include "dance/model_descriptors.hpp"
 #include "motion/kinematics.hpp"
 #include "util/error.hpp"
 
@@ -16,6 +17,18 @@ Eigen::VectorXf statistics(const std::vector<float>& values, std::size_t expecte
   }
   return Eigen::Map<const Eigen::VectorXf>(values.data(), Eigen::Index(values.size()));
 }
+// The context is the descriptors and the constant unit (model_descriptors.hpp).
+ContextNormaliser make_context_normaliser(const ModelFile& file, const std::string& source) {
+  const FcrbmDims& dims = file.model.dims;
+  const std::size_t context = dims.label_mode() ? 0 : std::size_t(dims.context);
+  if (context == 1) throw Error(source + ": a context of one unit leaves no room for descriptors");
+  const auto descriptors = Eigen::Index(context ? context - 1 : 0);
+  Eigen::VectorXf mean = statistics(file.metadata.audio.mean, context, "audio normaliser mean", source, 0.0f).head(descriptors);
+  Eigen::VectorXf deviation = statistics(file.metadata.audio.std, context, "audio normaliser std", source, 1.0f).head(descriptors);
+  if ((deviation.array() <= 0).any()) throw Error(source + ": an audio normaliser std is not positive");
+  return ContextNormaliser(std::move(mean), std::move(deviation), context_running_seconds(file) * file.metadata.fps);
+}
+
 DancerOptions with_pose_limit(DancerOptions options) {
   if (options.pose_limit == 0) options.pose_limit = kPerformerLimit;
   return options;
@@ -27,7 +40,8 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
       labels_(file.model.dims.labels),
       block_(motion_block_from_json(file.metadata.skeleton, source)),
       dancer_(file.model, with_pose_limit(options)),
-      decoder_(block_.representation, 1.0 / file.metadata.fps) {
+      decoder_(block_.representation, 1.0 / file.metadata.fps),
+      context_normaliser_(make_context_normaliser(file, source)) {
   const FcrbmDims& dims = file.model.dims;
   if (std::size_t(dims.visible) != block_.representation.dimension()) {
     throw Error(source + ": the FCRBM has " + std::to_string(dims.visible) + " visible units, the motion representation " +
@@ -40,14 +54,8 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   const std::size_t visible = std::size_t(dims.visible);
   motion_mean_ = statistics(file.metadata.motion.mean, visible, "motion normaliser mean", source, 0.0f);
   motion_std_ = statistics(file.metadata.motion.std, visible, "motion normaliser std", source, 1.0f);
-  // The context is the descriptors and the constant unit (model_descriptors.hpp).
-  const std::size_t context = dims.label_mode() ? 0 : std::size_t(dims.context);
-  if (context == 1) throw Error(source + ": a context of one unit leaves no room for descriptors");
-  const std::size_t descriptors = context ? context - 1 : 0;
-  audio_mean_ = statistics(file.metadata.audio.mean, context, "audio normaliser mean", source, 0.0f).head(Eigen::Index(descriptors));
-  audio_std_ = statistics(file.metadata.audio.std, context, "audio normaliser std", source, 1.0f).head(Eigen::Index(descriptors));
-  if ((motion_std_.array() <= 0).any() || (audio_std_.array() <= 0).any()) throw Error(source + ": a normaliser std is not positive");
-  context_.resize(Eigen::Index(context));
+  if ((motion_std_.array() <= 0).any()) throw Error(source + ": a motion normaliser std is not positive");
+  context_.resize(dims.label_mode() ? 0 : Eigen::Index(dims.context));
   features_.resize(dims.visible);
   channels_.resize(Eigen::Index(skeleton().channel_count()));
   positions_.resize(3, Eigen::Index(joint_count()));
@@ -60,16 +68,15 @@ void Performer::reset() {
   const Eigen::MatrixXf history = block_.seed_history.rightCols(order);
   dancer_.seed_history(history.data(), int(order));
   decoder_.reset(motion::RootState{});
+  context_normaliser_.reset();
 }
 
 const float* Performer::step(const float* descriptors) {
   if (labels_ > 0) throw Error("performer: this model is driven by labels, not descriptors");
-  for (Eigen::Index k = 0; k < audio_mean_.size(); ++k) {
-    // A non-finite descriptor (it should not happen) must not poison the history forever.
-    const float x = std::isfinite(descriptors[k]) ? descriptors[k] : audio_mean_[k];
-    context_[k] = std::clamp((x - audio_mean_[k]) / audio_std_[k], -kPerformerLimit, kPerformerLimit);
-  }
-  context_[audio_mean_.size()] = 1.0f;
+  // A non-finite descriptor (it should not happen) must not poison the history forever: the
+  // normaliser reads it as the mean.
+  context_normaliser_.apply(descriptors, context_.data(), kPerformerLimit);
+  context_[context_normaliser_.dimension()] = 1.0f;
   return finish(dancer_.step(context_.data()));
 }
 

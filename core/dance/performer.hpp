@@ -1,9 +1,10 @@
 #pragma once
 // A trained model dancing: raw descriptor frames in (exactly what the extractor emits), global
-// joint positions out, one model frame per call. It chains the audio normaliser, the FCRBM
+// joint positions out, one model frame per call. It chains the context normaliser (context_normaliser.hpp), the FCRBM
 // Dancer (context: the z-scored descriptors and a constant 1), the motion normaliser's inverse, the representation's streaming decoder (which
 // integrates the root's velocities) and forward kinematics. The CLI's `generate` and the page
 // run this same object. Everything is allocated in the constructor; step() allocates nothing.
+#include "dance/context_normaliser.hpp"
 #include "dance/motion_block.hpp"
 #include "model/dancer.hpp"
 #include "model/model_file.hpp"
@@ -17,7 +18,7 @@ namespace groovenet::dance {
 // Descriptors are clipped to this many training standard deviations, and so are generated poses
 // before they join the history (DancerOptions::pose_limit): music unlike the training songs, or
 // a weak model, then bends the dance instead of blowing it up.
-constexpr float kPerformerLimit = 5.0f;
+constexpr float kPerformerLimit = kContextLimit;
 
 class Performer {
  public:
@@ -28,7 +29,8 @@ class Performer {
 
   double fps() const { return fps_; }
   std::size_t joint_count() const { return block_.representation.skeleton().joint_count(); }
-  std::size_t descriptor_dimension() const { return std::size_t(audio_mean_.size()); }
+  std::size_t descriptor_dimension() const { return std::size_t(context_normaliser_.dimension()); }
+  const ContextNormaliser& context_normaliser() const { return context_normaliser_; }
   int label_count() const { return labels_; }
   const motion::Skeleton& skeleton() const { return block_.representation.skeleton(); }
   const MotionBlock& motion_block() const { return block_; }
@@ -54,7 +56,8 @@ class Performer {
   double fps_;
   int labels_;
   MotionBlock block_;
-  Eigen::VectorXf motion_mean_, motion_std_, audio_mean_, audio_std_;
+  Eigen::VectorXf motion_mean_, motion_std_;
+  ContextNormaliser context_normaliser_;
   Dancer dancer_;
   motion::PoseDecoder decoder_;
   Eigen::VectorXf context_;

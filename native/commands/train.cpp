@@ -36,6 +36,7 @@ struct TrainCommandOptions {
   FcrbmDims dims{0, 200, 200, 200, 200, 12, 0, 0};
   TrainingOptions training;
   bool per_song_context = false;
+  double running_context_seconds = 0;
   std::string cache = default_cache_folder();
   bool no_cache = false;
   int validation_iterations = 10;
@@ -61,6 +62,9 @@ void run_train(const TrainCommandOptions& options) {
   LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress, options.no_cache ? "" : options.cache);
   dance::TrainingSetOptions set_options;
   set_options.per_song_context = options.per_song_context;
+  set_options.running_context_seconds = options.running_context_seconds;
+  set_options.fps = descriptors.fps;
+  if (options.per_song_context && options.running_context_seconds > 0) throw Error("train: --per-song-context and --running-context exclude each other");
   set_options.foot_joints = takes.foot_joints;
   const dance::TrainingSet set = dance::build_training_set(takes.train, takes.validation, options.dims.order, set_options);
 
@@ -86,6 +90,7 @@ void run_train(const TrainCommandOptions& options) {
                               {"per_song_context", options.per_song_context},
                               {"groovenet_version", version()}};
   dance::store_descriptor_config(descriptors, file);
+  dance::store_context_running_seconds(options.running_context_seconds, file);
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
 
   nlohmann::json curve = nlohmann::json::array();
@@ -184,6 +189,9 @@ void register_train(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes and descriptors")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit and describe every take again, and store nothing");
+  command->add_option("--running-context", options->running_context_seconds,
+                      "normalise each song's descriptors by running statistics with this time constant, seconds (0 = the training set's)")
+      ->capture_default_str();
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
   command->callback([options] { run_train(*options); });
 }
