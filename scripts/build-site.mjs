@@ -2,9 +2,16 @@
 // Assembles the static site: web/ as it is, the WASM modules and their JS facade under wasm/,
 // Three.js from node_modules under vendor/three/, and the shipped models under models/. The
 // result is a folder of static files that any static host can serve.
-//   node scripts/build-site.mjs [--wasm-dir build/wasm/wasm] [--out build/wasm/site]
+// With esbuild (Debian's `esbuild`, which scripts/setup installs) the page's modules, Three.js and
+// the WASM loader are bundled, tree-shaken and minified into main.js, and the worklet with its
+// loader into audio/descriptor-worklet.js; the sources they came from are left out. --no-bundle
+// (or no esbuild) copies the modules as they are. Also writes files.json (every file, for the
+// service worker sw.js, whose VERSION becomes a hash of the site).
+//   node scripts/build-site.mjs [--wasm-dir build/wasm/wasm] [--out build/wasm/site] [--no-bundle]
 // The WASM build runs it as its `site` target.
-import { cpSync, existsSync, mkdirSync, readdirSync, rmSync, renameSync, statSync, writeFileSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
+import { createHash } from 'node:crypto';
+import { cpSync, existsSync, mkdirSync, readdirSync, readFileSync, rmSync, renameSync, statSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
@@ -14,6 +21,7 @@ const { values } = parseArgs({
   options: {
     'wasm-dir': { type: 'string', default: path.join(root, 'build', 'wasm', 'wasm') },
     out: { type: 'string', default: path.join(root, 'build', 'wasm', 'site') },
+    'no-bundle': { type: 'boolean', default: false },
   },
 });
 const out = path.resolve(values.out);
@@ -50,6 +58,40 @@ if (existsSync(path.join(root, 'models'))) {
   }
 }
 writeFileSync(path.join(staging, 'models', 'index.json'), `${JSON.stringify(models, null, 1)}\n`);
+
+function findEsbuild() {
+  for (const candidate of [process.env.ESBUILD, '/usr/bin/esbuild', path.join(root, 'node_modules', '.bin', 'esbuild')]) {
+    if (candidate && existsSync(candidate)) return candidate;
+  }
+  return null;
+}
+const esbuild = values['no-bundle'] ? null : findEsbuild();
+if (!esbuild && !values['no-bundle']) console.warn('build-site: esbuild not found (scripts/setup installs it): the site is not bundled or minified');
+if (esbuild) {
+  // Emscripten's loader names node's modules for its node branch, which the page never takes.
+  const nodeModules = ['fs', 'path', 'crypto', 'url', 'module', 'worker_threads'].map((m) => `--external:${m}`);
+  const bundle = (entry, outfile) => execFileSync(esbuild, [path.join(staging, entry), '--bundle', '--minify', '--format=esm',
+    '--target=es2020,chrome100', '--legal-comments=none', '--log-level=warning', ...nodeModules, `--outfile=${path.join(staging, outfile)}.bundle`], { stdio: 'inherit' });
+  bundle('main.js', 'main.js');
+  bundle('audio/descriptor-worklet.js', 'audio/descriptor-worklet.js');
+  for (const file of ['main.js', 'audio/descriptor-worklet.js']) renameSync(path.join(staging, `${file}.bundle`), path.join(staging, file));
+  // What the bundles hold need not be served.
+  for (const part of ['scene', 'dance', 'hud', 'audio/engine.js', 'wasm-loader.js', 'wasm/groovenet.mjs', 'wasm/groovenet-worklet.mjs',
+    'wasm/groovenet.js', 'vendor/three/three.module.js', 'vendor/three/three.core.js']) rmSync(path.join(staging, part), { recursive: true, force: true });
+}
+
+// files.json and the service worker's version: every file, and a hash of them all.
+function listFiles(dir, prefix = '') {
+  return readdirSync(dir, { withFileTypes: true }).sort((a, b) => a.name.localeCompare(b.name)).flatMap((entry) =>
+    entry.isDirectory() ? listFiles(path.join(dir, entry.name), `${prefix}${entry.name}/`) : [`${prefix}${entry.name}`]);
+}
+const files = listFiles(staging).filter((file) => file !== 'sw.js');
+const hash = createHash('sha256');
+for (const file of files) hash.update(file).update(readFileSync(path.join(staging, file)));
+const version = hash.digest('hex').slice(0, 16);
+writeFileSync(path.join(staging, 'files.json'), `${JSON.stringify({ version, bundled: Boolean(esbuild), files }, null, 1)}\n`);
+const sw = path.join(staging, 'sw.js');
+writeFileSync(sw, readFileSync(sw, 'utf8').replace("const VERSION = 'dev';", `const VERSION = '${version}';`));
 rmSync(out, { recursive: true, force: true });
 renameSync(staging, out);
 console.log(`build-site: ${out}`);

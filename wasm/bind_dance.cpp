@@ -2,6 +2,8 @@
 // JS writes a descriptor frame into inputView() (a view of C++-owned memory), calls step(), and
 // reads joint positions from positionsView(). Views go stale when memory grows: ask for fresh
 // ones after any call that may allocate (construction, bvh()); step() never allocates.
+// A label-mode model (labelCount > 0) is stepped with stepLabel(label) instead: the label picks
+// the dance pattern (labelNamesJson() names them), the music then only sets the frame clock.
 #include "dance/model_descriptors.hpp"
 #include "dance/performer.hpp"
 #include "js_error.hpp"
@@ -31,7 +33,18 @@ class PagePerformer {
     options.gibbs_iterations = gibbs;
     options.seed = seed;
     performer_ = std::make_unique<dance::Performer>(file, "model", options);
-    if (!file.model.dims.label_mode()) config_ = dance::descriptor_config_for(file, "model");
+    if (!file.model.dims.label_mode()) {
+      config_ = dance::descriptor_config_for(file, "model");
+    } else {
+      // A label-mode model takes no descriptors: the page still analyses the music (for the HUD
+      // and for the frame clock), with the settings the model's training recorded, if any.
+      config_.fps = file.metadata.fps;
+      config_.window_seconds = file.metadata.provenance.value("descriptor_window_seconds", config_.window_seconds);
+      config_.lowpass_hz = file.metadata.provenance.value("lowpass_hz", config_.lowpass_hz);
+    }
+    // One name per pattern label: the model's own, else "pattern 1" ... "pattern n".
+    for (int i = 0; i < file.model.dims.labels; ++i)
+      label_names_.push_back(file.metadata.label_names.empty() ? "pattern " + std::to_string(i + 1) : file.metadata.label_names[std::size_t(i)]);
     input_.assign(performer_->descriptor_dimension(), 0.0f);
     channels_ = performer_->skeleton().channel_count();
     recording_.assign(kRecordedFramesMax * channels_, 0.0);
@@ -81,6 +94,7 @@ class PagePerformer {
   int gibbs() const { return performer_->options().gibbs_iterations; }
   double units_per_metre() const { return performer_->motion_block().units_per_metre; }
   std::string skeleton_json() const { return skeleton_json_; }
+  std::string label_names_json() const { return nlohmann::json(label_names_).dump(); }
   double window_seconds() const { return config_.window_seconds; }
   double lowpass_hz() const { return config_.lowpass_hz; }
   std::size_t recorded_frames() const { return std::min(recorded_, kRecordedFramesMax); }
@@ -104,6 +118,7 @@ class PagePerformer {
   std::vector<double> recording_;  // a ring of kRecordedFramesMax frames
   std::size_t recorded_ = 0;
   std::string skeleton_json_;
+  std::vector<std::string> label_names_;
 };
 
 PagePerformer* make_performer(const emscripten::val& bytes, int gibbs, unsigned seed) {
@@ -124,6 +139,7 @@ EMSCRIPTEN_BINDINGS(groovenet_dance) {
       .function("reset", &PagePerformer::reset)
       .function("bvh", &PagePerformer::bvh)
       .function("skeletonJson", &PagePerformer::skeleton_json)
+      .function("labelNamesJson", &PagePerformer::label_names_json)
       .property("fps", &PagePerformer::fps)
       .property("jointCount", &PagePerformer::joint_count)
       .property("descriptorDimension", &PagePerformer::descriptor_dimension)

@@ -46,6 +46,7 @@ const engine = new AudioEngine({
   },
   onError: (error) => showStatus(error.message, { error: true }),
   onStopped: () => updateControls(),
+  onEnded: () => { if (nowPlaying) showStatus(`Finished ${nowPlaying}: drop another song.`); nowPlaying = null; },
 });
 
 function updateControls() {
@@ -57,6 +58,7 @@ function updateControls() {
 
 stage.onFrame(() => {
   if (dance) stage.avatar.setPose(dance.blendAt(performance.now() / 1000));
+  if (dance && dance.frames > 0 && timeline.firstDrawn === null && timeline.playing !== null) timeline.firstDrawn = performance.now();
   trails.push(stage.avatar.positions);
   $('hud-fps').textContent = stage.fps.toFixed(0);
   $('hud-rms').textContent = latestRms.toFixed(3);
@@ -65,15 +67,27 @@ stage.onFrame(() => {
   plot.draw();
 });
 
-// Loads a model from models/, builds its Performer and avatar, and sets the audio analysis
-// (frame rate, window, low-pass) and the playback delay that keeps dance and music in sync.
-async function loadModel(grooveNet, file, { gibbs } = {}) {
-  const response = await fetch(`models/${file}`);
-  if (!response.ok) throw new Error(`models/${file}: HTTP ${response.status}`);
-  const bytes = new Uint8Array(await response.arrayBuffer());
+// The models the page can dance with: those shipped in models/ (fetched when first chosen) and
+// any the visitor dropped (a .gnm file), by the key of their <select> option.
+const modelBytes = new Map();
+async function modelBytesFor(key) {
+  if (!modelBytes.has(key)) {
+    const response = await fetch(`models/${key}`);
+    if (!response.ok) throw new Error(`models/${key}: HTTP ${response.status}`);
+    modelBytes.set(key, new Uint8Array(await response.arrayBuffer()));
+  }
+  return modelBytes.get(key);
+}
+
+// Loads a model, builds its Performer and avatar, and sets the audio analysis (frame rate,
+// window, low-pass) and the playback delay that keeps dance and music in sync.
+async function loadModel(grooveNet, key, { gibbs } = {}) {
+  const bytes = await modelBytesFor(key);
+  const label = dance?.labelMode ? dance.label : 0;
   const next = new DanceLoop(grooveNet, bytes, { gibbs });
   dance?.dispose();
   dance = next;
+  if (dance.labelMode && label < dance.labels.length) dance.setLabel(label);
   stage.setSkeleton(dance.skeleton);
   trails.dispose();
   trails = new Trails(leafJoints(dance.skeleton.parents));
@@ -84,28 +98,126 @@ async function loadModel(grooveNet, file, { gibbs } = {}) {
   $('gibbs').value = String(dance.gibbs);
   $('gibbs-value').textContent = String(dance.gibbs);
   $('download-bvh').disabled = false;
+  showPatterns();
   return dance;
 }
 
+// One button per pattern label of a label-mode model; none for a model driven by the music.
+function showPatterns() {
+  const group = $('patterns');
+  group.replaceChildren();
+  group.hidden = !dance?.labelMode;
+  if (!dance?.labelMode) return;
+  group.append(Object.assign(document.createElement('span'), { textContent: 'Pattern ' }));
+  dance.labels.forEach((name, label) => {
+    const button = Object.assign(document.createElement('button'), { type: 'button', textContent: name });
+    button.dataset.label = String(label);
+    button.setAttribute('aria-pressed', String(label === dance.label));
+    button.addEventListener('click', () => choosePattern(label));
+    group.append(button);
+  });
+}
+
+function choosePattern(label) {
+  dance.setLabel(label);
+  for (const button of $('patterns').querySelectorAll('button')) button.setAttribute('aria-pressed', String(Number(button.dataset.label) === label));
+}
+
+// Limits on what the page decodes: WebAudio decodes a whole file into float samples at the
+// context's rate (one hour of 8 kHz WAV becomes 635 MB and takes 10 s here), so files longer
+// than MAX_SECONDS are refused, by their header when it tells (WAV), else after decoding, and
+// files over MAX_BYTES before reading them at all.
+export const MAX_SECONDS = 15 * 60;
+export const MAX_BYTES = 150 * 1024 * 1024;
+const MODEL_MAGIC = 'GRVNFCRB';
+
+// Duration in seconds from a PCM WAV header (the first kilobytes of the file), or null.
+function wavSeconds(head) {
+  const view = new DataView(head);
+  const tag = (at) => String.fromCharCode(...new Uint8Array(head, at, 4));
+  if (head.byteLength < 12 || tag(0) !== 'RIFF' || tag(8) !== 'WAVE') return null;
+  let byteRate = 0;
+  for (let at = 12; at + 8 <= head.byteLength;) {
+    const size = view.getUint32(at + 4, true);
+    if (tag(at) === 'fmt ' && at + 20 <= head.byteLength) byteRate = view.getUint32(at + 16, true);
+    if (tag(at) === 'data') return byteRate > 0 ? size / byteRate : null;
+    at += 8 + size + (size & 1);
+  }
+  return null;
+}
+
+// Whether every sample is below -80 dB (a strided look is enough for hours of audio).
+function isSilent(buffer) {
+  const stride = buffer.length > 4e6 ? 7 : 1;
+  for (let c = 0; c < buffer.numberOfChannels; ++c) {
+    const samples = buffer.getChannelData(c);
+    for (let i = 0; i < samples.length; i += stride) if (Math.abs(samples[i]) > 1e-4) return false;
+  }
+  return true;
+}
+
+const megabytes = (bytes) => `${(bytes / 1e6).toFixed(bytes < 1e7 ? 1 : 0)} MB`;
+const minutes = (seconds) => `${Math.round(seconds / 60)} min`;
+
+// Timestamps (performance.now(), ms) of the latest drop, for the HUD's budgets and the tests.
+const timeline = { name: null, dropped: null, decoded: null, playing: null, firstStep: null, firstDrawn: null };
+
 // Only the newest drop plays: a slow decode of an earlier file must not start after it.
 let dropGeneration = 0;
+let nowPlaying = null;
 async function playFile(file) {
   if (!file) return;
   const generation = ++dropGeneration;
-  showStatus(`Decoding ${file.name}…`);
+  Object.assign(timeline, { name: file.name, dropped: performance.now(), decoded: null, playing: null, firstStep: null, firstDrawn: null });
   try {
+    const head = await file.slice(0, 4096).arrayBuffer();
+    if (generation !== dropGeneration) return;
+    if (new TextDecoder().decode(head.slice(0, 8)) === MODEL_MAGIC) {
+      await useDroppedModel(file);
+      return;
+    }
+    if (file.size === 0) throw new Error(`${file.name} is empty`);
+    if (file.size > MAX_BYTES) throw new Error(`${file.name} is too large (${megabytes(file.size)}): the page takes songs up to ${megabytes(MAX_BYTES)} and ${minutes(MAX_SECONDS)}`);
+    const headerSeconds = wavSeconds(head);
+    if (headerSeconds !== null && headerSeconds > MAX_SECONDS) throw new Error(`${file.name} is too long (${minutes(headerSeconds)}): the page takes songs up to ${minutes(MAX_SECONDS)}`);
+    showStatus(`Decoding ${file.name} (${megabytes(file.size)})…`, { error: false });
     const buffer = await engine.decode(file);
     if (generation !== dropGeneration) return;
+    timeline.decoded = performance.now();
+    if (buffer.duration > MAX_SECONDS) throw new Error(`${file.name} is too long (${minutes(buffer.duration)}): the page takes songs up to ${minutes(MAX_SECONDS)}`);
     if (buffer.duration < 0.5) throw new Error(`${file.name}: too short to dance to (${buffer.duration.toFixed(2)} s)`);
+    if (isSilent(buffer)) throw new Error(`${file.name} is silent: there is nothing to dance to`);
     plot.clear();
     dance?.reset();
     await engine.play(buffer);
+    if (generation !== dropGeneration) return;
+    timeline.playing = performance.now();
+    nowPlaying = file.name;
     showStatus(`Playing ${file.name} (${Math.round(buffer.duration)} s)`);
   } catch (error) {
     if (generation === dropGeneration) showStatus(error.message, { error: true });
   } finally {
     updateControls();
   }
+}
+
+// A dropped model file (.gnm): checked by the WASM core, offered in the model list, and chosen.
+async function useDroppedModel(file) {
+  const grooveNet = await ready;
+  const bytes = new Uint8Array(await file.arrayBuffer());
+  const key = `dropped:${file.name}`;
+  const previous = modelBytes.get(key);
+  modelBytes.set(key, bytes);
+  try {
+    await loadModel(grooveNet, key);
+  } catch (error) {
+    if (previous) modelBytes.set(key, previous); else modelBytes.delete(key);
+    throw new Error(`${file.name}: not a model this page can dance with: ${error.message}`);
+  }
+  const select = $('model-select');
+  if (![...select.options].some((option) => option.value === key)) select.add(new Option(`${file.name} (yours)`, key));
+  select.value = key;
+  showStatus(`Dancing with your model ${file.name}${dance.labelMode ? `: ${dance.labels.length} patterns` : ''}. Drop a song.`);
 }
 
 const dropZone = $('drop-zone');
@@ -124,9 +236,10 @@ $('play-pause').addEventListener('click', async () => {
   if (engine.state === 'paused') await engine.resume(); else await engine.pause();
   updateControls();
 });
-$('stop').addEventListener('click', () => { dropGeneration += 1; engine.stop(); showStatus('Stopped: drop a song.'); });
+$('stop').addEventListener('click', () => { dropGeneration += 1; nowPlaying = null; engine.stop(); showStatus('Stopped: drop a song.'); });
 $('microphone').addEventListener('click', async () => {
   dropGeneration += 1;
+  nowPlaying = null;
   try {
     await engine.listen();
     plot.clear();
@@ -137,11 +250,18 @@ $('microphone').addEventListener('click', async () => {
   updateControls();
 });
 
+// Offline once loaded: a service worker keeps the site's files (sw.js). Where there is none (an
+// insecure origin, a browser without them) the page still works online.
+const offline = ('serviceWorker' in navigator && window.isSecureContext)
+  ? navigator.serviceWorker.register('sw.js').then(() => navigator.serviceWorker.ready).then(() => true).catch(() => false)
+  : Promise.resolve(false);
+
 const ready = loadGrooveNet().then(async (grooveNet) => {
   $('hud-wasm').textContent = grooveNet.version();
   const models = await (await fetch('models/index.json')).json();
   const select = $('model-select');
   for (const model of models) select.add(new Option(model.name, model.file));
+  engine.start().catch(() => {});  // the worklet and its WASM now, not at the first drop
   select.addEventListener('change', () => loadModel(grooveNet, select.value).catch((error) => showStatus(error.message, { error: true })));
   $('gibbs').addEventListener('change', () => {
     $('gibbs-value').textContent = $('gibbs').value;
@@ -173,12 +293,88 @@ $('download-bvh').addEventListener('click', () => {
 // A small surface for the end-to-end tests and for people poking at the page in devtools.
 window.grooveNetDebug = {
   ready: ready.then((grooveNet) => ({ version: grooveNet.version() })),
+  // Resolves true once the service worker holds the site's files (and controls this page).
+  offlineReady: async () => {
+    if (!(await offline)) return false;
+    if (!navigator.serviceWorker.controller) await new Promise((resolve) => navigator.serviceWorker.addEventListener('controllerchange', resolve, { once: true }));
+    return true;
+  },
   fps: () => stage.fps,
   pose: () => Array.from(stage.avatar.positions),
   danceFrames: () => dance?.frames ?? 0,
   bvh: () => dance.bvh(),
   model: () => (dance ? { fps: dance.fps, joints: dance.skeleton.names.length, gibbs: dance.gibbs, stepMs: dance.medianStepMs(), syncMs: dance.medianSyncMs(), latency: engine.latencySeconds } : null),
   state: () => ({ playback: engine.state, source: engine.sourceKind, framesReceived, rms: latestRms, status: statusLine.textContent, error: statusLine.classList.contains('error') }),
+  // Label mode: the pattern names (empty for a music-driven model), the chosen one, choosing one.
+  patterns: () => (dance?.labelMode ? { names: dance.labels, label: dance.label, fed: [...dance.fed] } : { names: [], label: null, fed: [] }),
+  // The joint positions of `frames` steps of the current model for one pattern, from a fresh
+  // Performer with the page's seed: the same label gives the same stream, another label another.
+  async poseStream(label, frames = 25) {
+    const probe = new DanceLoop(await ready, dance.bytes, { gibbs: dance.gibbs });
+    try {
+      probe.setLabel(label);
+      const out = [];
+      for (let t = 0; t < frames; ++t) out.push(...probe.stepOnce(null));
+      return out;
+    } finally {
+      probe.dispose();
+    }
+  },
+  // Drop to first danced frame, in ms since the drop: decoded, playing, first model step, first
+  // frame drawn with a danced pose.
+  timeline: () => {
+    const since = (t) => (t === null || timeline.dropped === null ? null : t - timeline.dropped);
+    return { name: timeline.name, decoded: since(timeline.decoded), playing: since(timeline.playing), firstStep: since(dance?.firstFrameAt ?? null), firstDrawn: since(timeline.firstDrawn) };
+  },
+  wasmMemoryBytes: async () => (await ready).HEAP8.buffer.byteLength,
+  // The descriptor worklet's cost per 128-sample block: renders `seconds` of a test signal
+  // offline through it and without it (best of `repeats`), and returns ms per block and the
+  // share of the real-time budget of a block (128 / sampleRate). Medians of `repeats` runs.
+  async measureWorklet({ seconds = 20, repeats = 3 } = {}) {
+    await engine.start();
+    const rate = engine.sampleRate;
+    const length = Math.round(seconds * rate);
+    const render = async (withWorklet) => {
+      const offline = new OfflineAudioContext({ numberOfChannels: 2, length, sampleRate: rate });
+      const buffer = offline.createBuffer(2, length, rate);
+      for (let c = 0; c < 2; ++c) {
+        const data = buffer.getChannelData(c);
+        let noise = 12345 + c;
+        for (let i = 0; i < length; ++i) {
+          noise = (Math.imul(noise, 1103515245) + 12345) >>> 0;
+          const beat = (i / rate) % 0.5 < 0.05 ? 0.5 : 0;
+          data[i] = 0.2 * Math.sin(2 * Math.PI * 220 * i / rate) + beat * (noise / 2 ** 32 - 0.5);
+        }
+      }
+      const source = new AudioBufferSourceNode(offline, { buffer });
+      if (withWorklet) {
+        await offline.audioWorklet.addModule(new URL('audio/descriptor-worklet.js', document.baseURI));
+        const node = new AudioWorkletNode(offline, 'groovenet-descriptors', {
+          numberOfInputs: 1, numberOfOutputs: 1, outputChannelCount: [1],
+          processorOptions: { wasmModule: engine.wasmModule, ...engine.analysis },
+        });
+        let frames = 0;
+        node.port.onmessage = (event) => { if (event.data.type === 'frame') frames += 1; };
+        source.connect(node).connect(offline.destination);
+        source.start();
+        const started = performance.now();
+        await offline.startRendering();
+        return { ms: performance.now() - started, frames };
+      }
+      source.connect(offline.destination);
+      source.start();
+      const started = performance.now();
+      await offline.startRendering();
+      return { ms: performance.now() - started, frames: 0 };
+    };
+    const withIt = [], without = [];
+    for (let r = 0; r < repeats; ++r) { withIt.push(await render(true)); without.push((await render(false)).ms); }
+    const blocks = length / 128;
+    const middle = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
+    const best = middle(withIt.map((x) => x.ms)), baseline = middle(without);
+    const msPerBlock = Math.max(0, best - baseline) / blocks;
+    return { sampleRate: rate, blocks, renderMs: best, baselineMs: baseline, msPerBlock, budgetPercent: 100 * msPerBlock / (1000 * 128 / rate), frames: withIt[0].frames };
+  },
   setAvatarVisible: (visible) => { stage.avatar.group.visible = visible; trails.group.visible = visible; },
   // Plays a tone through the descriptor worklet and resolves with the RMS frames it posted.
   async probeWorklet({ frequency = 440, amplitude = 0.5, seconds = 0.5 } = {}) {

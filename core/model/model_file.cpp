@@ -113,6 +113,9 @@ void check_metadata(const ModelFile& file, const std::string& where) {
   if (!m.descriptor_layout.empty() && int(m.descriptor_layout.size()) != d.context)
     throw Error(where + ": descriptor_layout names " + std::to_string(m.descriptor_layout.size()) +
                 " descriptors, the model has " + std::to_string(d.context) + " context units");
+  if (!m.label_names.empty() && int(m.label_names.size()) != d.labels)
+    throw Error(where + ": label_names names " + std::to_string(m.label_names.size()) + " labels, the model has " +
+                std::to_string(d.labels));
   if (!(m.fps > 0) || !std::isfinite(m.fps)) throw Error(where + ": fps must be positive");
 }
 }  // namespace
@@ -175,6 +178,7 @@ std::vector<std::uint8_t> encode_model_file(const ModelFile& file_in) {
   header["normalizer"] = {{"motion", normalizer_to_json(file.metadata.motion)}, {"audio", normalizer_to_json(file.metadata.audio)}};
   header["skeleton"] = file.metadata.skeleton;
   header["provenance"] = file.metadata.provenance;
+  if (!file.metadata.label_names.empty()) header["label_names"] = file.metadata.label_names;
   if (file.training)
     header["training"] = {{"epochs_done", file.training->epochs_done}, {"options", training_options_to_json(file.training->options)}};
   json table = json::array();
@@ -272,6 +276,14 @@ ModelFile decode_model_file(const std::uint8_t* bytes, std::size_t size, const s
   m.audio = normalizer_from_json(r, normalizer, "audio", std::size_t(d.context));
   m.skeleton = header.contains("skeleton") ? header["skeleton"] : json();
   m.provenance = header.contains("provenance") ? header["provenance"] : json::object();
+  if (header.contains("label_names")) {
+    const json& names = header["label_names"];
+    if (!names.is_array()) fail("header field 'label_names' must be an array of strings");
+    for (const json& name : names) {
+      if (!name.is_string()) fail("header field 'label_names' holds a non-string: " + name.dump());
+      m.label_names.push_back(name.get<std::string>());
+    }
+  }
   try {
     check_metadata(file, source);
   } catch (const Error& error) {

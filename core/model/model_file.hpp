@@ -39,6 +39,7 @@ struct ModelMetadata {
   std::vector<std::string> descriptor_layout;  // one name per context dimension (real-valued mode)
   Normalizer motion;                           // D values each
   Normalizer audio;                            // K values each (real-valued mode)
+  std::vector<std::string> label_names;        // label mode: optional, one name per label
   nlohmann::json skeleton;                     // opaque: whatever the motion importer stores
   nlohmann::json provenance = nlohmann::json::object();  // data, options, code version, dates...
 };

@@ -22,6 +22,7 @@ ModelFile sample_file(int labels = 0, bool training = false) {
   file.metadata.audio = {{-0.5f, 0.5f}, {0.25f, 4.0f}};
   file.metadata.skeleton = json{{"joints", json::array({"hips", "spine"})}, {"offsets", json::array({0.0, 1.5})}};
   file.metadata.provenance = {{"trained_on", "synthetic"}, {"epochs", 3}};
+  if (labels == 3) file.metadata.label_names = {"cha-cha", "rumba", "waltz"};
   if (training) {
     TrainingState state;
     state.epochs_done = 7;
@@ -108,6 +109,7 @@ TEST_CASE("model file: a round trip keeps dims, tensors, metadata and the traini
     CHECK(back.metadata.audio.std == file.metadata.audio.std);
     CHECK(back.metadata.skeleton == file.metadata.skeleton);
     CHECK(back.metadata.provenance == file.metadata.provenance);
+    CHECK(back.metadata.label_names == file.metadata.label_names);
     CHECK(back.training.has_value() == (labels > 0));
     if (back.training) {
       CHECK(back.training->epochs_done == 7);
@@ -182,6 +184,16 @@ TEST_CASE("model file: wrong names, shapes, offsets and values are reported prec
   const std::size_t at = (16 + header_bytes + 63) / 64 * 64 + tensor_entry(const_cast<json&>(header), "Wv")["offset"].get<std::size_t>() + 4 * (2 * 4 + 1);
   nan_file[at] = 0x00; nan_file[at + 1] = 0x00; nan_file[at + 2] = 0xC0; nan_file[at + 3] = 0x7F;
   CHECK_THROWS_WITH_AS(decode(nan_file), "m.gnm: tensor 'Wv' holds a non-finite value at [2,1]", Error);
+}
+
+TEST_CASE("model file: label names are optional, and must name every label") {
+  const Bytes bytes = encode_model_file(sample_file(3));
+  CHECK(decode(bytes).metadata.label_names == std::vector<std::string>{"cha-cha", "rumba", "waltz"});
+  CHECK(decode(with_header(bytes, [](json& h) { h.erase("label_names"); })).metadata.label_names.empty());
+  CHECK_THROWS_WITH_AS(decode(with_header(bytes, [](json& h) { h["label_names"] = {"a", "b"}; })),
+                       "m.gnm: label_names names 2 labels, the model has 3", Error);
+  CHECK_THROWS_WITH_AS(decode(with_header(bytes, [](json& h) { h["label_names"] = {"a", 2, "c"}; })),
+                       "m.gnm: header field 'label_names' holds a non-string: 2", Error);
 }
 
 TEST_CASE("model file: encoding refuses a model whose tensors do not match its dims") {

@@ -34,14 +34,18 @@ export async function launchBrowser() {
 }
 
 export async function openPage(browser, url) {
-  const page = await browser.newPage({ viewport: { width: 800, height: 500 } });
+  const context = await browser.newContext({ viewport: { width: 800, height: 500 } });
+  const page = await context.newPage();
   const errors = [];
+  // Every request the page, its workers and its service worker make: the privacy tests read it.
+  const requests = [];
+  context.on('request', (request) => requests.push({ url: request.url(), method: request.method(), postData: request.postDataBuffer()?.length ?? 0, at: Date.now() }));
   page.on('console', (message) => { if (message.type() === 'error') errors.push(`console: ${message.text()}`); });
   page.on('pageerror', (error) => errors.push(`page: ${error.message}`));
   page.on('response', (response) => { if (response.status() >= 400) errors.push(`HTTP ${response.status()}: ${response.url()}`); });
   page.on('requestfailed', (request) => errors.push(`request failed: ${request.url()} ${request.failure()?.errorText}`));
   await page.goto(url);
-  return { page, errors };
+  return { page, errors, context, requests };
 }
 
 // Decodes a screenshot in the page itself (the browser is the PNG decoder) and counts the pixels
@@ -68,7 +72,20 @@ export async function countGlowPixels(page) {
 export async function startSession() {
   const server = await startServer();
   const browser = await launchBrowser();
-  const { page, errors } = await openPage(browser, server.url);
+  const { page, errors, context, requests } = await openPage(browser, server.url);
   await page.evaluate(() => window.grooveNetDebug.ready);
-  return { page, errors, async close() { await browser.close(); await server.close(); } };
+  let serverClosed = false;
+  return {
+    page, errors, context, requests, browser, url: server.url,
+    async stopServer() { if (!serverClosed) { serverClosed = true; await server.close(); } },
+    async close() { await browser.close(); if (!serverClosed) await server.close(); },
+  };
 }
+
+// Waits until the page plays `name` (its status says so) and the model has stepped `frames` times.
+export async function waitForDance(page, name, frames, timeout = 30000) {
+  await page.waitForFunction((n) => window.grooveNetDebug.state().status.startsWith(`Playing ${n}`), name, { timeout });
+  await page.waitForFunction((n) => window.grooveNetDebug.danceFrames() >= n, frames, { timeout });
+}
+
+export const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];

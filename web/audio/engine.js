@@ -1,14 +1,16 @@
 // The page's audio side: one AudioContext, the descriptor worklet fed by whatever plays, and
 // playback of a decoded song. The visitor's file is decoded in memory and never uploaded.
-const WORKLET_URL = new URL('./descriptor-worklet.js', import.meta.url);
-const WORKLET_WASM_URL = new URL('../wasm/groovenet-worklet.wasm', import.meta.url);
+// Relative to the page, not to this module: the production site bundles the modules into one.
+const WORKLET_URL = new URL('audio/descriptor-worklet.js', document.baseURI);
+const WORKLET_WASM_URL = new URL('wasm/groovenet-worklet.wasm', document.baseURI);
 
 // The descriptor settings when no model says otherwise (a model brings its own).
 export const DEFAULT_ANALYSIS = { windowSeconds: 0.0667, fps: 60, lowpassHz: 5 };
 
 export class AudioEngine {
-  constructor({ onFrame = () => {}, onError = () => {}, onStopped = () => {} } = {}) {
+  constructor({ onFrame = () => {}, onError = () => {}, onStopped = () => {}, onEnded = () => {} } = {}) {
     this.onFrame = onFrame;
+    this.onEnded = onEnded;
     this.onError = onError;
     this.onStopped = onStopped;
     this.context = null;
@@ -25,14 +27,17 @@ export class AudioEngine {
     this.latencySeconds = latencySeconds;
   }
 
-  async start() {
-    if (this.context) return;
-    this.context = new AudioContext({ latencyHint: 'interactive' });
-    const [module] = await Promise.all([
-      WebAssembly.compileStreaming(fetch(WORKLET_WASM_URL)),
-      this.context.audioWorklet.addModule(WORKLET_URL),
-    ]);
-    this.wasmModule = module;
+  // Creates the context and loads the worklet and its WASM, once (concurrent calls share it).
+  start() {
+    this.starting ??= (async () => {
+      this.context = new AudioContext({ latencyHint: 'interactive' });
+      const [module] = await Promise.all([
+        WebAssembly.compileStreaming(fetch(WORKLET_WASM_URL)),
+        this.context.audioWorklet.addModule(WORKLET_URL),
+      ]);
+      this.wasmModule = module;
+    })();
+    return this.starting;
   }
 
   // A descriptor node: connect a source to it; it posts frames to onFrame. Its output is silent
@@ -84,7 +89,7 @@ export class AudioEngine {
     const delay = new DelayNode(this.context, { maxDelayTime: Math.max(1, this.latencySeconds), delayTime: this.latencySeconds });
     source.connect(node);
     source.connect(delay).connect(this.context.destination);
-    source.onended = () => { if (this.source?.source === source) this.stop(); };
+    source.onended = () => { if (this.source?.source === source) { this.stop(); this.onEnded(); } };
     source.start();
     this.source = { kind: 'file', source, node, delay, startedAt: this.context.currentTime };
   }
@@ -121,6 +126,7 @@ export class AudioEngine {
     delay?.disconnect();
     stream?.getTracks().forEach((track) => track.stop());
     node.port.postMessage({ type: 'stop' });
+    node.port.onmessage = null;  // frames still queued from this song must not reach the next
     node.disconnect();
     this.onStopped();
   }

@@ -1,6 +1,8 @@
 // The dancer loop on the main thread: each descriptor frame from the worklet steps the model's
 // Performer (WASM) once; the avatar is drawn at display rate, interpolating between the two
 // newest model frames. Keeps the HUD's figures: ms per model step and the audio/motion sync.
+// A label-mode model ("patterns") is fed the chosen label at each frame instead of the
+// descriptors: the music then only sets the pace of the frames.
 export class DanceLoop {
   constructor(grooveNet, modelBytes, { gibbs, seed = 1 } = {}) {
     this.grooveNet = grooveNet;
@@ -12,6 +14,9 @@ export class DanceLoop {
       names: skeleton.joints.map((j) => j.name),
       parents: skeleton.joints.map((j) => j.parent),
     };
+    this.labels = this.performer.labelCount > 0 ? JSON.parse(this.performer.labelNamesJson()) : [];
+    this.label = 0;
+    this.fed = this.labels.map(() => 0);  // frames generated per label (label mode)
     const joints = this.performer.jointCount;
     this.previous = new Float32Array(3 * joints);
     this.next = new Float32Array(3 * joints);
@@ -23,6 +28,7 @@ export class DanceLoop {
     // The rest of the model's seed: one step from neutral input, then back to the start.
     this.restPose = new Float32Array(this.stepOnce(null));
     this.performer.reset();
+    this.fed.fill(0);
     this.skeleton.positions = this.restPose;
     this.previous.set(this.restPose);
     this.next.set(this.restPose);
@@ -32,7 +38,21 @@ export class DanceLoop {
   get gibbs() { return this.performer.gibbs; }
   get analysis() { return { fps: this.performer.fps, windowSeconds: this.performer.windowSeconds, lowpassHz: this.performer.lowpassHz }; }
 
+  get labelMode() { return this.labels.length > 0; }
+
+  // Label mode: the pattern the next frames are generated for.
+  setLabel(label) {
+    if (!this.labelMode) throw new Error('this model has no pattern labels');
+    if (!(label >= 0 && label < this.labels.length)) throw new Error(`pattern ${label} is not one of the model's ${this.labels.length}`);
+    this.label = label;
+  }
+
   stepOnce(values) {
+    if (this.labelMode) {
+      this.performer.stepLabel(this.label);
+      this.fed[this.label] += 1;
+      return this.performer.positionsView();
+    }
     const input = this.performer.inputView();
     if (values) input.set(values); else input.fill(0);
     this.performer.step();
@@ -50,6 +70,7 @@ export class DanceLoop {
     this.next.set(positions);
     this.nextArrival = now;
     this.frames += 1;
+    if (this.frames === 1) this.firstFrameAt = performance.now();
     this.syncErrors.push(lateBy);
     if (this.syncErrors.length > 120) this.syncErrors.shift();
   }
@@ -67,6 +88,7 @@ export class DanceLoop {
     this.next.set(this.restPose);
     this.frames = 0;
     this.syncErrors.length = 0;
+    this.firstFrameAt = null;
   }
 
   medianStepMs() { return median(this.stepTimes); }

@@ -1,0 +1,59 @@
+// Tier 4: the page's budgets, measured and printed (timings are asserted only with generous
+// sanity bounds: this is a shared machine with software rendering). Targets: model step <= 2 ms,
+// the descriptor worklet's process() <= 10% of a 128-sample block's real-time budget, and drop
+// to first danced frame <= 1 s. (The size budget of the site is a node test: site-size.test.mjs.)
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { median, startSession, waitForDance } from './browser.mjs';
+import { songSample, writeWav } from './wav.mjs';
+
+const realSong = '/usr/share/games/etr/music/race1-jt.ogg';  // 3 min of Ogg Vorbis (extremetuxracer-data)
+let session, page, errors, scratch, generated;
+
+before(async () => {
+  scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-budgets-'));
+  generated = writeWav(path.join(scratch, 'generated-30s.wav'), { seconds: 30, sample: songSample(5) });
+  session = await startSession();
+  ({ page, errors } = session);
+});
+
+after(async () => {
+  await session?.close();
+  rmSync(scratch, { recursive: true, force: true });
+});
+
+const debug = (name, ...args) => page.evaluate(([n, a]) => window.grooveNetDebug[n](...a), [name, args]);
+
+test('drop to first danced frame, and the model step in Chromium', async () => {
+  const song = existsSync(realSong) ? realSong : generated;
+  const runs = [];
+  const steps = [];
+  for (let k = 0; k < 5; ++k) {
+    await page.setInputFiles('#file-input', song);
+    await waitForDance(page, path.basename(song), 1);
+    await page.waitForFunction(() => window.grooveNetDebug.timeline().firstDrawn !== null, null, { timeout: 10000 });
+    runs.push(await debug('timeline'));
+    await page.waitForFunction(() => window.grooveNetDebug.danceFrames() >= 50, null, { timeout: 20000 });
+    steps.push((await debug('model')).stepMs);
+    await page.click('#stop');
+  }
+  const m = (key) => median(runs.map((r) => r[key]));
+  console.log(`# drop to first danced frame (${path.basename(song)}, median of 5): decoded ${m('decoded').toFixed(0)} ms, playing ${m('playing').toFixed(0)} ms, first model step ${m('firstStep').toFixed(0)} ms, first frame drawn ${m('firstDrawn').toFixed(0)} ms (target <= 1000)`);
+  console.log(`# model step in Chromium: median ${median(steps).toFixed(3)} ms (target <= 2), medians per song ${steps.map((s) => s.toFixed(3)).join(' ')}`);
+  assert.ok(m('firstDrawn') < 10000, `drop to first danced frame ${m('firstDrawn')} ms`);
+  assert.ok(median(steps) < 50, `model step ${median(steps)} ms`);
+});
+
+test('the descriptor worklet costs a small share of its 128-sample budget', async () => {
+  const r = await debug('measureWorklet', { seconds: 20, repeats: 5 });
+  console.log(`# worklet process(): ${(1000 * r.msPerBlock).toFixed(1)} us per 128-sample block at ${r.sampleRate} Hz = ${r.budgetPercent.toFixed(1)}% of its ${(128e3 / r.sampleRate).toFixed(2)} ms budget (target <= 10%; offline render of 20 s: ${r.renderMs.toFixed(0)} ms with the worklet, ${r.baselineMs.toFixed(0)} ms without, medians of 5; ${r.frames} frames)`);
+  assert.ok(r.frames > 400, `${r.frames} descriptor frames for 20 s`);
+  assert.ok(r.budgetPercent < 100, `${r.budgetPercent}% of the real-time budget`);
+});
+
+test('the page logged no errors while measured', () => {
+  assert.deepEqual(errors, []);
+});
