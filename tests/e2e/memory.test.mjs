@@ -26,8 +26,9 @@ after(async () => {
   rmSync(scratch, { recursive: true, force: true });
 });
 
-// Resident memory (MB) of the browser process and all its descendants, from /proc.
-function browserRssMb(pid) {
+// Resident memory (MB) of the Chromium processes this test started (descendants of this process
+// named chrom*), from /proc.
+function browserRssMb(pid = process.pid) {
   const children = new Map();
   for (const entry of readdirSync('/proc')) {
     if (!/^\d+$/.test(entry)) continue;
@@ -40,7 +41,9 @@ function browserRssMb(pid) {
   }
   let kb = 0;
   const visit = (p) => {
-    try { kb += Number(readFileSync(`/proc/${p}/status`, 'utf8').match(/VmRSS:\s+(\d+)/)?.[1] ?? 0); } catch { /* gone */ }
+    try {
+      if (/^chrom/.test(readFileSync(`/proc/${p}/comm`, 'utf8'))) kb += Number(readFileSync(`/proc/${p}/status`, 'utf8').match(/VmRSS:\s+(\d+)/)?.[1] ?? 0);
+    } catch { /* gone */ }
     for (const c of children.get(p) ?? []) visit(c);
   };
   visit(pid);
@@ -48,7 +51,6 @@ function browserRssMb(pid) {
 }
 
 test('ten songs in a row: JS heap, WASM memory and browser memory stay steady', async () => {
-  const pid = session.browser.process()?.pid;
   const rows = [];
   for (let k = 0; k < 10; ++k) {
     const file = writeWav(path.join(scratch, `song-${k + 1}.wav`), { seconds: 6, sample: songSample(k + 1) });
@@ -58,7 +60,7 @@ test('ten songs in a row: JS heap, WASM memory and browser memory stay steady', 
     const { metrics } = await cdp.send('Performance.getMetrics');
     const heap = metrics.find((m) => m.name === 'JSHeapUsedSize').value / 2 ** 20;
     const wasm = (await page.evaluate(() => window.grooveNetDebug.wasmMemoryBytes())) / 2 ** 20;
-    const rss = pid ? browserRssMb(pid) : NaN;
+    const rss = browserRssMb();
     rows.push({ heap, wasm, rss });
     console.log(`# song ${k + 1}: JS heap ${heap.toFixed(2)} MB, page WASM memory ${wasm.toFixed(2)} MB, Chromium RSS ${rss.toFixed(0)} MB`);
   }
@@ -66,7 +68,8 @@ test('ten songs in a row: JS heap, WASM memory and browser memory stay steady', 
   const [second, last] = [rows[1], rows[9]];
   assert.ok(last.heap <= 1.2 * second.heap + 2, `JS heap grew from ${second.heap.toFixed(2)} to ${last.heap.toFixed(2)} MB`);
   assert.ok(last.wasm <= 1.2 * second.wasm + 1, `WASM memory grew from ${second.wasm} to ${last.wasm} MB`);
-  if (pid) assert.ok(last.rss <= 1.2 * second.rss + 50, `Chromium RSS grew from ${second.rss.toFixed(0)} to ${last.rss.toFixed(0)} MB`);
+  assert.ok(last.rss > 0, 'no Chromium process found under this test');
+  assert.ok(last.rss <= 1.2 * second.rss + 50, `Chromium RSS grew from ${second.rss.toFixed(0)} to ${last.rss.toFixed(0)} MB`);
 });
 
 test('the page logged no errors over ten songs', () => {
