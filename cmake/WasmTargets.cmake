@@ -55,13 +55,20 @@ add_custom_target(site ALL
 # Tier 3: node tests of the WASM module's JavaScript API.
 add_test(NAME node:wasm-api
   COMMAND ${NODE_EXECUTABLE} --no-experimental-fetch --test ${CMAKE_SOURCE_DIR}/tests/node/)
-# Tier 4: the served page in headless Chromium.
-add_test(NAME e2e:chromium
-  COMMAND ${NODE_EXECUTABLE} --test --test-concurrency=1 ${CMAKE_SOURCE_DIR}/tests/e2e/)
+# Tier 4: the served page in headless Chromium, one CTest test per file (each starts its own
+# server and browser), so that each has its own time limit and a failure names its file.
+file(GLOB GROOVENET_E2E_TESTS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/e2e/*.test.mjs)
+set(GROOVENET_E2E_NAMES)
+foreach(e2e_file ${GROOVENET_E2E_TESTS})
+  get_filename_component(e2e_name ${e2e_file} NAME_WE)
+  add_test(NAME e2e:${e2e_name} COMMAND ${NODE_EXECUTABLE} --test --test-concurrency=1 ${e2e_file})
+  list(APPEND GROOVENET_E2E_NAMES e2e:${e2e_name})
+endforeach()
 # Node tests compare WASM against the native CLI built in this folder (scripts/test builds both).
 set(GROOVENET_NATIVE_BUILD_DIR ${CMAKE_SOURCE_DIR}/build/native CACHE PATH "Native build folder the node tests compare against")
-set_tests_properties(node:wasm-api e2e:chromium PROPERTIES ENVIRONMENT
+set_tests_properties(node:wasm-api ${GROOVENET_E2E_NAMES} PROPERTIES ENVIRONMENT
   "GROOVENET_WASM_DIR=${GROOVENET_WASM_OUT};GROOVENET_NATIVE_BUILD_DIR=${GROOVENET_NATIVE_BUILD_DIR};GROOVENET_SITE_DIR=${GROOVENET_SITE_DIR}")
 set_tests_properties(node:wasm-api PROPERTIES LABELS node)
-# Alone: its frame-rate check measures software rendering, which other tests would slow down.
-set_tests_properties(e2e:chromium PROPERTIES LABELS e2e TIMEOUT 600 RUN_SERIAL TRUE)
+# Alone: the frame-rate check and the budgets measure software rendering and real-time audio,
+# which other tests would slow down.
+set_tests_properties(${GROOVENET_E2E_NAMES} PROPERTIES LABELS e2e TIMEOUT 300 RUN_SERIAL TRUE)
