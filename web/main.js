@@ -62,7 +62,7 @@ stage.onFrame(() => {
   trails.push(stage.avatar.positions);
   $('hud-fps').textContent = stage.fps.toFixed(0);
   $('hud-rms').textContent = latestRms.toFixed(3);
-  $('hud-step').textContent = dance ? dance.medianStepMs().toFixed(2) : '—';
+  $('hud-step').textContent = dance && dance.stepTimes.length > 0 ? dance.medianStepMs().toFixed(2) : '—';
   $('hud-sync').textContent = dance && dance.frames > 0 ? dance.medianSyncMs().toFixed(0) : '—';
   plot.draw();
 });
