@@ -92,6 +92,12 @@ std::vector<Table> tables(const EvaluationReport& report) {
                           fixed(report.real_jerk, 1), "1.00"});
   out.push_back(summary);
 
+  const TempoCalibration& c = report.calibration;
+  out.push_back(Table{"Calibration on all " + std::to_string(c.takes) + " takes: real motion against its own song and against another take's song",
+                      {"motion", "tempo matches", "Beat Align Score"},
+                      {{"real motion, its own song", std::to_string(c.own_matches) + " / " + std::to_string(c.takes), fixed(c.own_beat_align, 3)},
+                       {"real motion, another take's song", std::to_string(c.other_matches) + " / " + std::to_string(c.takes), fixed(c.other_beat_align, 3)}}});
+
   Table tempo{"Tempo following when the song is played faster or slower (follows: within 3% of the unchanged period / factor)",
               {"song", "tempo factor", "music period (s)", "changed", "motion period (s)", "changed", "expected", "follows"},
               {}};
@@ -179,7 +185,11 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
   json j = {{"model", report.model}, {"fps", report.fps}, {"gibbs", report.gibbs}, {"seconds", report.seconds},
             {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"real_foot_skating_m_per_s", report.real_foot_skating},
             {"real_jerk_m_per_s3", report.real_jerk}, {"real_median_energy_m_per_s", report.real_median_energy},
-            {"real_diversity", report.real_diversity}, {"real_windows", report.real_windows}, {"songs", json::array()}, {"distributions", json::array()}};
+            {"real_diversity", report.real_diversity},
+            {"calibration", {{"takes", report.calibration.takes}, {"own_song_tempo_matches", report.calibration.own_matches},
+                             {"other_song_tempo_matches", report.calibration.other_matches},
+                             {"own_song_beat_align", report.calibration.own_beat_align},
+                             {"other_song_beat_align", report.calibration.other_beat_align}}}, {"real_windows", report.real_windows}, {"songs", json::array()}, {"distributions", json::array()}};
   for (const SongReport& song : report.songs) {
     json s = {{"name", song.name}, {"seconds", song.seconds}, {"music_period_s", song.music_period_s}, {"music_bpm", song.music_bpm},
               {"conditions", json::object()}, {"tempo_changes", json::array()},

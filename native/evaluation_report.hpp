@@ -32,6 +32,12 @@ struct DistributionRow {
   std::size_t windows = 0;
 };
 
+// Real motion on every take, against its own song and against the next take's song.
+struct TempoCalibration {
+  int takes = 0, own_matches = 0, other_matches = 0;
+  double own_beat_align = 0, other_beat_align = 0;
+};
+
 struct EvaluationReport {
   std::string model;
   double fps = 0, seconds = 0, long_seconds = 0, stretch = 0;
@@ -40,6 +46,7 @@ struct EvaluationReport {
   std::vector<DistributionRow> distributions;
   double real_diversity = 0, real_foot_skating = 0, real_jerk = 0, real_median_energy = 0;
   std::size_t real_windows = 0;
+  TempoCalibration calibration;
 };
 
 // The condition names, in table order.

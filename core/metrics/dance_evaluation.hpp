@@ -17,9 +17,12 @@
 namespace groovenet::metrics {
 
 // Periods are searched between these bounds, for music and motion alike: from a fast beat
-// (240 BPM) to a slow bar (two seconds, a waltz bar at 90 BPM).
+// (240 BPM) to a slow bar. Waltz motion repeats once per bar, 2.0-2.2 s on these songs, so an
+// upper bound of 2 s finds no period at all in most waltz takes. Calibrated on the 38 takes
+// (`groovenet eval` prints it): with 3 s, real motion matches its own song on 17 and another
+// take's song on 11, the "about half" and "about a quarter" that issue 8 states.
 constexpr double kMinPeriodS = 0.25;
-constexpr double kMaxPeriodS = 2.0;
+constexpr double kMaxPeriodS = 3.0;
 
 struct MusicAnalysis {
   std::vector<double> onset;  // onset envelope (onset_envelope.hpp)

@@ -129,6 +129,32 @@ void run_eval(const EvalOptions& options) {
   std::vector<JointPositions> real_views;
   for (const Clip& c : real_all) real_views.push_back(c.view());
   const metrics::StabilityReference reference = metrics::stability_reference(real_views);
+  TempoCalibration calibration;
+
+  // Calibration on every take: how often real motion matches its own song's tempo, and how
+  // often the motion of another take does (the chance level of the tempo test).
+  {
+    std::vector<const dance::DanceTake*> all;
+    for (const auto* set : {&takes.train, &takes.validation})
+      for (const auto& take : *set) all.push_back(&take);
+    std::vector<metrics::MusicAnalysis> music;
+    for (const auto* take : all) {
+      const MonoAudio audio = read_mono_audio((fs::path(options.data) / take->name / "audio.mp3").string());
+      const auto begin = std::size_t(std::lround(double(take->song_offset_frames) / fps * audio.sample_rate));
+      const auto end = std::min(audio.samples.size(), begin + std::size_t(std::lround(double(take->motion.frames.rows()) / fps * audio.sample_rate)));
+      music.push_back(metrics::analyse_music(audio.samples.data() + begin, end - begin, audio.sample_rate));
+      progress("analysing every take", music.size(), all.size());
+    }
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const metrics::ClipMetrics own = metrics::measure_clip(real_views[i], music[i], feet, reference);
+      const metrics::ClipMetrics other = metrics::measure_clip(real_views[i], music[(i + 1) % all.size()], feet, reference);
+      calibration.takes += 1;
+      calibration.own_matches += own.tempo_match ? 1 : 0;
+      calibration.other_matches += other.tempo_match ? 1 : 0;
+      calibration.own_beat_align += own.beat_align / double(all.size());
+      calibration.other_beat_align += other.beat_align / double(all.size());
+    }
+  }
 
   // The songs it was not trained on.
   std::vector<Song> songs;
@@ -167,6 +193,7 @@ void run_eval(const EvalOptions& options) {
   report.seconds = options.seconds;
   report.long_seconds = options.long_seconds;
   report.stretch = options.stretch;
+  report.calibration = calibration;
   Eigen::MatrixXd model_windows, other_windows, zero_windows;
   auto append_rows = [](Eigen::MatrixXd& all, const Eigen::MatrixXd& rows) {
     if (rows.rows() == 0) return;
@@ -223,13 +250,17 @@ void run_eval(const EvalOptions& options) {
     }
 
     // Stability over a long run: the song looped.
-    const Clip long_run = perform(performer, std::size_t(std::lround(options.long_seconds * fps)), looped(song));
-    row.long_run = metrics::stability(long_run.view(), reference);
-    std::vector<double> energy = metrics::motion_energy(long_run.view());
-    row.long_run_energy_median = energy.empty() ? 0 : [&] { std::nth_element(energy.begin(), energy.begin() + std::ptrdiff_t(energy.size() / 2), energy.end()); return energy[energy.size() / 2]; }();
+    if (options.long_seconds > 0) {
+      const Clip long_run = perform(performer, std::size_t(std::lround(options.long_seconds * fps)), looped(song));
+      row.long_run = metrics::stability(long_run.view(), reference);
+      std::vector<double> energy = metrics::motion_energy(long_run.view());
+      std::nth_element(energy.begin(), energy.begin() + std::ptrdiff_t(energy.size() / 2), energy.end());
+      row.long_run_energy_median = energy[energy.size() / 2];
+    }
 
     // Tempo following: the same song faster and slower.
     for (const double factor : {1.0 + options.stretch, 1.0 - options.stretch}) {
+      if (options.stretch <= 0) break;
       const Song stretched = make_song(song.name, change_tempo(song.audio, song.sample_rate, factor), song.sample_rate, config);
       const Clip dance = perform(performer, clip_frames(stretched), looped(stretched));
       TempoChange change;
@@ -281,8 +312,8 @@ void register_eval(CLI::App& app) {
   command->add_option("-o,--output", options->output, "report folder to write")->required();
   command->add_option("--song", options->songs, "more songs to evaluate on (audio files)");
   command->add_option("--seconds", options->seconds, "clip length per song and condition, seconds")->capture_default_str();
-  command->add_option("--long-seconds", options->long_seconds, "length of the stability run per song, seconds")->capture_default_str();
-  command->add_option("--stretch", options->stretch, "tempo change for the tempo-following test (0.1 = +-10%)")->capture_default_str();
+  command->add_option("--long-seconds", options->long_seconds, "length of the stability run per song, seconds (0: none)")->capture_default_str();
+  command->add_option("--stretch", options->stretch, "tempo change for the tempo-following test (0.1 = +-10%; 0: none)")->capture_default_str();
   command->add_option("--window", options->window_s, "window of the kinetic features for FID_k, seconds")->capture_default_str();
   command->add_option("--gibbs", options->gibbs, "Gibbs iterations per frame")->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--seed", options->seed, "random seed")->capture_default_str();
