@@ -42,11 +42,12 @@ std::string default_cache_folder() {
 }
 
 std::string tang_cache_path(const std::string& folder, const std::string& root, const std::vector<std::string>& names,
-                            const DescriptorConfig& config) {
+                            const DescriptorConfig& config, const std::string& variant) {
   std::ostringstream key;
   key.precision(17);
   key << kFormat << '|' << version() << '|' << config.fps << '|' << config.window_seconds << '|' << config.lowpass_hz << '|'
       << config.lowpass_delay_frames;
+  if (!variant.empty()) key << "|variant:" << variant;
   for (const std::string& name : names) {
     const fs::path take = fs::absolute(fs::path(root) / name);
     key << '|' << name << '|' << file_stamp(take / "skeletons.json") << '|' << file_stamp(take / "config.json") << '|'

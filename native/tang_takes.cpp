@@ -2,11 +2,14 @@
 
 #include "audio/descriptor_extractor.hpp"
 #include "audio_file.hpp"
+#include "motion/resample.hpp"
 #include "tang_take_cache.hpp"
+#include "time_stretch.hpp"
 #include "text_files.hpp"
 #include "util/error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <filesystem>
@@ -46,7 +49,7 @@ std::vector<float> describe_audio_file(const std::string& path, DescriptorConfig
 }
 
 LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& config, const std::vector<std::string>& only,
-                            const Progress& progress, const std::string& cache_folder) {
+                            const Progress& progress, const std::string& cache_folder, const std::vector<double>& tempo_factors) {
   std::vector<std::string> names = list_tang_folders(root).with_motion;
   if (!only.empty()) {
     names.erase(std::remove_if(names.begin(), names.end(),
@@ -56,7 +59,9 @@ LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& con
   }
   std::string cache;
   if (!cache_folder.empty()) {
-    cache = tang_cache_path(cache_folder, root, names, config);
+    std::string variant;
+    for (double factor : tempo_factors) variant += std::to_string(factor) + ",";
+    cache = tang_cache_path(cache_folder, root, names, config, variant);
     std::string why;
     if (std::optional<LoadedTakes> cached = read_tang_cache(cache, &why)) {
       progress("loaded from cache", names.size(), names.size());
@@ -95,16 +100,38 @@ LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& con
     if (std::abs(config.fps - dataset::kTangFps) > 1e-9) {
       throw Error("training at " + std::to_string(config.fps) + " fps: the Tang data is 25 fps and resampling is not wired in yet");
     }
-    const std::vector<float> song = describe_audio_file((fs::path(root) / take.name / "audio.mp3").string(), config);
-    const std::size_t song_frames = song.size() / dimension;
+    const MonoAudio audio = read_mono_audio((fs::path(root) / take.name / "audio.mp3").string());
+    DescriptorConfig song_config = config;
+    song_config.sample_rate = audio.sample_rate;
+    song_config.validate();
+    // The motion and its song, cut to the span they share.
+    auto aligned = [&](dance::DanceTake t, const std::vector<float>& song, std::size_t first) {
+      const std::size_t song_frames = song.size() / dimension;
+      if (first >= song_frames) throw Error(t.name + ": the motion starts after the end of the song");
+      const std::size_t frames = std::min<std::size_t>(std::size_t(t.motion.frames.rows()), song_frames - first);
+      t.motion.frames.conservativeResize(Eigen::Index(frames), Eigen::NoChange);
+      t.descriptors.assign(song.begin() + std::ptrdiff_t(first * dimension), song.begin() + std::ptrdiff_t((first + frames) * dimension));
+      t.descriptor_dimension = dimension;
+      t.song_offset_frames = first;
+      return t;
+    };
     const std::size_t first = std::size_t(take.start_position);
-    if (first >= song_frames) throw Error(take.name + ": the motion starts after the end of the song");
-    const std::size_t frames = std::min<std::size_t>(std::size_t(dance_take.motion.frames.rows()), song_frames - first);
-    dance_take.motion.frames.conservativeResize(Eigen::Index(frames), Eigen::NoChange);
-    dance_take.descriptors.assign(song.begin() + std::ptrdiff_t(first * dimension), song.begin() + std::ptrdiff_t((first + frames) * dimension));
-    dance_take.descriptor_dimension = dimension;
-    dance_take.song_offset_frames = first;
-    (is_validation_take(take.name) ? loaded.validation : loaded.train).push_back(std::move(dance_take));
+    const bool validation = is_validation_take(take.name);
+    (validation ? loaded.validation : loaded.train)
+        .push_back(aligned(dance_take, extract_descriptors(audio.samples.data(), audio.samples.size(), song_config), first));
+    if (validation) continue;
+    // Augmentation: the song played faster or slower (pitch kept) and the dance with it.
+    for (const double factor : tempo_factors) {
+      dance::DanceTake changed = dance_take;
+      char suffix[32];
+      std::snprintf(suffix, sizeof suffix, "@%.2f", factor);
+      changed.name += suffix;
+      changed.motion.frame_time = dance_take.motion.frame_time / factor;
+      changed.motion = motion::resample(changed.motion, dance_take.motion.frame_time);
+      const std::vector<float> faster = change_tempo(audio.samples, audio.sample_rate, factor);
+      loaded.train.push_back(aligned(std::move(changed), extract_descriptors(faster.data(), faster.size(), song_config),
+                                     std::size_t(std::lround(double(first) / factor))));
+    }
   }
   progress("loaded", takes.size(), takes.size());
   if (!cache.empty()) {

@@ -37,6 +37,7 @@ struct TrainCommandOptions {
   TrainingOptions training;
   bool per_song_context = false;
   double running_context_seconds = 0;
+  std::vector<double> tempo_factors;
   std::string cache = default_cache_folder();
   bool no_cache = false;
   int validation_iterations = 10;
@@ -59,7 +60,8 @@ void run_train(const TrainCommandOptions& options) {
     if (done == total) std::fputc('\n', stderr);
     std::fflush(stderr);
   };
-  LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress, options.no_cache ? "" : options.cache);
+  LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress, options.no_cache ? "" : options.cache,
+                                      options.tempo_factors);
   dance::TrainingSetOptions set_options;
   set_options.per_song_context = options.per_song_context;
   set_options.running_context_seconds = options.running_context_seconds;
@@ -88,6 +90,7 @@ void run_train(const TrainCommandOptions& options) {
                               {"training_takes", takes_json},
                               {"validation_takes", validation_json},
                               {"per_song_context", options.per_song_context},
+                              {"tempo_augmentation", options.tempo_factors},
                               {"groovenet_version", version()}};
   dance::store_descriptor_config(descriptors, file);
   dance::store_context_running_seconds(options.running_context_seconds, file);
@@ -192,6 +195,9 @@ void register_train(CLI::App& app) {
   command->add_option("--running-context", options->running_context_seconds,
                       "normalise each song's descriptors by running statistics with this time constant, seconds (0 = the training set's)")
       ->capture_default_str();
+  command->add_option("--augment-tempo", options->tempo_factors,
+                      "also train on every training take with its song this much faster, e.g. 0.9 1.1 (pitch kept; motion resampled)")
+      ->check(CLI::Range(0.5, 2.0));
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
   command->callback([options] { run_train(*options); });
 }
