@@ -155,7 +155,7 @@ json clip_json(const metrics::ClipMetrics& m) {
 }
 
 std::string header(const EvaluationReport& report) {
-  return "Model `" + report.model + "`, " + fixed(report.fps, 0) + " fps, " + std::to_string(report.gibbs) + " Gibbs iterations per frame; clips of up to " +
+  return "Model `" + report.model + "`, " + fixed(report.fps, 0) + " fps, " + std::to_string(report.gibbs) + " Gibbs iterations per frame, output smoothing " + fixed(report.smoothing, 2) + "; clips of up to " +
          fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + fixed(100 * report.stretch, 0) + "%.\n\n";
 }
 }  // namespace
@@ -182,7 +182,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
   fs::create_directories(folder);
   write_file_atomically((fs::path(folder) / "report.md").string(), evaluation_summary_markdown(report));
 
-  json j = {{"model", report.model}, {"fps", report.fps}, {"gibbs", report.gibbs}, {"seconds", report.seconds},
+  json j = {{"model", report.model}, {"fps", report.fps}, {"gibbs", report.gibbs}, {"output_smoothing", report.smoothing}, {"seconds", report.seconds},
             {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"real_foot_skating_m_per_s", report.real_foot_skating},
             {"real_jerk_m_per_s3", report.real_jerk}, {"real_median_energy_m_per_s", report.real_median_energy},
             {"real_diversity", report.real_diversity},

@@ -42,6 +42,7 @@ struct EvaluationReport {
   std::string model;
   double fps = 0, seconds = 0, long_seconds = 0, stretch = 0;
   int gibbs = 0;
+  float smoothing = 0;
   std::vector<SongReport> songs;
   std::vector<DistributionRow> distributions;
   double real_diversity = 0, real_foot_skating = 0, real_jerk = 0, real_median_energy = 0;

@@ -51,4 +51,15 @@ void store_context_running_seconds(double seconds, ModelFile& file) {
   if (seconds > 0) file.metadata.provenance[kRunningSeconds] = seconds;
 }
 
+float output_smoothing_for(const ModelFile& file) {
+  const auto& provenance = file.metadata.provenance;
+  if (!provenance.is_object() || !provenance.contains("output_smoothing")) return 0.0f;
+  const auto& value = provenance["output_smoothing"];
+  if (!value.is_number() || !(value.get<double>() >= 0 && value.get<double>() < 1))
+    throw Error("model: provenance.output_smoothing must be a number in [0, 1)");
+  return value.get<float>();
+}
+
+void store_output_smoothing(float smoothing, ModelFile& file) { file.metadata.provenance["output_smoothing"] = smoothing; }
+
 }  // namespace groovenet::dance

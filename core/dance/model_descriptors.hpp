@@ -27,4 +27,9 @@ void store_descriptor_config(const DescriptorConfig& config, ModelFile& file);
 double context_running_seconds(const ModelFile& file);
 void store_context_running_seconds(double seconds, ModelFile& file);
 
+// The output smoothing a model is meant to be shown with (Performer::set_output_smoothing);
+// 0 when it has none.
+float output_smoothing_for(const ModelFile& file);
+void store_output_smoothing(float smoothing, ModelFile& file);
+
 }  // namespace groovenet::dance

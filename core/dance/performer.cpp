@@ -57,6 +57,8 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   if ((motion_std_.array() <= 0).any()) throw Error(source + ": a motion normaliser std is not positive");
   context_.resize(dims.label_mode() ? 0 : Eigen::Index(dims.context));
   features_.resize(dims.visible);
+  smoothed_.resize(dims.visible);
+  set_output_smoothing(output_smoothing_for(file));
   channels_.resize(Eigen::Index(skeleton().channel_count()));
   positions_.resize(3, Eigen::Index(joint_count()));
   positions_out_.resize(Eigen::Index(3 * joint_count()));
@@ -69,6 +71,12 @@ void Performer::reset() {
   dancer_.seed_history(history.data(), int(order));
   decoder_.reset(motion::RootState{});
   context_normaliser_.reset();
+  smoothed_valid_ = false;
+}
+
+void Performer::set_output_smoothing(float s) {
+  if (!(s >= 0.0f && s < 1.0f)) throw Error("performer: output smoothing must be in [0, 1), got " + std::to_string(s));
+  smoothing_ = s;
 }
 
 const float* Performer::step(const float* descriptors) {
@@ -89,7 +97,13 @@ const float* Performer::step_label(int label) {
 
 const float* Performer::finish(const float* pose) {
   for (Eigen::Index i = 0; i < features_.size(); ++i) features_[i] = double(pose[i]) * motion_std_[i] + motion_mean_[i];
-  decoder_.decode(features_.data(), channels_.data());
+  if (!smoothed_valid_ || smoothing_ == 0.0f) {
+    smoothed_ = features_;
+    smoothed_valid_ = true;
+  } else {
+    smoothed_ += double(1.0f - smoothing_) * (features_ - smoothed_);
+  }
+  decoder_.decode(smoothed_.data(), channels_.data());
   motion::forward_kinematics(skeleton(), channels_.data(), positions_);
   const double scale = 1.0 / block_.units_per_metre;
   for (Eigen::Index j = 0; j < positions_.cols(); ++j)

@@ -39,6 +39,14 @@ class Performer {
   // Starts again from the model's seed history, at the origin, facing +z.
   void reset();
 
+  // Output smoothing: a one-pole low-pass, y += (1 - s) (x - y), on the generated frames in the
+  // model's representation, after the model and before the pose is decoded. The model's own
+  // history is not smoothed, so its dynamics are unchanged; only what is shown is. 0 is off;
+  // s delays the motion by s / (1 - s) frames (0.5: one frame, 40 ms at 25 fps). The model file
+  // may carry a value (output_smoothing_for); the constructor applies it.
+  void set_output_smoothing(float s);
+  float output_smoothing() const { return smoothing_; }
+
   // One frame from descriptor_dimension() raw descriptor values. Returns joint positions in
   // metres, x y z per joint, valid until the next call.
   const float* step(const float* descriptors);
@@ -61,7 +69,9 @@ class Performer {
   Dancer dancer_;
   motion::PoseDecoder decoder_;
   Eigen::VectorXf context_;
-  Eigen::VectorXd features_, channels_;
+  Eigen::VectorXd features_, smoothed_, channels_;
+  float smoothing_ = 0.0f;
+  bool smoothed_valid_ = false;
   Eigen::Matrix3Xd positions_;
   Eigen::VectorXf positions_out_;
 };

@@ -40,6 +40,7 @@ struct EvalOptions {
   std::vector<std::string> songs;  // extra audio files
   double seconds = 120, long_seconds = 600, stretch = 0.10, window_s = 10.0;
   int gibbs = 30;
+  float smoothing = -1;  // < 0: the model's own
   std::uint32_t seed = 1;
   std::string cache = default_cache_folder();
   bool no_cache = false;
@@ -104,6 +105,7 @@ void run_eval(const EvalOptions& options) {
   dancer.gibbs_iterations = options.gibbs;
   dancer.seed = options.seed;
   dance::Performer performer(file, options.model, dancer);
+  if (options.smoothing >= 0) performer.set_output_smoothing(options.smoothing);
   const DescriptorConfig config = dance::descriptor_config_for(file, options.model);
   const double fps = performer.fps();
   const std::size_t dimension = DescriptorConfig::size();
@@ -190,6 +192,7 @@ void run_eval(const EvalOptions& options) {
   report.model = options.model;
   report.fps = fps;
   report.gibbs = options.gibbs;
+  report.smoothing = performer.output_smoothing();
   report.seconds = options.seconds;
   report.long_seconds = options.long_seconds;
   report.stretch = options.stretch;
@@ -317,6 +320,7 @@ void register_eval(CLI::App& app) {
   command->add_option("--window", options->window_s, "window of the kinetic features for FID_k, seconds")->capture_default_str();
   command->add_option("--gibbs", options->gibbs, "Gibbs iterations per frame")->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  command->add_option("--smoothing", options->smoothing, "output smoothing in [0, 1) (default: the model's)");
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes and descriptors")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit and describe every take again, and store nothing");
   command->callback([options] { run_eval(*options); });

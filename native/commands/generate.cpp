@@ -29,6 +29,7 @@ struct GenerateOptions {
   double start_seconds = 0;
   double seconds = 0;  // 0: to the end of the song
   int gibbs = 30;
+  float smoothing = -1;  // < 0: the model's own
   std::uint32_t seed = 1;
 };
 
@@ -55,6 +56,7 @@ void run_generate(const GenerateOptions& options) {
   dancer.gibbs_iterations = options.gibbs;
   dancer.seed = options.seed;
   dance::Performer performer(file, options.model, dancer);
+  if (options.smoothing >= 0) performer.set_output_smoothing(options.smoothing);
 
   const MonoAudio audio = read_mono_audio(options.song);
   DescriptorConfig config = dance::descriptor_config_for(file, options.model);
@@ -105,6 +107,7 @@ void register_generate(CLI::App& app) {
   command->add_option("--seconds", options->seconds, "length, seconds (default: to the end)");
   command->add_option("--gibbs", options->gibbs, "Gibbs iterations per frame")->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  command->add_option("--smoothing", options->smoothing, "output smoothing in [0, 1) (default: the model's)");
   command->callback([options] { run_generate(*options); });
 }
 }  // namespace

@@ -37,6 +37,7 @@ struct TrainCommandOptions {
   TrainingOptions training;
   bool per_song_context = false;
   double running_context_seconds = 0;
+  float output_smoothing = 0;
   std::vector<double> tempo_factors;
   std::string cache = default_cache_folder();
   bool no_cache = false;
@@ -94,6 +95,7 @@ void run_train(const TrainCommandOptions& options) {
                               {"groovenet_version", version()}};
   dance::store_descriptor_config(descriptors, file);
   dance::store_context_running_seconds(options.running_context_seconds, file);
+  dance::store_output_smoothing(options.output_smoothing, file);
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
 
   nlohmann::json curve = nlohmann::json::array();
@@ -198,6 +200,9 @@ void register_train(CLI::App& app) {
   command->add_option("--augment-tempo", options->tempo_factors,
                       "also train on every training take with its song this much faster, e.g. 0.9 1.1 (pitch kept; motion resampled)")
       ->check(CLI::Range(0.5, 2.0));
+  command->add_option("--output-smoothing", options->output_smoothing, "output smoothing the model is shown with, in [0, 1)")
+      ->check(CLI::Range(0.0, 0.99))
+      ->capture_default_str();
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
   command->callback([options] { run_train(*options); });
 }

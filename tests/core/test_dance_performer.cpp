@@ -139,3 +139,39 @@ TEST_CASE("performer: a model for other descriptors is refused with the place th
   ModelFile labels = model_for(set, 4);
   CHECK_THROWS_AS(dance::Performer(labels, "x.gnm").step_label(0), Error);
 }
+
+TEST_CASE("performer: output smoothing low-passes what is shown and leaves the model's own frames alone") {
+  const int order = 4;
+  const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0), take("b", 90, 2.0)}, {}, order);
+  ModelFile file = model_for(set, order);
+  dance::Performer plain(file, "plain.gnm");
+  dance::store_output_smoothing(0.5f, file);
+  dance::Performer smooth(file, "smooth.gnm");
+  CHECK(plain.output_smoothing() == 0.0f);
+  CHECK(smooth.output_smoothing() == 0.5f);
+  CHECK_THROWS_WITH_AS(smooth.set_output_smoothing(1.0f), doctest::Contains("[0, 1)"), groovenet::Error);
+  const dance::DanceTake music = take("m", 60, 1.0);
+  // Root yaw speed and joint angles, as channels: the smoothed channels move less per frame.
+  double plain_change = 0, smooth_change = 0;
+  std::vector<double> plain_last, smooth_last;
+  for (int t = 0; t < 60; ++t) {
+    const float* descriptors = music.descriptors.data() + std::size_t(t) * music.descriptor_dimension;
+    plain.step(descriptors);
+    smooth.step(descriptors);
+    // The models' own frames are identical: smoothing does not feed back.
+    for (int i = 0; i < int(set.motion_block.representation.dimension()); ++i) CHECK(plain.visible()[i] == smooth.visible()[i]);
+    const std::size_t channels = plain.skeleton().channel_count();
+    std::vector<double> p(plain.channels() + 3, plain.channels() + channels), s(smooth.channels() + 3, smooth.channels() + channels);
+    if (t == 0) {
+      for (std::size_t i = 0; i < p.size(); ++i) CHECK(p[i] == doctest::Approx(s[i]));  // the first frame is shown as it is
+    } else {
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        plain_change += std::abs(p[i] - plain_last[i]);
+        smooth_change += std::abs(s[i] - smooth_last[i]);
+      }
+    }
+    plain_last = p;
+    smooth_last = s;
+  }
+  CHECK(smooth_change < 0.9 * plain_change);
+}
