@@ -1,0 +1,262 @@
+// `groovenet eval-patterns <tang-dir> -m <pattern-model.gnm>`: does a pattern model (made by
+// `train-patterns`) hold each pattern while its label is held, and switch when it changes?
+//
+// The real parts of the take (the model header says where they lie) are cut into windows of
+// --window seconds every --hop seconds; each window's pattern features (metrics/patterns.hpp)
+// are z-scored by the real windows' statistics, and a nearest-centroid classifier is built from
+// them. The ceiling is that classifier on the real windows, each scored against centroids that
+// leave out every window overlapping it. Then the model dances label schedules, each label held
+// for --seconds-per-label seconds, in three orders (forward, reverse, and an order that makes
+// every ordered change once); every window of the generated dance is classified. Reported: the
+// confusion matrix and accuracy of the windows that lie wholly inside one held label, the
+// switch latency (from a change to the end of the first window classified as the new label that
+// stays so for --confirm seconds), and chance (1 / labels).
+#include "commands.hpp"
+#include "dance/performer.hpp"
+#include "metrics/kinetic_features.hpp"
+#include "metrics/patterns.hpp"
+#include "model_io.hpp"
+#include "pattern_take.hpp"
+#include "tang_take_cache.hpp"
+#include "text_files.hpp"
+#include "util/error.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numeric>
+#include <string>
+
+namespace groovenet::cli {
+namespace {
+using nlohmann::json;
+
+struct EvalPatternsOptions {
+  std::string data, model, json_output;
+  double seconds_per_label = 10, window_s = 2, hop_s = 0.5, confirm_s = 1;
+  int gibbs = 30;
+  std::uint32_t seed = 1;
+  std::string cache = default_cache_folder();
+  bool no_cache = false;
+};
+
+struct Run {
+  std::string order_name;
+  std::vector<int> order;
+  std::vector<int> truth, predicted;  // windows wholly inside a hold
+  metrics::SwitchLatency latency;
+  double mean_distance = 0;           // to the nearest centroid, z-scored units
+};
+
+std::string matrix_text(const Eigen::MatrixXi& m, const std::vector<std::string>& names) {
+  std::string out = "        true \\ classified:";
+  for (std::size_t c = 0; c < names.size(); ++c) out += "  " + std::to_string(c + 1);
+  out += "   accuracy\n";
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    char line[64];
+    std::snprintf(line, sizeof line, "        %-20s", names[std::size_t(r)].substr(0, 20).c_str());
+    out += line;
+    for (Eigen::Index c = 0; c < m.cols(); ++c) {
+      std::snprintf(line, sizeof line, " %3d", m(r, c));
+      out += line;
+    }
+    const int total = m.row(r).sum();
+    std::snprintf(line, sizeof line, "   %5.1f%%\n", total ? 100.0 * m(r, r) / total : 0.0);
+    out += line;
+  }
+  return out;
+}
+
+json matrix_json(const Eigen::MatrixXi& m) {
+  json rows = json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    json row = json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
+void run_eval_patterns(const EvalPatternsOptions& options) {
+  if (!(options.seconds_per_label > 0) || !(options.window_s > 0) || !(options.hop_s > 0) || options.confirm_s < 0) {
+    throw Error("eval-patterns: --seconds-per-label, --window and --hop must be positive, --confirm not negative");
+  }
+  if (options.window_s > options.seconds_per_label) {
+    throw Error("eval-patterns: a window of " + std::to_string(options.window_s) + " s never fits inside a hold of " +
+                std::to_string(options.seconds_per_label) + " s");
+  }
+  const ModelFile file = load_model_file(options.model);
+  const PatternSpec spec = pattern_spec_from_model(file, options.model);
+  DancerOptions dancer;
+  dancer.gibbs_iterations = options.gibbs;
+  dancer.seed = options.seed;
+  dance::Performer performer(file, options.model, dancer);
+  const int labels = performer.label_count();
+  const double fps = performer.fps();
+  std::vector<std::string> names;
+  for (const PatternSegment& s : spec.segments) names.push_back(s.name);
+
+  // The real parts, windowed, and the classifier built on them.
+  const LoadedTakes loaded = load_pattern_take(options.data, spec.take, options.no_cache ? "" : options.cache);
+  const dance::DanceTake& take = loaded.train.front();
+  const PositionClip real = take_positions(take, performer.motion_block().units_per_metre, fps);
+  if (real.joints != performer.joint_count()) {
+    throw Error(options.model + ": its skeleton has " + std::to_string(performer.joint_count()) + " joints, " + spec.take + "'s " +
+                std::to_string(real.joints) + "; was it trained on this take?");
+  }
+  const auto window = std::size_t(std::lround(options.window_s * fps)), hop = std::max<std::size_t>(1, std::size_t(std::lround(options.hop_s * fps)));
+  const auto confirm = std::size_t(std::lround(options.confirm_s * fps));
+  std::vector<metrics::FrameWindow> real_windows;
+  std::vector<int> real_labels;
+  for (int k = 0; k < labels; ++k) {
+    const PatternSegment& s = spec.segments[std::size_t(k)];
+    if (s.first + s.frames > real.frames()) throw Error(options.model + ": part '" + s.name + "' ends after the take's " + std::to_string(real.frames()) + " frames");
+    const auto w = metrics::sliding_windows(s.first, s.first + s.frames, window, hop);
+    if (w.empty()) throw Error(options.model + ": part '" + s.name + "' is shorter than one window of " + std::to_string(options.window_s) + " s");
+    real_windows.insert(real_windows.end(), w.begin(), w.end());
+    real_labels.insert(real_labels.end(), w.size(), k);
+  }
+  const Eigen::MatrixXd real_raw = metrics::window_pattern_features(real.view(), real_windows);
+  const metrics::FeatureNormaliser normaliser(real_raw);
+  const Eigen::MatrixXd real_features = normaliser.apply(real_raw);
+  const metrics::NearestCentroid classifier(real_features, real_labels, labels);
+  const std::vector<int> ceiling_predicted = metrics::classify_leaving_overlaps_out(real_features, real_labels, labels, real_windows);
+  std::vector<int> ceiling_truth, ceiling_kept;
+  for (std::size_t i = 0; i < ceiling_predicted.size(); ++i)
+    if (ceiling_predicted[i] >= 0) {
+      ceiling_truth.push_back(real_labels[i]);
+      ceiling_kept.push_back(ceiling_predicted[i]);
+    }
+  const Eigen::MatrixXi ceiling = metrics::confusion_matrix(ceiling_truth, ceiling_kept, labels);
+  double real_distance = 0;
+  for (Eigen::Index i = 0; i < real_features.rows(); ++i)
+    real_distance += (classifier.centroids().rowwise() - real_features.row(i)).rowwise().norm().minCoeff();
+  real_distance /= double(real_features.rows());
+
+  // The model dances the schedules.
+  std::vector<int> forward(static_cast<std::size_t>(labels)), reverse;
+  std::iota(forward.begin(), forward.end(), 0);
+  reverse.assign(forward.rbegin(), forward.rend());
+  std::vector<Run> runs{{"forward", forward, {}, {}, {}, 0}, {"reverse", reverse, {}, {}, {}, 0}, {"all changes", metrics::all_changes_order(labels), {}, {}, {}, 0}};
+  const auto hold = std::size_t(std::lround(options.seconds_per_label * fps));
+  std::vector<int> all_truth, all_predicted;
+  std::vector<double> all_latency;
+  int all_changes = 0, all_never = 0;
+  bool finite = true;
+  for (Run& run : runs) {
+    std::vector<int> schedule;
+    for (int label : run.order) schedule.insert(schedule.end(), hold, label);
+    PositionClip clip{{}, performer.joint_count(), fps};
+    performer.reset();
+    for (int label : schedule) {
+      const float* p = performer.step_label(label);
+      clip.xyz.insert(clip.xyz.end(), p, p + 3 * clip.joints);
+    }
+    for (float x : clip.xyz) finite = finite && std::isfinite(x);
+    if (!finite) throw Error(options.model + ": the generated dance has non-finite joint positions (order " + run.order_name + ")");
+    const std::vector<metrics::FrameWindow> windows = metrics::sliding_windows(0, schedule.size(), window, hop);
+    const Eigen::MatrixXd features = normaliser.apply(metrics::window_pattern_features(clip.view(), windows));
+    const std::vector<int> predicted = classifier.classify_rows(features);
+    for (std::size_t i = 0; i < windows.size(); ++i) {
+      run.mean_distance += (classifier.centroids().rowwise() - features.row(Eigen::Index(i))).rowwise().norm().minCoeff();
+      const int label = schedule[windows[i].first];
+      bool held = true;
+      for (std::size_t t = windows[i].first; t < windows[i].end(); ++t) held = held && schedule[t] == label;
+      if (!held) continue;
+      run.truth.push_back(label);
+      run.predicted.push_back(predicted[i]);
+    }
+    run.mean_distance /= double(windows.size());
+    run.latency = metrics::switch_latency(schedule, windows, predicted, fps, confirm);
+    all_truth.insert(all_truth.end(), run.truth.begin(), run.truth.end());
+    all_predicted.insert(all_predicted.end(), run.predicted.begin(), run.predicted.end());
+    all_latency.insert(all_latency.end(), run.latency.seconds.begin(), run.latency.seconds.end());
+    all_changes += run.latency.changes;
+    all_never += run.latency.never;
+  }
+  const Eigen::MatrixXi confusion = metrics::confusion_matrix(all_truth, all_predicted, labels);
+
+  // The report.
+  std::printf("eval-patterns: %s, %d patterns of %s; windows of %.1f s every %.2f s; %.1f s per label; %d Gibbs iterations\n",
+              options.model.c_str(), labels, spec.take.c_str(), options.window_s, options.hop_s, options.seconds_per_label, options.gibbs);
+  std::printf("  chance: %.1f%%\n", 100.0 / labels);
+  std::printf("  ceiling (real parts, each window against centroids without the windows it overlaps): %.1f%% of %d windows\n%s",
+              100 * metrics::accuracy(ceiling), ceiling.sum(), matrix_text(ceiling, names).c_str());
+  std::printf("  generated, windows wholly inside a held label: %.1f%% of %d windows\n%s", 100 * metrics::accuracy(confusion), confusion.sum(),
+              matrix_text(confusion, names).c_str());
+  json runs_json = json::array();
+  for (const Run& run : runs) {
+    const Eigen::MatrixXi m = metrics::confusion_matrix(run.truth, run.predicted, labels);
+    std::string order;
+    for (int label : run.order) order += std::to_string(label + 1);
+    std::printf("  order %-11s (%s): held accuracy %5.1f%%; switches %d, confirmed %zu, median latency %.2f s; distance to nearest centroid %.2f\n",
+                run.order_name.c_str(), order.c_str(), 100 * metrics::accuracy(m), run.latency.changes, run.latency.seconds.size(),
+                median(run.latency.seconds), run.mean_distance);
+    runs_json.push_back({{"order", run.order_name},
+                         {"labels", run.order},
+                         {"held_accuracy", metrics::accuracy(m)},
+                         {"confusion", matrix_json(m)},
+                         {"changes", run.latency.changes},
+                         {"never_confirmed", run.latency.never},
+                         {"latency_seconds", run.latency.seconds},
+                         {"mean_distance_to_nearest_centroid", run.mean_distance}});
+  }
+  const double mean_latency = all_latency.empty() ? std::nan("")
+                                                  : std::accumulate(all_latency.begin(), all_latency.end(), 0.0) / double(all_latency.size());
+  std::printf("  switch latency over all orders: %d changes, %zu confirmed, %d never; median %.2f s, mean %.2f s (window %.1f s, confirm %.1f s)\n",
+              all_changes, all_latency.size(), all_never, median(all_latency), mean_latency, options.window_s, options.confirm_s);
+  std::printf("  distance to the nearest centroid (z-scored features): real windows %.2f\n", real_distance);
+
+  if (!options.json_output.empty()) {
+    const json report = {{"model", options.model},
+                         {"take", spec.take},
+                         {"labels", names},
+                         {"window_seconds", options.window_s},
+                         {"hop_seconds", options.hop_s},
+                         {"seconds_per_label", options.seconds_per_label},
+                         {"confirm_seconds", options.confirm_s},
+                         {"gibbs", options.gibbs},
+                         {"seed", options.seed},
+                         {"chance", 1.0 / labels},
+                         {"ceiling_accuracy", metrics::accuracy(ceiling)},
+                         {"ceiling_confusion", matrix_json(ceiling)},
+                         {"held_accuracy", metrics::accuracy(confusion)},
+                         {"held_confusion", matrix_json(confusion)},
+                         {"changes", all_changes},
+                         {"never_confirmed", all_never},
+                         {"median_latency_seconds", median(all_latency)},
+                         {"mean_latency_seconds", mean_latency},
+                         {"real_mean_distance_to_nearest_centroid", real_distance},
+                         {"runs", runs_json}};
+    write_file_atomically(options.json_output, report.dump(1) + "\n");
+  }
+}
+
+void register_eval_patterns(CLI::App& app) {
+  auto options = std::make_shared<EvalPatternsOptions>();
+  CLI::App* command = app.add_subcommand("eval-patterns", "Measure how a pattern model holds and switches its patterns");
+  command->add_option("data", options->data, "the Tang data folder (the model's take is read from it)")->required()->check(CLI::ExistingDirectory);
+  command->add_option("-m,--model", options->model, "pattern model (.gnm, from train-patterns)")->required();
+  command->add_option("--seconds-per-label", options->seconds_per_label, "how long each label is held")->capture_default_str();
+  command->add_option("--window", options->window_s, "classified window, seconds")->capture_default_str();
+  command->add_option("--hop", options->hop_s, "hop between windows, seconds")->capture_default_str();
+  command->add_option("--confirm", options->confirm_s, "a switch counts once the new label holds this long")->capture_default_str();
+  command->add_option("--gibbs", options->gibbs, "Gibbs iterations per frame")->check(CLI::PositiveNumber)->capture_default_str();
+  command->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  command->add_option("--json", options->json_output, "also write the figures as JSON");
+  command->add_option("--cache", options->cache, "folder of the cache of fitted takes")->capture_default_str();
+  command->add_flag("--no-cache", options->no_cache, "fit the take again, and store nothing");
+  command->callback([options] { run_eval_patterns(*options); });
+}
+}  // namespace
+
+GROOVENET_COMMAND(register_eval_patterns);
+
+}  // namespace groovenet::cli
