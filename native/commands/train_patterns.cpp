@@ -4,7 +4,8 @@
 //
 // The parts: the take's motion is cut into blocks of --block-seconds, each block described by
 // pattern features that do not depend on the dancer's place or heading (kinetic energies and
-// root-relative pose statistics, metrics/patterns.hpp), z-scored over the take; the parts are
+// root-relative pose statistics, metrics/patterns.hpp), z-scored over the take and averaged
+// over --smooth-seconds; the parts are
 // the split of that block sequence into K contiguous runs of at least --min-segment-seconds
 // that leaves the least within-part sum of squares (exact, by dynamic programming). Each part
 // trains as its own sequence (batches never straddle two parts), so a label always sees the
@@ -34,10 +35,11 @@ namespace {
 struct TrainPatternsOptions {
   std::string data, take, output;
   int segments = 4;
-  double block_seconds = 1.0, min_segment_seconds = 15.0;
+  double block_seconds = 1.0, min_segment_seconds = 15.0, smooth_seconds = 5.0;
   FcrbmDims dims{0, 150, 400, 200, 200, 6, 32, 0};  // the paper's label model: 150 hidden, 400 factors, order 6
   TrainingOptions training;
   float init_scale = 0.03f;
+  float label_init_scale = 1.0f;
   std::string cache = default_cache_folder();
   bool no_cache = false;
 };
@@ -50,6 +52,7 @@ std::string clock_time(double seconds) {
 
 void run_train_patterns(const TrainPatternsOptions& options) {
   const auto started = std::chrono::steady_clock::now();
+  if (options.dims.context < 2) throw Error("train-patterns: --label-features must be at least 2 (the last is a constant 1)");
   if (options.segments < 2) throw Error("train-patterns: --segments must be at least 2 (got " + std::to_string(options.segments) + ")");
   if (!(options.block_seconds > 0) || !(options.min_segment_seconds >= options.block_seconds)) {
     throw Error("train-patterns: --block-seconds must be positive and --min-segment-seconds at least one block");
@@ -66,7 +69,15 @@ void run_train_patterns(const TrainPatternsOptions& options) {
   const auto block = std::size_t(std::lround(options.block_seconds * fps));
   const std::vector<metrics::FrameWindow> blocks = metrics::sliding_windows(0, frames, block, block);
   const Eigen::MatrixXd raw = metrics::window_pattern_features(positions.view(), blocks);
-  const Eigen::MatrixXd features = metrics::FeatureNormaliser(raw).apply(raw);
+  const Eigen::MatrixXd z = metrics::FeatureNormaliser(raw).apply(raw);
+  // A moving average over --smooth-seconds: a pattern is what stays over several bars, not the
+  // step-to-step changes within one.
+  const int reach = int(std::lround(0.5 * options.smooth_seconds / options.block_seconds));
+  Eigen::MatrixXd features(z.rows(), z.cols());
+  for (Eigen::Index i = 0; i < z.rows(); ++i) {
+    const Eigen::Index a = std::max<Eigen::Index>(0, i - reach), b = std::min<Eigen::Index>(z.rows() - 1, i + reach);
+    features.row(i) = z.middleRows(a, b - a + 1).colwise().mean();
+  }
   const int min_blocks = int(std::lround(options.min_segment_seconds / options.block_seconds));
   if (int(blocks.size()) < options.segments * min_blocks) {
     throw Error(options.take + ": " + std::to_string(double(frames) / fps) + " s cannot make " + std::to_string(options.segments) +
@@ -89,6 +100,7 @@ void run_train_patterns(const TrainPatternsOptions& options) {
   spec.segmentation = {{"method", "least within-part sum of squares of z-scored pattern features of blocks (dynamic programming)"},
                         {"block_seconds", options.block_seconds},
                         {"min_segment_seconds", options.min_segment_seconds},
+                        {"smooth_seconds", options.smooth_seconds},
                         {"blocks", blocks.size()},
                         {"features", features.cols()},
                         {"within_part_fraction", whole > 0 ? cost / whole : 0.0}};
@@ -123,6 +135,12 @@ void run_train_patterns(const TrainPatternsOptions& options) {
                               {"patterns", pattern_spec_to_json(spec)},
                               {"groovenet_version", version()}};
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
+  // Every gate of the FCRBM is linear in the label's features: with Taylor's small initial L
+  // the gates start near zero and the three-way products barely learn (a saddle at zero). The
+  // label features start instead as a music model's context does: N(0, 1) values, like z-scored
+  // descriptors, and a last feature that is always 1 (model_descriptors.hpp says why).
+  file.model.params.L *= options.label_init_scale / options.init_scale;
+  file.model.params.L.col(dims.context - 1).setOnes();
   std::fprintf(stderr, "train-patterns: D=%d labels=%d K=%d H=%d F=%d FA=%d FB=%d N=%d, %zu parameters\n", dims.visible, dims.labels,
                dims.context, dims.hidden, dims.factors, dims.factors_a, dims.factors_b, dims.order, file.model.params.parameter_count());
 
@@ -145,6 +163,7 @@ void run_train_patterns(const TrainPatternsOptions& options) {
   file.metadata.provenance["epochs"] = options.training.epochs;
   file.metadata.provenance["training"] = training_options_to_json(options.training);
   file.metadata.provenance["init_scale"] = options.init_scale;
+  file.metadata.provenance["label_init_scale"] = options.label_init_scale;
   save_model_file(options.output, file);
   std::fprintf(stderr, "train-patterns: wrote %s (%.1f min)\n", options.output.c_str(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60);
@@ -161,6 +180,7 @@ void register_train_patterns(CLI::App& app) {
   command->add_option("-o,--output", options->output, "model file to write (.gnm)")->required();
   command->add_option("--segments", options->segments, "parts, one label each")->capture_default_str();
   command->add_option("--block-seconds", options->block_seconds, "length of the blocks the segmentation works on")->capture_default_str();
+  command->add_option("--smooth-seconds", options->smooth_seconds, "moving average of the block features before the split")->capture_default_str();
   command->add_option("--min-segment-seconds", options->min_segment_seconds, "shortest part")->capture_default_str();
   command->add_option("--hidden", options->dims.hidden, "hidden units")->capture_default_str();
   command->add_option("--factors", options->dims.factors, "factors of the visible-hidden interaction")->capture_default_str();
@@ -178,6 +198,7 @@ void register_train_patterns(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--past-noise", options->training.past_noise, "std of the noise on the past inputs")->capture_default_str();
   command->add_option("--init-scale", options->init_scale, "std of the initial weights")->capture_default_str();
+  command->add_option("--label-init-scale", options->label_init_scale, "std of the initial label features (the last is 1)")->capture_default_str();
   command->add_option("--seed", options->training.seed, "random seed")->capture_default_str();
   command->add_option("--threads", options->training.threads, "training threads")->capture_default_str();
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes")->capture_default_str();
