@@ -48,8 +48,76 @@ std::vector<float> describe_audio_file(const std::string& path, DescriptorConfig
   return extract_descriptors(audio.samples.data(), audio.samples.size(), config);
 }
 
+namespace {
+// The motion and its song's descriptors, cut to the span they share; first: the song frame
+// where the motion starts.
+dance::DanceTake align_with_song(dance::DanceTake take, const std::vector<float>& song, std::size_t first) {
+  const std::size_t dimension = DescriptorConfig::size();
+  const std::size_t song_frames = song.size() / dimension;
+  if (first >= song_frames) throw Error(take.name + ": the motion starts after the end of the song");
+  const std::size_t frames = std::min<std::size_t>(std::size_t(take.motion.frames.rows()), song_frames - first);
+  take.motion.frames.conservativeResize(Eigen::Index(frames), Eigen::NoChange);
+  take.descriptors.assign(song.begin() + std::ptrdiff_t(first * dimension), song.begin() + std::ptrdiff_t((first + frames) * dimension));
+  take.descriptor_dimension = dimension;
+  take.song_offset_frames = first;
+  return take;
+}
+
+// Augmentation: every training take again with its song played faster or slower (pitch kept)
+// and its motion resampled to match. Built on the loaded (and cached) takes, so the skeleton
+// fitting is not repeated; the result has its own cache entry.
+LoadedTakes with_tempo_changes(LoadedTakes loaded, const std::string& root, const DescriptorConfig& config,
+                               const std::vector<std::string>& only, const Progress& progress, const std::string& cache_folder,
+                               const std::vector<double>& tempo_factors) {
+  std::string cache, variant = "tempo:";
+  for (double factor : tempo_factors) variant += std::to_string(factor) + ",";
+  if (!cache_folder.empty()) {
+    std::vector<std::string> names;
+    for (const auto* set : {&loaded.train, &loaded.validation})
+      for (const auto& take : *set) names.push_back(take.name);
+    std::sort(names.begin(), names.end());
+    cache = tang_cache_path(cache_folder, root, names, config, variant);
+    if (std::optional<LoadedTakes> cached = read_tang_cache(cache)) {
+      progress("loaded from cache", 1, 1);
+      return std::move(*cached);
+    }
+  }
+  (void)only;
+  const std::size_t originals = loaded.train.size();
+  for (std::size_t i = 0; i < originals; ++i) {
+    progress("changing tempo", i, originals);
+    const dance::DanceTake& take = loaded.train[i];
+    const MonoAudio audio = read_mono_audio((fs::path(root) / take.name / "audio.mp3").string());
+    DescriptorConfig song_config = config;
+    song_config.sample_rate = audio.sample_rate;
+    for (const double factor : tempo_factors) {
+      dance::DanceTake changed;
+      char suffix[32];
+      std::snprintf(suffix, sizeof suffix, "@%.2f", factor);
+      changed.name = take.name + suffix;
+      changed.motion = take.motion;
+      changed.motion.frame_time = take.motion.frame_time / factor;
+      changed.motion = motion::resample(changed.motion, take.motion.frame_time);
+      const std::vector<float> faster = change_tempo(audio.samples, audio.sample_rate, factor);
+      loaded.train.push_back(align_with_song(std::move(changed), extract_descriptors(faster.data(), faster.size(), song_config),
+                                             std::size_t(std::lround(double(take.song_offset_frames) / factor))));
+    }
+  }
+  progress("changing tempo", originals, originals);
+  if (!cache.empty()) {
+    try {
+      write_tang_cache(cache, loaded);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "train: could not write the cache %s: %s\n", cache.c_str(), e.what());
+    }
+  }
+  return loaded;
+}
+}  // namespace
+
 LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& config, const std::vector<std::string>& only,
                             const Progress& progress, const std::string& cache_folder, const std::vector<double>& tempo_factors) {
+  if (!tempo_factors.empty()) return with_tempo_changes(load_tang_takes(root, config, only, progress, cache_folder), root, config, only, progress, cache_folder, tempo_factors);
   std::vector<std::string> names = list_tang_folders(root).with_motion;
   if (!only.empty()) {
     names.erase(std::remove_if(names.begin(), names.end(),
@@ -59,9 +127,7 @@ LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& con
   }
   std::string cache;
   if (!cache_folder.empty()) {
-    std::string variant;
-    for (double factor : tempo_factors) variant += std::to_string(factor) + ",";
-    cache = tang_cache_path(cache_folder, root, names, config, variant);
+    cache = tang_cache_path(cache_folder, root, names, config);
     std::string why;
     if (std::optional<LoadedTakes> cached = read_tang_cache(cache, &why)) {
       progress("loaded from cache", names.size(), names.size());
@@ -87,7 +153,6 @@ LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& con
   // The foot points (10, 11 and 19, 20) define contact with the floor.
   for (int point : {10, 11, 19, 20}) loaded.foot_joints.push_back(fitter.point_joints()[std::size_t(point)]);
 
-  const std::size_t dimension = DescriptorConfig::size();
   for (std::size_t i = 0; i < takes.size(); ++i) {
     const dataset::TangTake& take = takes[i];
     progress("fitting and describing", i, takes.size());
@@ -104,34 +169,9 @@ LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& con
     DescriptorConfig song_config = config;
     song_config.sample_rate = audio.sample_rate;
     song_config.validate();
-    // The motion and its song, cut to the span they share.
-    auto aligned = [&](dance::DanceTake t, const std::vector<float>& song, std::size_t first) {
-      const std::size_t song_frames = song.size() / dimension;
-      if (first >= song_frames) throw Error(t.name + ": the motion starts after the end of the song");
-      const std::size_t frames = std::min<std::size_t>(std::size_t(t.motion.frames.rows()), song_frames - first);
-      t.motion.frames.conservativeResize(Eigen::Index(frames), Eigen::NoChange);
-      t.descriptors.assign(song.begin() + std::ptrdiff_t(first * dimension), song.begin() + std::ptrdiff_t((first + frames) * dimension));
-      t.descriptor_dimension = dimension;
-      t.song_offset_frames = first;
-      return t;
-    };
     const std::size_t first = std::size_t(take.start_position);
-    const bool validation = is_validation_take(take.name);
-    (validation ? loaded.validation : loaded.train)
-        .push_back(aligned(dance_take, extract_descriptors(audio.samples.data(), audio.samples.size(), song_config), first));
-    if (validation) continue;
-    // Augmentation: the song played faster or slower (pitch kept) and the dance with it.
-    for (const double factor : tempo_factors) {
-      dance::DanceTake changed = dance_take;
-      char suffix[32];
-      std::snprintf(suffix, sizeof suffix, "@%.2f", factor);
-      changed.name += suffix;
-      changed.motion.frame_time = dance_take.motion.frame_time / factor;
-      changed.motion = motion::resample(changed.motion, dance_take.motion.frame_time);
-      const std::vector<float> faster = change_tempo(audio.samples, audio.sample_rate, factor);
-      loaded.train.push_back(aligned(std::move(changed), extract_descriptors(faster.data(), faster.size(), song_config),
-                                     std::size_t(std::lround(double(first) / factor))));
-    }
+    (is_validation_take(take.name) ? loaded.validation : loaded.train)
+        .push_back(align_with_song(std::move(dance_take), extract_descriptors(audio.samples.data(), audio.samples.size(), song_config), first));
   }
   progress("loaded", takes.size(), takes.size());
   if (!cache.empty()) {

@@ -65,9 +65,9 @@ class Performer {
   int labels_;
   MotionBlock block_;
   Eigen::VectorXf motion_mean_, motion_std_;
-  ContextNormaliser context_normaliser_;
   Dancer dancer_;
   motion::PoseDecoder decoder_;
+  ContextNormaliser context_normaliser_;
   Eigen::VectorXf context_;
   Eigen::VectorXd features_, smoothed_, channels_;
   float smoothing_ = 0.0f;
