@@ -14,12 +14,14 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile>=1.1)
 # Time-stretching (pitch kept) for the evaluation's tempo-following test.
 pkg_check_modules(RUBBERBAND REQUIRED IMPORTED_TARGET rubberband>=2)
+# Speed changes (tempo and pitch together) for the training augmentation.
+pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
 find_package(Threads REQUIRED)
 
 file(GLOB_RECURSE GROOVENET_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native/*.cpp)
 add_executable(groovenet ${GROOVENET_CLI_SOURCES})
 target_include_directories(groovenet PRIVATE ${CMAKE_SOURCE_DIR}/native)
-target_link_libraries(groovenet PRIVATE groovenet_core CLI11::CLI11 PkgConfig::SNDFILE PkgConfig::RUBBERBAND Threads::Threads)
+target_link_libraries(groovenet PRIVATE groovenet_core CLI11::CLI11 PkgConfig::SNDFILE PkgConfig::RUBBERBAND PkgConfig::SAMPLERATE Threads::Threads)
 target_compile_options(groovenet PRIVATE -Wall -Wextra)
 set_target_properties(groovenet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

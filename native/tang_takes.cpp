@@ -63,13 +63,13 @@ dance::DanceTake align_with_song(dance::DanceTake take, const std::vector<float>
   return take;
 }
 
-// Augmentation: every training take again with its song played faster or slower (pitch kept)
-// and its motion resampled to match. Built on the loaded (and cached) takes, so the skeleton
+// Augmentation: every training take again with its song played faster or slower (pitch kept,
+// or, with keep_pitch false, like a record) and its motion resampled to match. Built on the loaded (and cached) takes, so the skeleton
 // fitting is not repeated; the result has its own cache entry.
 LoadedTakes with_tempo_changes(LoadedTakes loaded, const std::string& root, const DescriptorConfig& config,
                                const std::vector<std::string>& only, const Progress& progress, const std::string& cache_folder,
-                               const std::vector<double>& tempo_factors) {
-  std::string cache, variant = "tempo:";
+                               const std::vector<double>& tempo_factors, bool keep_pitch) {
+  std::string cache, variant = keep_pitch ? "tempo:" : "speed:";
   for (double factor : tempo_factors) variant += std::to_string(factor) + ",";
   if (!cache_folder.empty()) {
     std::vector<std::string> names;
@@ -85,7 +85,7 @@ LoadedTakes with_tempo_changes(LoadedTakes loaded, const std::string& root, cons
   (void)only;
   const std::size_t originals = loaded.train.size();
   for (std::size_t i = 0; i < originals; ++i) {
-    progress("changing tempo", i, originals);
+    progress(keep_pitch ? "changing tempo" : "changing speed", i, originals);
     const dance::DanceTake& take = loaded.train[i];
     const MonoAudio audio = read_mono_audio((fs::path(root) / take.name / "audio.mp3").string());
     DescriptorConfig song_config = config;
@@ -98,12 +98,13 @@ LoadedTakes with_tempo_changes(LoadedTakes loaded, const std::string& root, cons
       changed.motion = take.motion;
       changed.motion.frame_time = take.motion.frame_time / factor;
       changed.motion = motion::resample(changed.motion, take.motion.frame_time);
-      const std::vector<float> faster = change_tempo(audio.samples, audio.sample_rate, factor);
+      const std::vector<float> faster =
+          keep_pitch ? change_tempo(audio.samples, audio.sample_rate, factor) : change_speed(audio.samples, factor);
       loaded.train.push_back(align_with_song(std::move(changed), extract_descriptors(faster.data(), faster.size(), song_config),
                                              std::size_t(std::lround(double(take.song_offset_frames) / factor))));
     }
   }
-  progress("changing tempo", originals, originals);
+  progress(keep_pitch ? "changing tempo" : "changing speed", originals, originals);
   if (!cache.empty()) {
     try {
       write_tang_cache(cache, loaded);
@@ -116,8 +117,11 @@ LoadedTakes with_tempo_changes(LoadedTakes loaded, const std::string& root, cons
 }  // namespace
 
 LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& config, const std::vector<std::string>& only,
-                            const Progress& progress, const std::string& cache_folder, const std::vector<double>& tempo_factors) {
-  if (!tempo_factors.empty()) return with_tempo_changes(load_tang_takes(root, config, only, progress, cache_folder), root, config, only, progress, cache_folder, tempo_factors);
+                            const Progress& progress, const std::string& cache_folder, const std::vector<double>& tempo_factors,
+                            bool keep_pitch) {
+  if (!tempo_factors.empty())
+    return with_tempo_changes(load_tang_takes(root, config, only, progress, cache_folder), root, config, only, progress, cache_folder,
+                              tempo_factors, keep_pitch);
   std::vector<std::string> names = list_tang_folders(root).with_motion;
   if (!only.empty()) {
     names.erase(std::remove_if(names.begin(), names.end(),

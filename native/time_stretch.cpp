@@ -3,6 +3,7 @@
 #include "util/error.hpp"
 
 #include <rubberband/RubberBandStretcher.h>
+#include <samplerate.h>
 
 #include <algorithm>
 #include <string>
@@ -15,7 +16,7 @@ std::vector<float> change_tempo(const std::vector<float>& mono, double sample_ra
   using RubberBand::RubberBandStretcher;
   const std::size_t block = 16384;
   RubberBandStretcher stretcher(std::size_t(sample_rate), 1,
-                                RubberBandStretcher::OptionProcessOffline | RubberBandStretcher::OptionThreadingNever,
+                                RubberBandStretcher::OptionProcessOffline | RubberBandStretcher::OptionThreadingNever | RubberBandStretcher::OptionEngineFaster | RubberBandStretcher::OptionWindowShort,
                                 1.0 / tempo_factor, 1.0);
   stretcher.setExpectedInputDuration(mono.size());
   stretcher.setMaxProcessSize(block);
@@ -38,6 +39,21 @@ std::vector<float> change_tempo(const std::vector<float>& mono, double sample_ra
     drain();
   }
   drain();
+  return out;
+}
+
+std::vector<float> change_speed(const std::vector<float>& mono, double speed_factor) {
+  if (!(speed_factor > 0.25 && speed_factor < 4.0)) throw Error("speed change: factor " + std::to_string(speed_factor) + " is outside (0.25, 4)");
+  if (mono.empty()) return {};
+  std::vector<float> out(std::size_t(double(mono.size()) / speed_factor) + 16);
+  SRC_DATA data{};
+  data.data_in = mono.data();
+  data.input_frames = long(mono.size());
+  data.data_out = out.data();
+  data.output_frames = long(out.size());
+  data.src_ratio = 1.0 / speed_factor;
+  if (const int error = src_simple(&data, SRC_SINC_FASTEST, 1)) throw Error(std::string("speed change: ") + src_strerror(error));
+  out.resize(std::size_t(data.output_frames_gen));
   return out;
 }
 

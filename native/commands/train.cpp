@@ -38,7 +38,7 @@ struct TrainCommandOptions {
   bool per_song_context = false;
   double running_context_seconds = 0;
   float output_smoothing = 0;
-  std::vector<double> tempo_factors;
+  std::vector<double> tempo_factors, speed_factors;
   std::string cache = default_cache_folder();
   bool no_cache = false;
   int validation_iterations = 10;
@@ -62,7 +62,8 @@ void run_train(const TrainCommandOptions& options) {
     std::fflush(stderr);
   };
   LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress, options.no_cache ? "" : options.cache,
-                                      options.tempo_factors);
+                                      options.speed_factors.empty() ? options.tempo_factors : options.speed_factors,
+                                      options.speed_factors.empty());
   dance::TrainingSetOptions set_options;
   set_options.per_song_context = options.per_song_context;
   set_options.running_context_seconds = options.running_context_seconds;
@@ -92,6 +93,7 @@ void run_train(const TrainCommandOptions& options) {
                               {"validation_takes", validation_json},
                               {"per_song_context", options.per_song_context},
                               {"tempo_augmentation", options.tempo_factors},
+                              {"speed_augmentation", options.speed_factors},
                               {"groovenet_version", version()}};
   dance::store_descriptor_config(descriptors, file);
   dance::store_context_running_seconds(options.running_context_seconds, file);
@@ -203,6 +205,10 @@ void register_train(CLI::App& app) {
   command->add_option("--output-smoothing", options->output_smoothing, "output smoothing the model is shown with, in [0, 1)")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
+  command->add_option("--augment-speed", options->speed_factors,
+                      "also train on every training take with its song this much faster like a record (tempo and pitch; fast)")
+      ->check(CLI::Range(0.5, 2.0))
+      ->excludes("--augment-tempo");
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
   command->callback([options] { run_train(*options); });
 }
