@@ -1,7 +1,7 @@
 // Speed of the WASM descriptor extractor in node, as multiples of real time, pushing 128-sample
 // blocks as the AudioWorklet does, in both modules (page/node and worklet), side by side with
 // essentia.js computing the same 61 descriptors on the same samples (when installed).
-//   node --no-experimental-fetch bench/bench-features-wasm.mjs [audio] [--seconds S]
+//   node --no-experimental-fetch bench/bench-features-wasm.mjs [audio] [--seconds S] [--fps F]
 // Without a file: 60 s of the synthetic signal `groovenet bench-features` uses is not shared, so
 // a tone-plus-noise signal of its own is made here (48 kHz). Run from the repository root after
 // building build/native and build/wasm.
@@ -17,7 +17,10 @@ import { extractBlocks } from '../wasm/descriptor-extractor.js';
 const args = process.argv.slice(2);
 const secondsAt = args.indexOf('--seconds');
 const seconds = secondsAt >= 0 ? Number(args[secondsAt + 1]) : 60;
-const file = args.find((a, i) => !a.startsWith('--') && i !== secondsAt + 1);
+// 25 fps: the shipped models' descriptor rate (as `groovenet bench-features`); --fps 60: the paper's.
+const fpsAt = args.indexOf('--fps');
+const fps = fpsAt >= 0 ? Number(args[fpsAt + 1]) : 25;
+const file = args.find((a, i) => !a.startsWith('--') && i !== secondsAt + 1 && i !== fpsAt + 1);
 
 let sampleRate = 48000;
 let samples;
@@ -38,7 +41,7 @@ if (file) {
   }
 }
 const duration = samples.length / sampleRate;
-console.log(`bench-features-wasm: ${file ?? 'synthetic tone + noise'}, ${duration.toFixed(1)} s at ${sampleRate} Hz, blocks of 128`);
+console.log(`bench-features-wasm: ${file ?? 'synthetic tone + noise'}, ${duration.toFixed(1)} s at ${sampleRate} Hz, ${fps} fps, blocks of 128`);
 
 function time(fn, rounds) {
   const cpu = [];
@@ -54,7 +57,7 @@ function time(fn, rounds) {
 
 const results = {};
 for (const [label, module] of [['page module', await loadGrooveNet()], ['worklet module', await loadWorkletModule()]]) {
-  using(new module.DescriptorExtractor({ ...module.defaultDescriptorConfig(), sampleRate }, 128), (extractor) => {
+  using(new module.DescriptorExtractor({ ...module.defaultDescriptorConfig(), sampleRate, fps }, 128), (extractor) => {
     extractBlocks(extractor, samples.subarray(0, sampleRate), 128); // warm up
     const frames = Math.floor(samples.length / extractor.hop) + 1;
     const cpu = time(() => { extractor.reset(); extractBlocks(extractor, samples, 128); }, 3);

@@ -27,3 +27,12 @@ set_target_properties(groovenet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINA
 include(doctest)
 doctest_discover_tests(groovenet_core_tests TEST_PREFIX "native:" ADD_LABELS 1
   PROPERTIES LABELS native)
+
+# -DGROOVENET_NATIVE_ARCH=native (or x86-64-v3, ...) compiles the core and the CLI for that CPU
+# (AVX2/AVX-512 kernels in Eigen and in the compiler's vectorised loops; bench/README.md has the
+# figures). The binary then runs only on such CPUs, so the default, empty, stays portable x86-64.
+set(GROOVENET_NATIVE_ARCH "" CACHE STRING "-march for the native build (empty: portable x86-64)")
+if(GROOVENET_NATIVE_ARCH)
+  target_compile_options(groovenet_eigen INTERFACE -march=${GROOVENET_NATIVE_ARCH})
+  message(STATUS "Native build for -march=${GROOVENET_NATIVE_ARCH}")
+endif()

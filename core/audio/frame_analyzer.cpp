@@ -40,7 +40,9 @@ PeakDetection::Settings complexity_settings(const DescriptorConfig& c) {
   s.min_position = 100.0;
   s.max_position = 5000.0;
   s.threshold = 0.005;
-  s.order = PeakDetection::Order::kByValue;
+  // Essentia sorts these peaks by value; the complexity is only their number (at most
+  // max_peaks), which the order does not change, so they are left in position order.
+  s.order = PeakDetection::Order::kByPosition;
   return s;
 }
 

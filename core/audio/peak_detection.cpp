@@ -59,13 +59,21 @@ std::size_t PeakDetection::detect(const float* array, std::size_t array_size) {
     add(Peak{float((size - 1) * scale), array[size - 1]});
   }
 
+  const std::size_t kept = std::min(count, settings_.max_peaks);
   if (settings_.order == Order::kByValue) {
-    // Descending value; equal values keep the lower position first (as Essentia).
-    std::sort(peaks_.begin(), peaks_.begin() + count, [](const Peak& a, const Peak& b) {
+    // Descending value; equal values keep the lower position first (as Essentia). Positions are
+    // distinct, so this order is total and only the kept peaks need sorting: the YIN minimum
+    // keeps 1 of the hundreds of local extrema of a noisy frame (a linear scan, not a sort).
+    const auto by_value = [](const Peak& a, const Peak& b) {
       return a.value != b.value ? a.value > b.value : a.position < b.position;
-    });
+    };
+    if (kept == 1) {
+      std::iter_swap(peaks_.begin(), std::min_element(peaks_.begin(), peaks_.begin() + count, by_value));
+    } else {
+      std::partial_sort(peaks_.begin(), peaks_.begin() + kept, peaks_.begin() + count, by_value);
+    }
   }
-  return std::min(count, settings_.max_peaks);
+  return kept;
 }
 
 }  // namespace groovenet

@@ -63,10 +63,10 @@ std::vector<float> spectral_weights(double sample_rate, std::size_t frame_size) 
 PitchYinFft::PitchYinFft(double sample_rate, std::size_t frame_size, double min_hz, double max_hz)
     : sample_rate_(sample_rate),
       frame_size_(frame_size),
-      fft_(frame_size),
-      squared_(frame_size, 0.0f),
+      transform_(frame_size / 2),
+      squared_(frame_size / 2 + 1, 0.0f),
       weights_(spectral_weights(sample_rate, frame_size)),
-      transform_(frame_size / 2 + 1),
+      autocorrelation_(frame_size / 2 + 1),
       yin_(frame_size / 2 + 1),
       minimum_(yin_minimum_settings(sample_rate, frame_size, min_hz, max_hz), frame_size / 2 + 1) {}
 
@@ -77,19 +77,19 @@ PitchEstimate PitchYinFft::estimate(const float* spectrum) {
   sum += squared_[0];
   for (std::size_t l = 1; l < bins; ++l) {
     squared_[l] = spectrum[l] * spectrum[l] * weights_[l];
-    if (frame_size_ - l != l) squared_[frame_size_ - l] = squared_[l];
     sum += squared_[l];
   }
   sum *= 2.0;
   if (sum == 0.0) return {};
 
-  fft_.forward(squared_.data(), transform_.data());
+  // The autocorrelation: the FFT of the mirrored squared_ (frame_size values), real and even.
+  transform_.forward(squared_.data(), autocorrelation_.data());
   // YIN difference d(tau) = sum - r(tau), cumulatively mean-normalised; negated so that its
   // minimum is a peak for PeakDetection.
   yin_[0] = -1.0f;
   double running = 0.0;
   for (std::size_t tau = 1; tau < bins; ++tau) {
-    double d = sum - double(transform_[tau].real());
+    double d = sum - double(autocorrelation_[tau]);
     running += d;
     d = running > 0.0 ? d * double(tau) / running : 1.0;
     yin_[tau] = float(-d);
@@ -109,8 +109,11 @@ PitchSalience::PitchSalience(double sample_rate, std::size_t spectrum_size, doub
       low_index_(std::size_t(low_hz * double(spectrum_size) / (sample_rate / 2.0))),
       high_index_(std::size_t(high_hz * double(spectrum_size) / (sample_rate / 2.0))),
       fft_(fast_fft_size(spectrum_size + high_index_ + 1)),
+      inverse_(fft_.size() / 2),
       padded_(fft_.size(), 0.0f),
-      transform_(fft_.size() / 2 + 1) {
+      transform_(fft_.size() / 2 + 1),
+      power_(fft_.size() / 2 + 1),
+      autocorrelation_(fft_.size() / 2 + 1) {
   if (!(low_hz < high_hz) || high_index_ >= spectrum_size || low_index_ >= high_index_) {
     throw Error("pitch salience: needs low < high < Nyquist");
   }
@@ -120,11 +123,12 @@ float PitchSalience::salience(const float* spectrum) {
   std::copy(spectrum, spectrum + spectrum_size_, padded_.begin());
   std::fill(padded_.begin() + long(spectrum_size_), padded_.end(), 0.0f);
   fft_.forward(padded_.data(), transform_.data());
-  for (auto& bin : transform_) bin = std::complex<float>(std::norm(bin), 0.0f);
-  fft_.inverse(transform_.data(), padded_.data());  // the autocorrelation, times fft size
-  const float at_zero = padded_[0];
+  for (std::size_t m = 0; m < power_.size(); ++m) power_[m] = std::norm(transform_[m]);
+  inverse_.forward(power_.data(), autocorrelation_.data());  // the autocorrelation, times fft size
+  const float at_zero = autocorrelation_[0];
   if (!(at_zero > 0.0f)) return 0.0f;
-  const float best = *std::max_element(padded_.begin() + long(low_index_), padded_.begin() + long(high_index_));
+  const float best = *std::max_element(autocorrelation_.begin() + long(low_index_),
+                                       autocorrelation_.begin() + long(high_index_));
   const float s = best / at_zero;
   return std::isfinite(s) ? s : 0.0f;
 }

@@ -26,10 +26,10 @@ class PitchYinFft {
  private:
   double sample_rate_;
   std::size_t frame_size_;
-  RealFft fft_;
-  std::vector<float> squared_;               // frame_size, symmetric
+  EvenRealTransform transform_;              // of the mirrored weighted power spectrum
+  std::vector<float> squared_;               // frame_size/2 + 1: the unique half
   std::vector<float> weights_;               // per-bin power weighting (Essentia's 'custom')
-  std::vector<std::complex<float>> transform_;
+  std::vector<float> autocorrelation_;       // frame_size/2 + 1
   std::vector<float> yin_;                   // frame_size/2 + 1, negated for peak detection
   PeakDetection minimum_;
 };
@@ -47,8 +47,11 @@ class PitchSalience {
   std::size_t low_index_;
   std::size_t high_index_;
   RealFft fft_;
+  EvenRealTransform inverse_;  // |X|^2 is real and even: its inverse transform, at half the cost
   std::vector<float> padded_;
   std::vector<std::complex<float>> transform_;
+  std::vector<float> power_;
+  std::vector<float> autocorrelation_;
 };
 
 }  // namespace groovenet

@@ -4,33 +4,223 @@
 
 #include <unsupported/Eigen/FFT>
 
+#include <cmath>
 #include <vector>
 
 namespace groovenet {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
 
+// Radices of a size made of 2, 3 and 5 (4 first, then 2, 3, 5), or empty if another prime divides it.
+std::vector<int> radices_of(std::size_t n) {
+  std::vector<int> radices;
+  while (n % 4 == 0) radices.push_back(4), n /= 4;
+  while (n % 2 == 0) radices.push_back(2), n /= 2;
+  while (n % 3 == 0) radices.push_back(3), n /= 3;
+  while (n % 5 == 0) radices.push_back(5), n /= 5;
+  if (n != 1) radices.clear();
+  return radices;
+}
+}  // namespace
+
+// The complex FFT of length M = size / 2 on split real and imaginary arrays, by the Stockham
+// autosort algorithm (decimation in frequency, radices 4, 2, 3 and 5): each stage reads one
+// buffer and writes the other, with unit-stride inner loops over the s transforms of the stage
+// that the compiler vectorises (SSE2, AVX, WASM SIMD128). The real transform of length 2M
+// follows from it by the usual split of even and odd samples. Eigen's kissfft serves sizes with
+// other prime factors.
 struct RealFft::Impl {
-  Eigen::FFT<float> fft;
+  struct Stage {
+    int radix;
+    std::size_t m;       // butterflies per stride: the stage's length over its radix
+    std::size_t stride;  // s: transforms interleaved at this stage
+    std::size_t twiddle_offset;
+  };
+  std::size_t half = 0;
+  std::vector<Stage> stages;
+  std::vector<float> twiddle_re, twiddle_im;  // per stage: m x (radix - 1)
+  std::vector<float> split_re, split_im;      // M: e^{-2 pi i k / size}, for the real split
+  std::vector<float> re[2], im[2];
+  bool use_kiss = false;
+  Eigen::FFT<float> kiss;
+
+  void complex_forward(const float* in, std::size_t& result);
 };
+
+namespace {
+// One Stockham stage of radix P: for each of the m butterflies j and each of the s interleaved
+// transforms q, a_r = x[s (j + r m) + q] -> y[s (P j + r) + q] = w^{j r} DFT_P(a)_r.
+template <int P>
+void stockham_stage(std::size_t m, std::size_t s, const float* __restrict twr, const float* __restrict twi,
+                    const float* __restrict xr, const float* __restrict xi, float* __restrict yr,
+                    float* __restrict yi) {
+  const float c3 = -0.5f, s3 = 0.86602540378443864676f;  // e^{-2 pi i / 3} = c3 - i s3
+  const float c51 = 0.30901699437494742410f, c52 = -0.80901699437494742410f;  // cos(2 pi / 5), cos(4 pi / 5)
+  const float s51 = 0.95105651629515357212f, s52 = 0.58778525229247312917f;   // sin(2 pi / 5), sin(4 pi / 5)
+  for (std::size_t j = 0; j < m; ++j) {
+    float wr[P], wi[P];
+    for (int r = 1; r < P; ++r) wr[r] = twr[j * (P - 1) + r - 1], wi[r] = twi[j * (P - 1) + r - 1];
+    const std::size_t in = s * j, in_step = s * m, out = s * P * j;
+    for (std::size_t q = 0; q < s; ++q) {
+      float a_r[P], a_i[P], o_r[P], o_i[P];
+      for (int r = 0; r < P; ++r) a_r[r] = xr[in + r * in_step + q], a_i[r] = xi[in + r * in_step + q];
+      if constexpr (P == 2) {
+        o_r[0] = a_r[0] + a_r[1], o_i[0] = a_i[0] + a_i[1];
+        o_r[1] = a_r[0] - a_r[1], o_i[1] = a_i[0] - a_i[1];
+      } else if constexpr (P == 3) {
+        const float tr = a_r[1] + a_r[2], ti = a_i[1] + a_i[2];
+        const float ur = a_r[0] + c3 * tr, ui = a_i[0] + c3 * ti;
+        const float vr = s3 * (a_i[1] - a_i[2]), vi = -s3 * (a_r[1] - a_r[2]);  // -i s3 (a1 - a2)
+        o_r[0] = a_r[0] + tr, o_i[0] = a_i[0] + ti;
+        o_r[1] = ur + vr, o_i[1] = ui + vi;
+        o_r[2] = ur - vr, o_i[2] = ui - vi;
+      } else if constexpr (P == 4) {
+        const float t0r = a_r[0] + a_r[2], t0i = a_i[0] + a_i[2];
+        const float t1r = a_r[0] - a_r[2], t1i = a_i[0] - a_i[2];
+        const float t2r = a_r[1] + a_r[3], t2i = a_i[1] + a_i[3];
+        const float t3r = a_i[1] - a_i[3], t3i = a_r[3] - a_r[1];  // -i (a1 - a3)
+        o_r[0] = t0r + t2r, o_i[0] = t0i + t2i;
+        o_r[2] = t0r - t2r, o_i[2] = t0i - t2i;
+        o_r[1] = t1r + t3r, o_i[1] = t1i + t3i;
+        o_r[3] = t1r - t3r, o_i[3] = t1i - t3i;
+      } else {  // P == 5
+        const float t1r = a_r[1] + a_r[4], t1i = a_i[1] + a_i[4];
+        const float t2r = a_r[2] + a_r[3], t2i = a_i[2] + a_i[3];
+        const float t3r = a_r[1] - a_r[4], t3i = a_i[1] - a_i[4];
+        const float t4r = a_r[2] - a_r[3], t4i = a_i[2] - a_i[3];
+        const float u1r = a_r[0] + c51 * t1r + c52 * t2r, u1i = a_i[0] + c51 * t1i + c52 * t2i;
+        const float u2r = a_r[0] + c52 * t1r + c51 * t2r, u2i = a_i[0] + c52 * t1i + c51 * t2i;
+        const float v1r = s51 * t3i + s52 * t4i, v1i = -(s51 * t3r + s52 * t4r);  // -i (s51 t3 + s52 t4)
+        const float v2r = s52 * t3i - s51 * t4i, v2i = -(s52 * t3r - s51 * t4r);  // -i (s52 t3 - s51 t4)
+        o_r[0] = a_r[0] + t1r + t2r, o_i[0] = a_i[0] + t1i + t2i;
+        o_r[1] = u1r + v1r, o_i[1] = u1i + v1i;
+        o_r[4] = u1r - v1r, o_i[4] = u1i - v1i;
+        o_r[2] = u2r + v2r, o_i[2] = u2i + v2i;
+        o_r[3] = u2r - v2r, o_i[3] = u2i - v2i;
+      }
+      yr[out + q] = o_r[0], yi[out + q] = o_i[0];
+      for (int r = 1; r < P; ++r) {
+        yr[out + r * s + q] = o_r[r] * wr[r] - o_i[r] * wi[r];
+        yi[out + r * s + q] = o_r[r] * wi[r] + o_i[r] * wr[r];
+      }
+    }
+  }
+}
+}  // namespace
+
+// The complex FFT of z_k = in[2k] + i in[2k + 1]; `result` gets the buffer (0 or 1) it ends in.
+void RealFft::Impl::complex_forward(const float* in, std::size_t& result) {
+  for (std::size_t k = 0; k < half; ++k) re[0][k] = in[2 * k], im[0][k] = in[2 * k + 1];
+  std::size_t from = 0;
+  for (const Stage& st : stages) {
+    const float *xr = re[from].data(), *xi = im[from].data();
+    float *yr = re[1 - from].data(), *yi = im[1 - from].data();
+    const float* twr = twiddle_re.data() + st.twiddle_offset;
+    const float* twi = twiddle_im.data() + st.twiddle_offset;
+    switch (st.radix) {
+      case 2: stockham_stage<2>(st.m, st.stride, twr, twi, xr, xi, yr, yi); break;
+      case 3: stockham_stage<3>(st.m, st.stride, twr, twi, xr, xi, yr, yi); break;
+      case 4: stockham_stage<4>(st.m, st.stride, twr, twi, xr, xi, yr, yi); break;
+      default: stockham_stage<5>(st.m, st.stride, twr, twi, xr, xi, yr, yi); break;
+    }
+    from = 1 - from;
+  }
+  result = from;
+}
 
 RealFft::RealFft(std::size_t size) : size_(size), impl_(std::make_unique<Impl>()) {
   if (size < 4 || size % 2 != 0) throw Error("fft: size must be even and at least 4");
-  impl_->fft.SetFlag(Eigen::FFT<float>::HalfSpectrum);
-  impl_->fft.SetFlag(Eigen::FFT<float>::Unscaled);
-  // One transform each way builds the plan and sizes kissfft's work buffers now, not per frame.
-  std::vector<float> reals(size, 0.0f);
-  std::vector<std::complex<float>> bins(size / 2 + 1);
-  forward(reals.data(), bins.data());
-  inverse(bins.data(), reals.data());
+  Impl& f = *impl_;
+  f.half = size / 2;
+  const std::vector<int> radices = radices_of(f.half);
+  f.use_kiss = radices.empty() && f.half > 1;
+  if (f.use_kiss) {
+    f.kiss.SetFlag(Eigen::FFT<float>::HalfSpectrum);
+    f.kiss.SetFlag(Eigen::FFT<float>::Unscaled);
+    // One transform builds the plan and sizes kissfft's work buffers now, not per frame.
+    std::vector<float> reals(size, 0.0f);
+    std::vector<std::complex<float>> bins(size / 2 + 1);
+    forward(reals.data(), bins.data());
+    return;
+  }
+  std::size_t length = f.half, stride = 1;
+  for (int p : radices) {
+    const std::size_t m = length / std::size_t(p);
+    f.stages.push_back({p, m, stride, f.twiddle_re.size()});
+    for (std::size_t j = 0; j < m; ++j)
+      for (int r = 1; r < p; ++r) {
+        const double angle = -2.0 * kPi * double(j) * double(r) / double(length);
+        f.twiddle_re.push_back(float(std::cos(angle)));
+        f.twiddle_im.push_back(float(std::sin(angle)));
+      }
+    length = m;
+    stride *= std::size_t(p);
+  }
+  f.split_re.resize(f.half);
+  f.split_im.resize(f.half);
+  for (std::size_t k = 0; k < f.half; ++k) {
+    const double angle = -2.0 * kPi * double(k) / double(size);
+    f.split_re[k] = float(std::cos(angle));
+    f.split_im[k] = float(std::sin(angle));
+  }
+  for (int b = 0; b < 2; ++b) f.re[b].assign(f.half, 0.0f), f.im[b].assign(f.half, 0.0f);
 }
 
 RealFft::~RealFft() = default;
 
 void RealFft::forward(const float* in, std::complex<float>* out) {
-  impl_->fft.fwd(out, in, Eigen::Index(size_));
+  Impl& f = *impl_;
+  if (f.use_kiss) {
+    f.kiss.fwd(out, in, Eigen::Index(size_));
+    return;
+  }
+  std::size_t b = 0;
+  f.complex_forward(in, b);
+  const float* zr = f.re[b].data();
+  const float* zi = f.im[b].data();
+  const std::size_t m = f.half;
+  // X_k = E_k + w^k O_k with E = (Z_k + conj Z_{M-k}) / 2, O = -i (Z_k - conj Z_{M-k}) / 2.
+  out[0] = {zr[0] + zi[0], 0.0f};
+  out[m] = {zr[0] - zi[0], 0.0f};
+  for (std::size_t k = 1; k < m; ++k) {
+    const float ar = zr[k], ai = zi[k], br = zr[m - k], bi = -zi[m - k];  // Z_k, conj Z_{M-k}
+    const float er = 0.5f * (ar + br), ei = 0.5f * (ai + bi);
+    const float or_ = 0.5f * (ai - bi), oi = -0.5f * (ar - br);
+    const float wr = f.split_re[k], wi = f.split_im[k];
+    out[k] = {er + or_ * wr - oi * wi, ei + or_ * wi + oi * wr};
+  }
 }
 
-void RealFft::inverse(const std::complex<float>* in, float* out) {
-  impl_->fft.inv(out, in, Eigen::Index(size_));
+EvenRealTransform::EvenRealTransform(std::size_t half)
+    : half_(half), fft_(half), sines_(half), cosines_(half), folded_(half), bins_(half / 2 + 1) {
+  constexpr double kPi = 3.14159265358979323846;
+  for (std::size_t j = 0; j < half; ++j) {
+    sines_[j] = float(std::sin(kPi * double(j) / double(half)));
+    cosines_[j] = float(std::cos(kPi * double(j) / double(half)));
+  }
+}
+
+// With z_j = (x_j + x_{N-j}) / 2 - sin(pi j / N) (x_j - x_{N-j}) and Z its real FFT of length N:
+// X_{2m} = 2 Re Z_m, and X_{2m+1} = X_{2m-1} - 2 Im Z_m from X_1, which is summed directly.
+void EvenRealTransform::forward(const float* in, float* out) {
+  const std::size_t n = half_;
+  double odd = 0.5 * (double(in[0]) - double(in[n]));  // X_1 / 2
+  folded_[0] = 0.5f * (in[0] + in[n]);
+  for (std::size_t j = 1; j < n; ++j) {
+    const float a = in[j], b = in[n - j];
+    folded_[j] = 0.5f * (a + b) - sines_[j] * (a - b);
+    odd += double(a) * cosines_[j];
+  }
+  fft_.forward(folded_.data(), bins_.data());
+  out[0] = 2.0f * bins_[0].real();
+  out[1] = float(2.0 * odd);
+  for (std::size_t m = 1; m <= n / 2; ++m) {
+    out[2 * m] = 2.0f * bins_[m].real();
+    if (2 * m + 1 <= n) {
+      odd -= double(bins_[m].imag());
+      out[2 * m + 1] = float(2.0 * odd);
+    }
+  }
 }
 
 }  // namespace groovenet

@@ -32,6 +32,20 @@ void sample_binary(Rng& rng, const Eigen::VectorXf& probabilities, Eigen::Vector
   for (Eigen::Index j = 0; j < uniforms.size(); ++j) uniforms[j] = rng.uniform();
   h = (uniforms.array() < probabilities.array()).cast<float>().matrix();
 }
+// out[t*T + i] = sum_k y[k] * tiles[(t*K + k)*T + i] for every tile t: one pass over the tiles
+// with T accumulators (registers), which compilers vectorise (SSE2, AVX, WASM SIMD128).
+template <int T>
+void tiled_combination_impl(const float* tiles, const float* y, int k_count, Eigen::Index tile_count, float* out) {
+  for (Eigen::Index t = 0; t < tile_count; ++t) {
+    float acc[T] = {};
+    const float* b = tiles + std::size_t(t) * k_count * T;
+    for (int k = 0; k < k_count; ++k, b += T) {
+      const float yk = y[k];
+      for (int i = 0; i < T; ++i) acc[i] += yk * b[i];
+    }
+    for (int i = 0; i < T; ++i) out[t * T + i] = acc[i];
+  }
+}
 void sigmoid(Eigen::VectorXf& x) { x = (1.0f + (-x.array()).exp()).inverse().matrix(); }
 void push_history(Eigen::VectorXf& past, const Eigen::VectorXf& v) {
   const Eigen::Index d = v.size();
@@ -59,7 +73,13 @@ Dancer::Dancer(const Fcrbm& model, DancerOptions options) : dims_(model.dims), o
     for (int i = 0; i < d; ++i) z.col(kk * d + i) = p.Wy.row(kk).transpose().cwiseProduct(p.Wv.row(i).transpose());
   Eigen::MatrixXf basis(Eigen::Index(h) * d, k);
   Eigen::Map<Eigen::MatrixXf>(basis.data(), h, Eigen::Index(k) * d).noalias() = p.Wh * z;
-  basis_ = basis;
+  const Eigen::Index entries = basis.rows();
+  const Eigen::Index tiles = (entries + kBasisTile - 1) / kBasisTile;
+  basis_tiles_.assign(std::size_t(tiles) * k * kBasisTile, 0.0f);  // the last tile's tail stays 0
+  for (Eigen::Index t = 0; t < tiles; ++t)
+    for (int kk = 0; kk < k; ++kk)
+      for (int i = 0; i < kBasisTile && t * kBasisTile + i < entries; ++i)
+        basis_tiles_[(std::size_t(t) * k + kk) * kBasisTile + i] = basis(t * kBasisTile + i, kk);
   labels_ = p.L;
 
   past_ = Eigen::VectorXf::Zero(dims_.past());
@@ -67,7 +87,7 @@ Dancer::Dancer(const Fcrbm& model, DancerOptions options) : dims_(model.dims), o
   last_context_ = Eigen::VectorXf::Zero(k);
   projected_.resize(fa + fb);
   gated_.resize(fa + fb);
-  m_flat_.resize(Eigen::Index(h) * d);
+  m_flat_.resize(Eigen::Index(tiles) * kBasisTile);  // padded to whole tiles
   a_hat_.resize(d);
   b_hat_.resize(h);
   v_.resize(d);
@@ -96,7 +116,8 @@ void Dancer::prepare_frame() {
   b_hat_.noalias() += bh_ * gated_.tail(fb);
   // M is recomputed only when the context changed.
   if (!have_last_context_ || last_context_ != context_) {
-    m_flat_.noalias() = basis_ * context_;
+    tiled_combination_impl<kBasisTile>(basis_tiles_.data(), context_.data(), dims_.context,
+                                       m_flat_.size() / kBasisTile, m_flat_.data());
     last_context_ = context_;
     have_last_context_ = true;
   }

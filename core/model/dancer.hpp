@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <vector>
 
 namespace groovenet {
 
@@ -58,11 +59,14 @@ class Dancer {
   Eigen::MatrixXf av_, bh_;             // D x FA, H x FB
   Eigen::MatrixXf past_factors_;        // ND x (FA + FB): [Ap Bp]
   Eigen::MatrixXf context_factors_;     // K x (FA + FB): [Ay By]
-  // (H*D) x K, row-major: column k is M_k (column-major H x D). Row-major makes M = basis * y
-  // a run of contiguous length-K dot products, measured ~1.8x faster than the column-major
-  // axpy form here: this product streams 4*K*H*D bytes (8.7 MB in the paper's configuration)
-  // per frame and is bound by memory bandwidth.
-  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> basis_;
+  // The K matrices M_k (each H x D, column-major), interleaved in tiles so that M = sum_k y_k M_k
+  // is one contiguous stream: tile t holds entries [t*kBasisTile, (t+1)*kBasisTile) of every M_k,
+  // k after k (K * kBasisTile floats). The product streams 4*K*H*D bytes (8.7 MB in the paper's
+  // configuration) per frame and is bound by memory bandwidth; the tiled form keeps kBasisTile
+  // accumulators in registers and reads each byte once, in order (bench/README.md: faster than
+  // Eigen's row-major product with its short rows and horizontal sums, natively and in WASM).
+  static constexpr int kBasisTile = 32;
+  std::vector<float> basis_tiles_;
   Eigen::MatrixXf labels_;              // labels x K (label mode)
   // Per-frame state.
   Eigen::VectorXf past_, context_, last_context_, projected_, gated_, m_flat_;

@@ -19,6 +19,9 @@ namespace groovenet::cli {
 namespace {
 struct BenchOptions {
   std::string input;
+  // The shipped models' descriptor rate (models/*.md): 25 fps, 66.7 ms windows. The page uses the
+  // rate of the model it dances to; --fps 60 gives the paper's mocap rate (2.4x the frames).
+  double fps = 25.0;
   double seconds = 60.0;
   int rounds = 5;
   std::size_t block = 128;
@@ -38,6 +41,7 @@ std::vector<float> synthetic(double rate, double seconds) {
 
 void run_bench(const BenchOptions& o) {
   DescriptorConfig config;
+  config.fps = o.fps;
   std::vector<float> samples;
   std::string source = "synthetic tone + noise";
   if (o.input.empty()) {
@@ -73,8 +77,9 @@ void run_bench(const BenchOptions& o) {
   std::sort(cpu_times.begin(), cpu_times.end());
   const double median = times[times.size() / 2];
   const double cpu = cpu_times[cpu_times.size() / 2];
-  std::printf("bench-features: %s, %.1f s at %.0f Hz, %zu frames of %zu descriptors, blocks of %zu\n",
-              source.c_str(), duration, config.sample_rate, frames, extractor.dimension(), o.block);
+  std::printf("bench-features: %s, %.1f s at %.0f Hz, %.4g fps (window %zu, FFT %zu), %zu frames of %zu descriptors, blocks of %zu\n",
+              source.c_str(), duration, config.sample_rate, config.fps, config.window_samples(), config.fft_size(), frames,
+              extractor.dimension(), o.block);
   std::printf("native: CPU median %.3f s over %d rounds = %.0fx real time, %.1f us per frame\n", cpu,
               o.rounds, duration / cpu, cpu / double(frames) * 1e6);
   std::printf("native: wall median %.3f s = %.0fx real time\n", median, duration / median);
@@ -84,6 +89,7 @@ void register_bench_features(CLI::App& app) {
   auto o = std::make_shared<BenchOptions>();
   CLI::App* command = app.add_subcommand("bench-features", "speed of the audio descriptor extractor (x real time)");
   command->add_option("audio", o->input, "audio file to run on (default: synthetic signal)");
+  command->add_option("--fps", o->fps, "descriptor frames per second (25: the shipped models; 60: the paper)")->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--seconds", o->seconds, "length of the synthetic signal")->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--rounds", o->rounds, "timed rounds (the median is reported)")->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--block", o->block, "samples per push")->check(CLI::PositiveNumber)->capture_default_str();
