@@ -59,10 +59,12 @@ void stockham_stage(std::size_t m, std::size_t s, const float* __restrict twr, c
   const float s51 = 0.95105651629515357212f, s52 = 0.58778525229247312917f;   // sin(2 pi / 5), sin(4 pi / 5)
   for (std::size_t j = 0; j < m; ++j) {
     float wr[P], wi[P];
+#pragma GCC unroll 5
     for (int r = 1; r < P; ++r) wr[r] = twr[j * (P - 1) + r - 1], wi[r] = twi[j * (P - 1) + r - 1];
     const std::size_t in = s * j, in_step = s * m, out = s * P * j;
     for (std::size_t q = 0; q < s; ++q) {
       float a_r[P], a_i[P], o_r[P], o_i[P];
+#pragma GCC unroll 5
       for (int r = 0; r < P; ++r) a_r[r] = xr[in + r * in_step + q], a_i[r] = xi[in + r * in_step + q];
       if constexpr (P == 2) {
         o_r[0] = a_r[0] + a_r[1], o_i[0] = a_i[0] + a_i[1];
@@ -99,6 +101,7 @@ void stockham_stage(std::size_t m, std::size_t s, const float* __restrict twr, c
         o_r[3] = u2r - v2r, o_i[3] = u2i - v2i;
       }
       yr[out + q] = o_r[0], yi[out + q] = o_i[0];
+#pragma GCC unroll 5
       for (int r = 1; r < P; ++r) {
         yr[out + r * s + q] = o_r[r] * wr[r] - o_i[r] * wi[r];
         yi[out + r * s + q] = o_r[r] * wi[r] + o_i[r] * wr[r];
