@@ -20,8 +20,8 @@ struct DescriptorConfig {
 
   std::size_t window_samples() const;  // round(window_seconds * sample_rate)
   std::size_t hop_samples() const;     // round(sample_rate / fps)
-  // Zero padded to the smallest multiple of 4 >= window with no prime factor above 5 (kissfft's
-  // fast radices; Eigen's real FFT needs a multiple of 4): 3000 at 44.1 kHz, 3240 at 48 kHz.
+  // Zero padded to the smallest multiple of 4 >= window with no prime factor above 5 (the radices
+  // of RealFft's Stockham FFT; the half-length transforms need N/2 even): 3000 at 44.1 kHz, 3240 at 48 kHz.
   // Close to the window, so bins per Hz differ little between rates, and cheaper than 4096.
   std::size_t fft_size() const;
   std::size_t spectrum_size() const { return fft_size() / 2 + 1; }
