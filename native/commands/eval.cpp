@@ -41,6 +41,7 @@ struct EvalOptions {
   double seconds = 120, long_seconds = 600, stretch = 0.10, window_s = 10.0;
   int gibbs = 30;
   float smoothing = -1;  // < 0: the model's own
+  float init_noise = DancerOptions{}.init_noise;
   std::uint32_t seed = 1;
   std::string cache = default_cache_folder();
   bool no_cache = false;
@@ -104,6 +105,7 @@ void run_eval(const EvalOptions& options) {
   DancerOptions dancer;
   dancer.gibbs_iterations = options.gibbs;
   dancer.seed = options.seed;
+  dancer.init_noise = options.init_noise;
   dance::Performer performer(file, options.model, dancer);
   if (options.smoothing >= 0) performer.set_output_smoothing(options.smoothing);
   const DescriptorConfig config = dance::descriptor_config_for(file, options.model);
@@ -318,8 +320,9 @@ void register_eval(CLI::App& app) {
   command->add_option("--long-seconds", options->long_seconds, "length of the stability run per song, seconds (0: none)")->capture_default_str();
   command->add_option("--stretch", options->stretch, "tempo change for the tempo-following test (0.1 = +-10%; 0: none)")->capture_default_str();
   command->add_option("--window", options->window_s, "window of the kinetic features for FID_k, seconds")->capture_default_str();
-  command->add_option("--gibbs", options->gibbs, "Gibbs iterations per frame")->check(CLI::PositiveNumber)->capture_default_str();
+  command->add_option("--gibbs", options->gibbs, "Gibbs iterations per frame (0: the final mean-field pass only)")->check(CLI::NonNegativeNumber)->capture_default_str();
   command->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  command->add_option("--init-noise", options->init_noise, "noise on the previous frame that starts each frame's Gibbs chain")->capture_default_str();
   command->add_option("--smoothing", options->smoothing, "output smoothing in [0, 1) (default: the model's)");
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes and descriptors")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit and describe every take again, and store nothing");

@@ -30,6 +30,7 @@ struct GenerateOptions {
   double seconds = 0;  // 0: to the end of the song
   int gibbs = 30;
   float smoothing = -1;  // < 0: the model's own
+  float init_noise = DancerOptions{}.init_noise;
   std::uint32_t seed = 1;
 };
 
@@ -55,6 +56,7 @@ void run_generate(const GenerateOptions& options) {
   DancerOptions dancer;
   dancer.gibbs_iterations = options.gibbs;
   dancer.seed = options.seed;
+  dancer.init_noise = options.init_noise;
   dance::Performer performer(file, options.model, dancer);
   if (options.smoothing >= 0) performer.set_output_smoothing(options.smoothing);
 
@@ -105,8 +107,9 @@ void register_generate(CLI::App& app) {
   command->add_option("--audio-span", options->audio_span, "also write the audio the dance covers (WAV)");
   command->add_option("--start", options->start_seconds, "start in the song, seconds")->capture_default_str();
   command->add_option("--seconds", options->seconds, "length, seconds (default: to the end)");
-  command->add_option("--gibbs", options->gibbs, "Gibbs iterations per frame")->check(CLI::PositiveNumber)->capture_default_str();
+  command->add_option("--gibbs", options->gibbs, "Gibbs iterations per frame (0: the final mean-field pass only)")->check(CLI::NonNegativeNumber)->capture_default_str();
   command->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  command->add_option("--init-noise", options->init_noise, "noise on the previous frame that starts each frame's Gibbs chain")->capture_default_str();
   command->add_option("--smoothing", options->smoothing, "output smoothing in [0, 1) (default: the model's)");
   command->callback([options] { run_generate(*options); });
 }
