@@ -38,3 +38,9 @@ if(GROOVENET_NATIVE_ARCH)
   target_compile_options(groovenet_eigen INTERFACE -march=${GROOVENET_NATIVE_ARCH})
   message(STATUS "Native build for -march=${GROOVENET_NATIVE_ARCH}")
 endif()
+
+# -DGROOVENET_FUZZ=ON (clang only) adds the libFuzzer targets of tests/fuzz/ (scripts/fuzz).
+option(GROOVENET_FUZZ "Build the libFuzzer targets (clang, ASan + UBSan)" OFF)
+if(GROOVENET_FUZZ)
+  include(FuzzTargets)
+endif()

@@ -1,6 +1,7 @@
 #include "text_files.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include "util/error.hpp"
@@ -58,6 +59,25 @@ void write_file_atomically(const std::string& path, const void* data, std::size_
 
 void write_file_atomically(const std::string& path, const std::string& content) {
   write_file_atomically(path, content.data(), content.size());
+}
+
+int remove_stale_temporaries(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  const std::string prefix = target.filename().string() + ".tmp.";
+  std::error_code error;
+  int removed = 0;
+  for (const auto& entry : fs::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string pid_text = name.substr(prefix.size());
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(pid_text);
+    // kill(pid, 0) fails with ESRCH when no such process runs.
+    if (pid != long(::getpid()) && ::kill(pid_t(pid), 0) != 0 && errno == ESRCH && fs::remove(entry.path(), error)) ++removed;
+  }
+  return removed;
 }
 
 }  // namespace groovenet::cli

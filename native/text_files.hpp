@@ -14,4 +14,8 @@ std::string read_text_file(const std::string& path);
 void write_file_atomically(const std::string& path, const void* data, std::size_t size);
 void write_file_atomically(const std::string& path, const std::string& content);
 
+// A process killed inside write_file_atomically leaves its temporary ("<path>.tmp.<pid>") behind;
+// the real file is untouched. Removes those of processes no longer running; returns how many.
+int remove_stale_temporaries(const std::string& path);
+
 }  // namespace groovenet::cli

@@ -2,6 +2,7 @@
 
 #include "model/checkpoint.hpp"
 #include "model_io.hpp"
+#include "text_files.hpp"
 #include "util/error.hpp"
 
 #include <sys/stat.h>
@@ -16,6 +17,9 @@ bool file_exists(const std::string& path) {
 
 int run_training_session(const TrainingSession& session, const std::vector<TrainingSequence>& training,
                          const std::vector<TrainingSequence>& validation, const EpochCallback& on_epoch) {
+  // A run killed while writing leaves a temporary next to the file (never a truncated file).
+  for (const std::string* path : {&session.checkpoint_path, &session.output_path})
+    if (!path->empty()) remove_stale_temporaries(*path);
   Fcrbm model = Fcrbm::initialised(session.dims, session.init_seed);
   ModelFile checkpoint;
   const bool resuming = !session.checkpoint_path.empty() && file_exists(session.checkpoint_path);
