@@ -3,6 +3,7 @@
 #include "util/error.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace groovenet {
@@ -13,6 +14,20 @@ std::size_t output_frames_needed(const DescriptorConfig& c, std::size_t capacity
   const std::size_t per_push = capacity / hop + 2;
   const std::size_t at_finish = c.window_samples() / hop + 2 + c.delay_frames();
   return std::max(per_push, at_finish);
+}
+
+// Whatever the caller hands in, the analysis sees finite samples of sane size: NaN becomes
+// silence, infinities and huge values are clipped to +-kMaxSample, and values too small to hear
+// (denormals included) become 0. Real audio (|x| <= 1, a little over in float files) is untouched.
+void sanitize_samples(float* samples, std::size_t n) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const float x = samples[i];
+    if (std::isnan(x) || std::fabs(x) < kMinSample) {
+      samples[i] = 0.0f;
+    } else if (std::fabs(x) > kMaxSample) {
+      samples[i] = x > 0 ? kMaxSample : -kMaxSample;
+    }
+  }
 }
 
 DescriptorConfig validated(const DescriptorConfig& config) {
@@ -67,6 +82,7 @@ std::size_t DescriptorExtractor::push(std::size_t n) {
   }
   if (finished_) throw Error("descriptor extractor: push after finish (call reset first)");
   produced_ = 0;
+  sanitize_samples(input_.data(), n);
   consume(input_.data(), n);
   frames_emitted_ += produced_;
   return produced_;

@@ -19,6 +19,12 @@
 
 namespace groovenet {
 
+// Input samples are made safe before analysis, so that every frame is finite whatever comes in:
+// NaN becomes 0, values beyond +-kMaxSample (infinities included) are clipped to it, and values
+// under kMinSample in magnitude (denormals) become 0.
+constexpr float kMaxSample = 1000.0f;  // 60 dB over full scale
+constexpr float kMinSample = 1e-30f;   // -600 dB
+
 class DescriptorExtractor {
  public:
   // capacity: the most samples one push() may carry.

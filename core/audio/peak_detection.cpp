@@ -28,13 +28,17 @@ std::size_t PeakDetection::detect(const float* array, std::size_t array_size) {
   const double scale = settings_.range / double(size - 1);
   const float threshold = float(settings_.threshold);
   std::size_t count = 0;
-  auto add = [&](Peak peak) { peaks_[count++] = peak; };
+  // A peak next to a NaN would be NaN itself, and NaN breaks the sort's ordering: leave it out.
+  auto add = [&](Peak peak) {
+    if (std::isfinite(peak.value) && std::isfinite(peak.position)) peaks_[count++] = peak;
+  };
 
   int i = std::max(0, int(std::ceil(settings_.min_position / scale)));
   if (i + 1 < size && array[i] > array[i + 1] && array[i] > threshold) {
     add(Peak{float(i * scale), array[i]});
   }
   for (;;) {
+    const int start = i;
     while (i + 1 < size - 1 && array[i] >= array[i + 1]) ++i;  // going down
     while (i + 1 < size - 1 && array[i] < array[i + 1]) ++i;   // climbing
     int j = i;
@@ -46,6 +50,9 @@ std::size_t PeakDetection::detect(const float* array, std::size_t array_size) {
       add(peak);
     }
     i = j;
+    // With finite values every pass moves on; a NaN compares false both ways and would stall the
+    // scan forever (found by fuzzing): step over it.
+    if (i == start && i + 1 < size - 1) ++i;
     if (i + 1 >= size - 1) {
       if (i == size - 2 && array[i - 1] < array[i] && array[i + 1] < array[i] && array[i] > threshold) {
         add(interpolate(array[i - 1], array[i], array[i + 1], j, scale));

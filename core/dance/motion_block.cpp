@@ -16,6 +16,10 @@ nlohmann::json motion_block_to_json(const MotionBlock& block) {
           {"foot_joints", block.foot_joints}};
 }
 
+namespace {
+constexpr float kMaxSeedValue = 1000.0f;
+}
+
 MotionBlock motion_block_from_json(const nlohmann::json& json, const std::string& source) {
   MotionBlock block;
   try {
@@ -38,7 +42,15 @@ MotionBlock motion_block_from_json(const nlohmann::json& json, const std::string
   } catch (const Error& error) {
     throw Error(source + ": header 'skeleton': " + error.what());
   }
-  if (!(block.units_per_metre > 0)) throw Error(source + ": header 'skeleton': units_per_metre must be positive");
+  // Sizes far outside any body make the forward kinematics overflow (found by fuzzing): refuse them.
+  if (!(block.units_per_metre >= 1e-3 && block.units_per_metre <= 1e6))
+    throw Error(source + ": header 'skeleton': units_per_metre " + std::to_string(block.units_per_metre) + " is outside [0.001, 1e6]");
+  for (const motion::Joint& joint : block.representation.skeleton().joints())
+    if (!(joint.offset.cwiseAbs().maxCoeff() <= 1e3 * block.units_per_metre))
+      throw Error(source + ": header 'skeleton': joint '" + joint.name + "' has an offset over 1 km");
+  if (block.seed_history.size() > 0 && !(block.seed_history.cwiseAbs().maxCoeff() <= kMaxSeedValue))
+    throw Error(source + ": header 'skeleton': seed_history holds a value beyond +-" + std::to_string(int(kMaxSeedValue)) +
+                " standard deviations");
   for (int joint : block.foot_joints) {
     if (joint < 0 || std::size_t(joint) >= block.representation.skeleton().joint_count()) {
       throw Error(source + ": header 'skeleton': foot joint " + std::to_string(joint) + " is not a joint of the skeleton");

@@ -3,6 +3,7 @@
 #include "util/error.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace groovenet {
 namespace {
@@ -143,6 +144,8 @@ const float* Dancer::generate() {
   sigmoid(x_);
   pose_ = a_hat_;
   pose_.noalias() += m.transpose() * x_;
+  // A pose that overflowed must not poison the history forever: the mean pose (0) stands in.
+  if (!pose_.allFinite()) pose_ = pose_.unaryExpr([](float x) { return std::isfinite(x) ? x : 0.0f; });
   if (options_.pose_limit > 0) pose_ = pose_.cwiseMax(-options_.pose_limit).cwiseMin(options_.pose_limit);
   push_history(past_, pose_);
   return pose_.data();

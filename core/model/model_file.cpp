@@ -363,6 +363,11 @@ ModelFile decode_model_file(const std::uint8_t* bytes, std::size_t size, const s
         if (!std::isfinite(value))
           fail("tensor '" + name + "' holds a non-finite value at " +
                (target.is_vector ? "[" + std::to_string(row) + "]" : "[" + std::to_string(row) + "," + std::to_string(col) + "]"));
+        // Trained weights are of order 1; values this large overflow the FCRBM (found by fuzzing).
+        if (std::fabs(value) > kModelMaxAbsValue)
+          fail("tensor '" + name + "' holds " + std::to_string(value) + " at " +
+               (target.is_vector ? "[" + std::to_string(row) + "]" : "[" + std::to_string(row) + "," + std::to_string(col) + "]") +
+               ", beyond +-1e6: not a trained model");
         matrix(row, col) = value;
       }
   }

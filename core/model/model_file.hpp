@@ -29,6 +29,8 @@ namespace groovenet {
 
 constexpr std::uint32_t kModelFileVersion = 1;
 constexpr std::size_t kModelTensorAlignment = 64;
+// The loader refuses tensor values beyond this magnitude (no trained FCRBM comes near it).
+constexpr float kModelMaxAbsValue = 1e6f;
 
 struct Normalizer {
   std::vector<float> mean, std;  // both empty (not set) or both of the stream's dimension
