@@ -135,13 +135,18 @@ TangTake parse_tang_take(std::string_view skeletons_json, std::string_view confi
   nlohmann::json config, data;
   try {
     config = nlohmann::json::parse(config_json);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {  // parse_error, and out_of_range for 1e999
     throw Error(config_source + ": " + error.what());
   }
   for (const char* field : {"start_position", "end_position"}) {
     if (!config.is_object() || !config.contains(field) || !config[field].is_number_integer()) {
       throw Error(config_source + ": field '" + field + "' is missing or not an integer");
     }
+  }
+  for (const char* field : {"start_position", "end_position"}) {
+    const auto value = config[field].get<long long>();
+    if (value < 0 || value > 100000000)
+      throw Error(config_source + ": field '" + field + "' is " + std::to_string(value) + ", outside 0..100000000");
   }
   take.start_position = config["start_position"].get<int>();
   take.end_position = config["end_position"].get<int>();
@@ -151,7 +156,7 @@ TangTake parse_tang_take(std::string_view skeletons_json, std::string_view confi
   }
   try {
     data = nlohmann::json::parse(skeletons_json);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {  // parse_error, and out_of_range for 1e999
     throw Error(skeletons_source + ": " + error.what());
   }
   if (!data.is_object()) throw Error(skeletons_source + ": expected a JSON object");
@@ -193,7 +198,9 @@ TangTake parse_tang_take(std::string_view skeletons_json, std::string_view confi
                   " points, expected 23");
     }
     for (int k = 0; k < kTangPoints; ++k) {
-      const Eigen::Vector3d p = c + read_vector(points[std::size_t(k)], "skeletons" + frame + "[" + std::to_string(k) + "]");
+      const std::string field = "skeletons" + frame + "[" + std::to_string(k) + "]";
+      const Eigen::Vector3d p = c + read_vector(points[std::size_t(k)], field);
+      if (!p.allFinite()) throw Error(skeletons_source + ": " + field + " plus center" + frame + " is not finite");
       for (int a = 0; a < 3; ++a) take.points(Eigen::Index(f), 3 * k + a) = p[a];
     }
   }

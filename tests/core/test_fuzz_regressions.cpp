@@ -4,6 +4,7 @@
 #include "audio/descriptor_extractor.hpp"
 #include "audio/peak_detection.hpp"
 #include "dance/motion_block.hpp"
+#include "dataset/tang.hpp"
 #include "model/dancer.hpp"
 #include "model/model_file.hpp"
 #include "util/error.hpp"
@@ -105,4 +106,35 @@ TEST_CASE("fuzz: a dancer whose weights overflow still gives finite poses") {
     const float* pose = dancer.step(context.data());
     for (int i = 0; i < 3; ++i) CHECK(std::isfinite(pose[i]));
   }
+}
+
+namespace {
+// A Tang take of one frame with every point at `point` and the center at `center` (JSON text).
+std::string one_frame_take(const std::string& point, const std::string& center) {
+  std::string points;
+  for (int k = 0; k < 23; ++k) points += std::string(k ? "," : "") + "[" + point + "]";
+  return R"({"length": 1, "skeletons": [[)" + points + R"(]], "center": [[)" + center + "]]}";
+}
+std::string tang_error(const std::string& skeletons, const std::string& config = R"({"start_position": 0, "end_position": 10})") {
+  try {
+    dataset::parse_tang_take(skeletons, config, "DANCE_X_1");
+  } catch (const Error& error) {
+    return error.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST_CASE("fuzz: Tang numbers too large for a double are a clear error, not an uncaught exception") {
+  // fuzz_tang: '62.9909264e9134194' made nlohmann::json throw out_of_range, which escaped.
+  CHECK(tang_error(one_frame_take("1, 62.9909264e9134194, 3", "0, 0, 0")).rfind("DANCE_X_1/skeletons.json: ", 0) == 0);
+  CHECK(tang_error(one_frame_take("1, 2, 3", "0, 0, 0"), R"({"start_position": 1e999, "end_position": 10})")
+            .rfind("DANCE_X_1/config.json: ", 0) == 0);
+}
+
+TEST_CASE("fuzz: a Tang point whose sum with the center overflows is refused") {
+  CHECK(tang_error(one_frame_take("1e308, 0, 0", "1e308, 0, 0")) ==
+        "DANCE_X_1/skeletons.json: skeletons[0][0] plus center[0] is not finite");
+  CHECK(tang_error(one_frame_take("1, 2, 3", "0, 0, 0"), R"({"start_position": 0, "end_position": 99999999999})") ==
+        "DANCE_X_1/config.json: field 'end_position' is 99999999999, outside 0..100000000");
 }
