@@ -138,3 +138,24 @@ TEST_CASE("fuzz: a Tang point whose sum with the center overflows is refused") {
   CHECK(tang_error(one_frame_take("1, 2, 3", "0, 0, 0"), R"({"start_position": 0, "end_position": 99999999999})") ==
         "DANCE_X_1/config.json: field 'end_position' is 99999999999, outside 0..100000000");
 }
+
+TEST_CASE("fuzz: reset() gives the frames of a fresh extractor (fuzz_descriptors reuses one)") {
+  DescriptorConfig config;
+  config.sample_rate = 8000;
+  config.fps = 25;
+  std::vector<float> first(3000), second(3000);
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    first[i] = i % 7 == 0 ? kNan : 0.3f * float(std::sin(0.05 * double(i)));
+    second[i] = 0.5f * float(std::sin(2 * M_PI * 220.0 * double(i) / 8000.0));
+  }
+  DescriptorExtractor reused(config, 100), fresh(config, 100);
+  std::vector<float> ignored, again, expected;
+  reused.push(first.data(), first.size(), ignored);
+  reused.finish(ignored);
+  reused.reset();
+  reused.push(second.data(), second.size(), again);
+  reused.finish(again);
+  fresh.push(second.data(), second.size(), expected);
+  fresh.finish(expected);
+  CHECK(again == expected);
+}
