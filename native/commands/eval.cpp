@@ -10,6 +10,7 @@
 #include "audio/descriptor_extractor.hpp"
 #include "audio_file.hpp"
 #include "commands.hpp"
+#include "generation_options.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/performer.hpp"
 #include "evaluation_report.hpp"
@@ -39,10 +40,7 @@ struct EvalOptions {
   std::string data, model, output;
   std::vector<std::string> songs;  // extra audio files
   double seconds = 120, long_seconds = 600, stretch = 0.10, window_s = 10.0;
-  int gibbs = 30;
-  float smoothing = -1;  // < 0: the model's own
-  float init_noise = DancerOptions{}.init_noise;
-  std::uint32_t seed = 1;
+  GenerationOptions generation;
   std::string cache = default_cache_folder();
   bool no_cache = false;
 };
@@ -76,6 +74,15 @@ Clip perform(dance::Performer& performer, std::size_t frames, const std::functio
   return clip;
 }
 
+// The part of a take's song that its motion covers.
+MonoAudio take_audio(const std::string& data, const dance::DanceTake& take, double fps) {
+  MonoAudio audio = read_mono_audio((fs::path(data) / take.name / "audio.mp3").string());
+  const auto begin = std::min(audio.samples.size(), std::size_t(std::lround(double(take.song_offset_frames) / fps * audio.sample_rate)));
+  const auto end = std::min(audio.samples.size(), begin + std::size_t(std::lround(double(take.motion.frames.rows()) / fps * audio.sample_rate)));
+  audio.samples = std::vector<float>(audio.samples.begin() + std::ptrdiff_t(begin), audio.samples.begin() + std::ptrdiff_t(end));
+  return audio;
+}
+
 struct Song {
   std::string name;
   std::vector<float> descriptors;  // raw, frames x K
@@ -102,12 +109,8 @@ Song make_song(std::string name, std::vector<float> audio, double sample_rate, c
 
 void run_eval(const EvalOptions& options) {
   const ModelFile file = load_model_file(options.model);
-  DancerOptions dancer;
-  dancer.gibbs_iterations = options.gibbs;
-  dancer.seed = options.seed;
-  dancer.init_noise = options.init_noise;
-  dance::Performer performer(file, options.model, dancer);
-  if (options.smoothing >= 0) performer.set_output_smoothing(options.smoothing);
+  const std::unique_ptr<dance::Performer> performer_owner = make_performer(file, options.model, options.generation);
+  dance::Performer& performer = *performer_owner;
   const DescriptorConfig config = dance::descriptor_config_for(file, options.model);
   const double fps = performer.fps();
   const std::size_t dimension = DescriptorConfig::size();
@@ -143,10 +146,8 @@ void run_eval(const EvalOptions& options) {
       for (const auto& take : *set) all.push_back(&take);
     std::vector<metrics::MusicAnalysis> music;
     for (const auto* take : all) {
-      const MonoAudio audio = read_mono_audio((fs::path(options.data) / take->name / "audio.mp3").string());
-      const auto begin = std::size_t(std::lround(double(take->song_offset_frames) / fps * audio.sample_rate));
-      const auto end = std::min(audio.samples.size(), begin + std::size_t(std::lround(double(take->motion.frames.rows()) / fps * audio.sample_rate)));
-      music.push_back(metrics::analyse_music(audio.samples.data() + begin, end - begin, audio.sample_rate));
+      const MonoAudio audio = take_audio(options.data, *take, fps);
+      music.push_back(metrics::analyse_music(audio.samples.data(), audio.samples.size(), audio.sample_rate));
       progress("analysing every take", music.size(), all.size());
     }
     for (std::size_t i = 0; i < all.size(); ++i) {
@@ -164,11 +165,8 @@ void run_eval(const EvalOptions& options) {
   std::vector<Song> songs;
   const TangFolders folders = list_tang_folders(options.data);
   for (const auto& take : takes.validation) {
-    const MonoAudio audio = read_mono_audio((fs::path(options.data) / take.name / "audio.mp3").string());
-    const auto begin = std::size_t(std::lround(double(take.song_offset_frames) / fps * audio.sample_rate));
-    const auto end = std::min(audio.samples.size(), begin + std::size_t(std::lround(double(take.motion.frames.rows()) / fps * audio.sample_rate)));
-    songs.push_back(make_song(take.name, std::vector<float>(audio.samples.begin() + std::ptrdiff_t(begin), audio.samples.begin() + std::ptrdiff_t(end)),
-                              audio.sample_rate, config));
+    MonoAudio audio = take_audio(options.data, take, fps);
+    songs.push_back(make_song(take.name, std::move(audio.samples), audio.sample_rate, config));
     songs.back().take = &take;
     progress("describing songs", songs.size(), takes.validation.size() + folders.songs_only.size() + options.songs.size());
   }
@@ -193,7 +191,7 @@ void run_eval(const EvalOptions& options) {
   EvaluationReport report;
   report.model = options.model;
   report.fps = fps;
-  report.gibbs = options.gibbs;
+  report.gibbs = options.generation.gibbs;
   report.smoothing = performer.output_smoothing();
   report.seconds = options.seconds;
   report.long_seconds = options.long_seconds;
@@ -320,10 +318,7 @@ void register_eval(CLI::App& app) {
   command->add_option("--long-seconds", options->long_seconds, "length of the stability run per song, seconds (0: none)")->capture_default_str();
   command->add_option("--stretch", options->stretch, "tempo change for the tempo-following test (0.1 = +-10%; 0: none)")->capture_default_str();
   command->add_option("--window", options->window_s, "window of the kinetic features for FID_k, seconds")->capture_default_str();
-  command->add_option("--gibbs", options->gibbs, "Gibbs iterations per frame (0: the final mean-field pass only)")->check(CLI::NonNegativeNumber)->capture_default_str();
-  command->add_option("--seed", options->seed, "random seed")->capture_default_str();
-  command->add_option("--init-noise", options->init_noise, "noise on the previous frame that starts each frame's Gibbs chain")->capture_default_str();
-  command->add_option("--smoothing", options->smoothing, "output smoothing in [0, 1) (default: the model's)");
+  add_generation_options(*command, options->generation);
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes and descriptors")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit and describe every take again, and store nothing");
   command->callback([options] { run_eval(*options); });

@@ -5,6 +5,7 @@
 #include "audio/descriptor_extractor.hpp"
 #include "audio_file.hpp"
 #include "commands.hpp"
+#include "generation_options.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/performer.hpp"
 #include "model_io.hpp"
@@ -28,10 +29,7 @@ struct GenerateOptions {
   std::string audio_span;
   double start_seconds = 0;
   double seconds = 0;  // 0: to the end of the song
-  int gibbs = 30;
-  float smoothing = -1;  // < 0: the model's own
-  float init_noise = DancerOptions{}.init_noise;
-  std::uint32_t seed = 1;
+  GenerationOptions generation;
 };
 
 void write_wav_atomically(const std::string& path, const float* samples, std::size_t n, double sample_rate) {
@@ -53,12 +51,8 @@ void write_wav_atomically(const std::string& path, const float* samples, std::si
 
 void run_generate(const GenerateOptions& options) {
   const ModelFile file = load_model_file(options.model);
-  DancerOptions dancer;
-  dancer.gibbs_iterations = options.gibbs;
-  dancer.seed = options.seed;
-  dancer.init_noise = options.init_noise;
-  dance::Performer performer(file, options.model, dancer);
-  if (options.smoothing >= 0) performer.set_output_smoothing(options.smoothing);
+  const std::unique_ptr<dance::Performer> performer_owner = make_performer(file, options.model, options.generation);
+  dance::Performer& performer = *performer_owner;
 
   const MonoAudio audio = read_mono_audio(options.song);
   DescriptorConfig config = dance::descriptor_config_for(file, options.model);
@@ -107,10 +101,7 @@ void register_generate(CLI::App& app) {
   command->add_option("--audio-span", options->audio_span, "also write the audio the dance covers (WAV)");
   command->add_option("--start", options->start_seconds, "start in the song, seconds")->capture_default_str();
   command->add_option("--seconds", options->seconds, "length, seconds (default: to the end)");
-  command->add_option("--gibbs", options->gibbs, "Gibbs iterations per frame (0: the final mean-field pass only)")->check(CLI::NonNegativeNumber)->capture_default_str();
-  command->add_option("--seed", options->seed, "random seed")->capture_default_str();
-  command->add_option("--init-noise", options->init_noise, "noise on the previous frame that starts each frame's Gibbs chain")->capture_default_str();
-  command->add_option("--smoothing", options->smoothing, "output smoothing in [0, 1) (default: the model's)");
+  add_generation_options(*command, options->generation);
   command->callback([options] { run_generate(*options); });
 }
 }  // namespace

@@ -1,0 +1,27 @@
+#pragma once
+// The generation settings that `generate` and `eval` share: one set of options, one way to
+// build the Performer from them.
+#include "dance/performer.hpp"
+#include "model/model_file.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace groovenet::cli {
+
+struct GenerationOptions {
+  int gibbs = 30;
+  std::uint32_t seed = 1;
+  float init_noise = DancerOptions{}.init_noise;
+  float smoothing = -1;  // < 0: the model's own
+};
+
+void add_generation_options(CLI::App& command, GenerationOptions& options);
+
+// A Performer for the model with these settings; `source` names the model in errors.
+std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const std::string& source, const GenerationOptions& options);
+
+}  // namespace groovenet::cli
