@@ -1,19 +1,25 @@
 #include "dance/model_descriptors.hpp"
 
+#include "dance/beat_clock.hpp"
 #include "util/error.hpp"
 
 namespace groovenet::dance {
 
-std::vector<std::string> context_layout() {
+std::vector<std::string> context_layout(bool beat_clock) {
   std::vector<std::string> layout = DescriptorConfig::names();
+  if (beat_clock)
+    for (const std::string& name : BeatClock::names()) layout.push_back(name);
   layout.push_back(kConstantContextName);
   return layout;
 }
 
+bool uses_beat_clock(const ModelFile& file) { return file.metadata.descriptor_layout == context_layout(true); }
+
 DescriptorConfig descriptor_config_for(const ModelFile& file, const std::string& source) {
   if (file.model.dims.label_mode()) throw Error(source + ": a label-mode model takes no descriptors");
-  const std::vector<std::string> ours = context_layout();
   const std::vector<std::string>& theirs = file.metadata.descriptor_layout;
+  // The error compares with the layout of the same kind (with or without the beat clock).
+  const std::vector<std::string> ours = context_layout(theirs.size() >= context_layout(true).size());
   if (theirs != ours) {
     std::size_t i = 0;
     while (i < theirs.size() && i < ours.size() && theirs[i] == ours[i]) ++i;
@@ -28,9 +34,9 @@ DescriptorConfig descriptor_config_for(const ModelFile& file, const std::string&
   return config;
 }
 
-void store_descriptor_config(const DescriptorConfig& config, ModelFile& file) {
+void store_descriptor_config(const DescriptorConfig& config, ModelFile& file, bool beat_clock) {
   file.metadata.fps = config.fps;
-  file.metadata.descriptor_layout = context_layout();
+  file.metadata.descriptor_layout = context_layout(beat_clock);
   file.metadata.provenance["descriptor_window_seconds"] = config.window_seconds;
   file.metadata.provenance["lowpass_hz"] = config.lowpass_hz;
 }

@@ -13,14 +13,18 @@ namespace groovenet::dance {
 // music frame would switch the whole model off (gates of zero: no dynamics at all). A dancing
 // model's context is therefore the descriptors followed by one unit that is always 1.
 constexpr const char* kConstantContextName = "constant_one";
-std::vector<std::string> context_layout();  // DescriptorConfig::names() + kConstantContextName
+// DescriptorConfig::names(), then BeatClock::names() for a model with the beat clock
+// (beat_clock.hpp), then kConstantContextName.
+std::vector<std::string> context_layout(bool beat_clock = false);
 
 // sample_rate is left for the caller to set. Throws groovenet::Error naming `source` when the
-// model's layout differs from context_layout().
+// model's layout is neither context_layout(false) nor context_layout(true).
 DescriptorConfig descriptor_config_for(const ModelFile& file, const std::string& source);
+// Whether the model's context holds the beat clock's values (its layout is context_layout(true)).
+bool uses_beat_clock(const ModelFile& file);
 
 // Stores the settings in the provenance header entry (the inverse of the above).
-void store_descriptor_config(const DescriptorConfig& config, ModelFile& file);
+void store_descriptor_config(const DescriptorConfig& config, ModelFile& file, bool beat_clock = false);
 
 // The time constant of the running (per-song) context normalisation, seconds; 0 when the model
 // uses the training set's fixed statistics (context_normaliser.hpp).

@@ -56,6 +56,12 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   motion_std_ = statistics(file.metadata.motion.std, visible, "motion normaliser std", source, 1.0f);
   if ((motion_std_.array() <= 0).any()) throw Error(source + ": a motion normaliser std is not positive");
   context_.resize(dims.label_mode() ? 0 : Eigen::Index(dims.context));
+  raw_context_.resize(context_normaliser_.dimension());
+  descriptor_dimension_ = std::size_t(context_normaliser_.dimension());
+  if (!dims.label_mode() && uses_beat_clock(file)) {
+    descriptor_dimension_ -= BeatClock::kOutputs;
+    beat_clock_ = std::make_unique<BeatClock>(fps_, descriptor_dimension_);
+  }
   features_.resize(dims.visible);
   smoothed_.resize(dims.visible);
   set_output_smoothing(output_smoothing_for(file));
@@ -71,6 +77,7 @@ void Performer::reset() {
   dancer_.seed_history(history.data(), int(order));
   decoder_.reset(motion::RootState{});
   context_normaliser_.reset();
+  if (beat_clock_) beat_clock_->reset();
   smoothed_valid_ = false;
 }
 
@@ -83,7 +90,13 @@ const float* Performer::step(const float* descriptors) {
   if (labels_ > 0) throw Error("performer: this model is driven by labels, not descriptors");
   // A non-finite descriptor (it should not happen) must not poison the history forever: the
   // normaliser reads it as the mean.
-  context_normaliser_.apply(descriptors, context_.data(), kPerformerLimit);
+  const float* raw = descriptors;
+  if (beat_clock_) {
+    std::copy_n(descriptors, descriptor_dimension_, raw_context_.data());
+    beat_clock_->step(descriptors, raw_context_.data() + descriptor_dimension_);
+    raw = raw_context_.data();
+  }
+  context_normaliser_.apply(raw, context_.data(), kPerformerLimit);
   context_[context_normaliser_.dimension()] = 1.0f;
   return finish(dancer_.step(context_.data()));
 }

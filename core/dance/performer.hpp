@@ -4,6 +4,7 @@
 // Dancer (context: the z-scored descriptors and a constant 1), the motion normaliser's inverse, the representation's streaming decoder (which
 // integrates the root's velocities) and forward kinematics. The CLI's `generate` and the page
 // run this same object. Everything is allocated in the constructor; step() allocates nothing.
+#include "dance/beat_clock.hpp"
 #include "dance/context_normaliser.hpp"
 #include "dance/motion_block.hpp"
 #include "model/dancer.hpp"
@@ -12,6 +13,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <memory>
 
 namespace groovenet::dance {
 
@@ -29,7 +31,10 @@ class Performer {
 
   double fps() const { return fps_; }
   std::size_t joint_count() const { return block_.representation.skeleton().joint_count(); }
-  std::size_t descriptor_dimension() const { return std::size_t(context_normaliser_.dimension()); }
+  // Raw values per extractor frame that step() takes (the beat clock's, if the model has it,
+  // are computed here from them).
+  std::size_t descriptor_dimension() const { return descriptor_dimension_; }
+  bool has_beat_clock() const { return beat_clock_ != nullptr; }
   const ContextNormaliser& context_normaliser() const { return context_normaliser_; }
   int label_count() const { return labels_; }
   const motion::Skeleton& skeleton() const { return block_.representation.skeleton(); }
@@ -68,7 +73,9 @@ class Performer {
   Dancer dancer_;
   motion::PoseDecoder decoder_;
   ContextNormaliser context_normaliser_;
-  Eigen::VectorXf context_;
+  std::unique_ptr<BeatClock> beat_clock_;  // null for a model without it
+  std::size_t descriptor_dimension_ = 0;
+  Eigen::VectorXf raw_context_, context_;
   Eigen::VectorXd features_, smoothed_, channels_;
   float smoothing_ = 0.0f;
   bool smoothed_valid_ = false;

@@ -15,22 +15,47 @@ constexpr double kPeakTolerance = 0.05;
 }  // namespace
 
 std::vector<double> autocorrelation(const std::vector<double>& signal, std::size_t max_lag) {
-  const std::size_t n = signal.size();
   std::vector<double> r(max_lag + 1, 0.0);
-  if (n < 2) return r;
+  autocorrelation(signal.data(), signal.size(), max_lag, r.data());
+  return r;
+}
+
+void autocorrelation(const double* signal, std::size_t n, std::size_t max_lag, double* r) {
+  std::fill(r, r + max_lag + 1, 0.0);
+  if (n < 2) return;
   double mean = 0;
-  for (double x : signal) mean += x;
+  for (std::size_t t = 0; t < n; ++t) mean += signal[t];
   mean /= double(n);
   double energy = 0;
-  for (double x : signal) energy += (x - mean) * (x - mean);
+  for (std::size_t t = 0; t < n; ++t) energy += (signal[t] - mean) * (signal[t] - mean);
   energy /= double(n);
-  if (energy <= 1e-300) return r;
+  if (energy <= 1e-300) return;
   for (std::size_t lag = 0; lag <= max_lag && lag < n; ++lag) {
     double sum = 0;
     for (std::size_t t = 0; t + lag < n; ++t) sum += (signal[t] - mean) * (signal[t + lag] - mean);
     r[lag] = sum / double(n) / energy;
   }
-  return r;
+}
+
+Periodicity dominant_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps) {
+  // Each local maximum refined by the parabola through it and its neighbours.
+  auto refine = [&](std::size_t lag, double& offset) {
+    const double a = r[lag - 1], b = r[lag], c = r[lag + 1];
+    const double denominator = a - 2 * b + c;
+    offset = std::abs(denominator) > 1e-12 ? 0.5 * (a - c) / denominator : 0.0;
+    return b - 0.25 * (a - c) * offset;  // the parabola's vertex
+  };
+  auto is_peak = [&](std::size_t lag) { return r[lag] > r[lag - 1] && r[lag] >= r[lag + 1]; };
+  min_lag = std::max<std::size_t>(min_lag, 1);
+  double highest = -2, offset = 0;
+  for (std::size_t lag = min_lag; lag <= max_lag; ++lag)
+    if (is_peak(lag)) highest = std::max(highest, refine(lag, offset));
+  for (std::size_t lag = min_lag; lag <= max_lag; ++lag) {
+    if (!is_peak(lag)) continue;
+    const double height = refine(lag, offset);
+    if (height >= highest - kPeakTolerance * std::abs(highest)) return {(double(lag) + offset) / fps, height};
+  }
+  return {};
 }
 
 Periodicity dominant_period(const std::vector<double>& signal, double fps, double min_period_s, double max_period_s) {
@@ -40,25 +65,9 @@ Periodicity dominant_period(const std::vector<double>& signal, double fps, doubl
   }
   const auto min_lag = static_cast<std::size_t>(std::max(1.0, std::floor(min_period_s * fps)));
   const auto max_lag = static_cast<std::size_t>(std::ceil(max_period_s * fps));
-  Periodicity best;
-  if (signal.size() < max_lag + 2) return best;
+  if (signal.size() < max_lag + 2) return {};
   const std::vector<double> r = autocorrelation(signal, max_lag + 1);
-  struct Peak { double period_s, strength; };
-  std::vector<Peak> peaks;
-  double highest = -2;
-  for (std::size_t lag = min_lag; lag <= max_lag; ++lag) {
-    if (!(r[lag] > r[lag - 1] && r[lag] >= r[lag + 1])) continue;
-    const double a = r[lag - 1], b = r[lag], c = r[lag + 1];
-    const double denominator = a - 2 * b + c;
-    const double offset = std::abs(denominator) > 1e-12 ? 0.5 * (a - c) / denominator : 0.0;
-    const double height = b - 0.25 * (a - c) * offset;  // the parabola's vertex
-    peaks.push_back({(double(lag) + offset) / fps, height});
-    highest = std::max(highest, height);
-  }
-  for (const Peak& peak : peaks) {
-    if (peak.strength >= highest - kPeakTolerance * std::abs(highest)) return {peak.period_s, peak.strength};
-  }
-  return best;
+  return dominant_peak(r.data(), min_lag, max_lag, fps);
 }
 
 bool period_matches(double period, double reference, double tolerance) {

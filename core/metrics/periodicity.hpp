@@ -11,6 +11,8 @@ namespace groovenet::metrics {
 // Autocorrelation of the mean-removed signal at lags 0..max_lag, normalised so that r(0) = 1
 // (all zeros for a constant signal); the biased estimate, every lag divided by n.
 std::vector<double> autocorrelation(const std::vector<double>& signal, std::size_t max_lag);
+// The same into r[0..max_lag], allocating nothing (the beat clock runs it every frame).
+void autocorrelation(const double* signal, std::size_t n, std::size_t max_lag, double* r);
 
 struct Periodicity {
   double period_s = 0;   // 0 when no peak lies in the range
@@ -21,6 +23,9 @@ struct Periodicity {
 // each refined by parabolic interpolation between neighbouring lags: the shortest-period peak
 // within 5% of the highest (multiples of a period are otherwise near ties).
 Periodicity dominant_period(const std::vector<double>& signal, double fps, double min_period_s, double max_period_s);
+// The same choice made on an autocorrelation r[0..max_lag + 1] that the caller computed, with
+// lags in frames; allocates nothing.
+Periodicity dominant_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps);
 
 // True when period is within relative tolerance of one half, one or two times reference.
 bool period_matches(double period, double reference, double tolerance = 0.05);

@@ -5,6 +5,7 @@
 // The validation split (tang_takes.cpp) is never trained on.
 #include "audio/descriptor_config.hpp"
 #include "commands.hpp"
+#include "dance/beat_clock.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/training_set.hpp"
 #include "line_chart_svg.hpp"
@@ -36,6 +37,7 @@ struct TrainCommandOptions {
   FcrbmDims dims{0, 200, 200, 200, 200, 12, 0, 0};
   TrainingOptions training;
   bool per_song_context = false;
+  bool beat_clock = false;
   double running_context_seconds = 0;
   float output_smoothing = 0;
   std::vector<double> tempo_factors, speed_factors;
@@ -64,6 +66,14 @@ void run_train(const TrainCommandOptions& options) {
   LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress, options.no_cache ? "" : options.cache,
                                       options.speed_factors.empty() ? options.tempo_factors : options.speed_factors,
                                       options.speed_factors.empty());
+  if (options.beat_clock) {
+    // The clock runs over each take from its first frame, as the Performer runs it over a song.
+    for (auto* list : {&takes.train, &takes.validation})
+      for (dance::DanceTake& take : *list) {
+        take.descriptors = dance::with_beat_clock(take.descriptors, take.descriptor_dimension, descriptors.fps);
+        take.descriptor_dimension += dance::BeatClock::kOutputs;
+      }
+  }
   dance::TrainingSetOptions set_options;
   set_options.per_song_context = options.per_song_context;
   set_options.running_context_seconds = options.running_context_seconds;
@@ -74,7 +84,7 @@ void run_train(const TrainCommandOptions& options) {
 
   FcrbmDims dims = options.dims;
   dims.visible = int(set.motion_block.representation.dimension());
-  dims.context = int(DescriptorConfig::size()) + 1;  // and the constant unit
+  dims.context = int(DescriptorConfig::size() + (options.beat_clock ? dance::BeatClock::kOutputs : 0)) + 1;  // and the constant unit
   TrainingOptions training = options.training;
   training.context_noise_dims = dims.context - 1;  // never the constant unit
   std::fprintf(stderr, "train: %zu training takes (%zu frames), %zu validation takes (%zu frames); D=%d K=%d H=%d F=%d N=%d\n",
@@ -95,7 +105,7 @@ void run_train(const TrainCommandOptions& options) {
                               {"tempo_augmentation", options.tempo_factors},
                               {"speed_augmentation", options.speed_factors},
                               {"groovenet_version", version()}};
-  dance::store_descriptor_config(descriptors, file);
+  dance::store_descriptor_config(descriptors, file, options.beat_clock);
   dance::store_context_running_seconds(options.running_context_seconds, file);
   dance::store_output_smoothing(options.output_smoothing, file);
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
@@ -209,6 +219,8 @@ void register_train(CLI::App& app) {
                       "also train on every training take with its song this much faster like a record (tempo and pitch; fast)")
       ->check(CLI::Range(0.5, 2.0))
       ->excludes("--augment-tempo");
+  command->add_flag("--beat-clock", options->beat_clock,
+                    "add the causal beat clock's onset strength, period and phase to the context (dance/beat_clock.hpp)");
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
   command->callback([options] { run_train(*options); });
 }
