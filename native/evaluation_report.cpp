@@ -115,6 +115,27 @@ std::vector<Table> tables(const EvaluationReport& report) {
   tempo.title += ": " + std::to_string(follows) + " of " + std::to_string(changes);
   out.push_back(tempo);
 
+  // The beat clock's own tempo, for a model that has one: whether a miss is the clock's or the dance's.
+  Table clock{"Beat clock of the model's context: its median period against the music's (match: within 5% of 1/2, 1 or 2 times)",
+              {"song", "tempo factor", "music period (s)", "clock period (s)", "clock matches the music", "motion period (s)"},
+              {}};
+  int clock_matches = 0, clock_rows = 0;
+  for (const SongReport& song : report.songs) {
+    if (song.clock_period_s <= 0) continue;
+    auto add = [&](double factor, double music, double clock_period, double motion) {
+      const bool ok = metrics::period_matches(clock_period, music);
+      clock_matches += ok ? 1 : 0;
+      ++clock_rows;
+      clock.rows.push_back({song.name, fixed(factor, 2), fixed(music, 3), fixed(clock_period, 3), ok ? "yes" : "no", fixed(motion, 3)});
+    };
+    add(1.0, song.music_period_s, song.clock_period_s, song.conditions.at("model").motion_period.period_s);
+    for (const TempoChange& c : song.tempo_changes) add(c.factor, c.music_period_s, c.clock_period_s, c.motion_period_s);
+  }
+  if (clock_rows) {
+    clock.title += ": " + std::to_string(clock_matches) + " of " + std::to_string(clock_rows);
+    out.push_back(clock);
+  }
+
   Table stability{"Stability over " + fixed(report.long_seconds / 60, 0) + " minutes of generation per song (freezing: energy under 10% of the real median for over 2 s)",
                   {"song", "finite", "joint-frames out of the real range", "longest freeze (s)", "median energy (m/s)", "stable"},
                   {}};
@@ -192,13 +213,14 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
                              {"other_song_beat_align", report.calibration.other_beat_align}}}, {"real_windows", report.real_windows}, {"songs", json::array()}, {"distributions", json::array()}};
   for (const SongReport& song : report.songs) {
     json s = {{"name", song.name}, {"seconds", song.seconds}, {"music_period_s", song.music_period_s}, {"music_bpm", song.music_bpm},
-              {"conditions", json::object()}, {"tempo_changes", json::array()},
+              {"clock_period_s", song.clock_period_s}, {"conditions", json::object()}, {"tempo_changes", json::array()},
               {"long_run", {{"finite", song.long_run.finite}, {"out_of_range_fraction", song.long_run.out_of_range_fraction},
                             {"longest_freeze_s", song.long_run.longest_freeze_s}, {"median_energy_m_per_s", song.long_run_energy_median},
                             {"stable", song.long_run.stable()}}}};
     for (const auto& [name, m] : song.conditions) s["conditions"][name] = clip_json(m);
     for (const TempoChange& c : song.tempo_changes)
-      s["tempo_changes"].push_back({{"factor", c.factor}, {"music_period_s", c.music_period_s}, {"motion_period_s", c.motion_period_s}});
+      s["tempo_changes"].push_back({{"factor", c.factor}, {"music_period_s", c.music_period_s}, {"motion_period_s", c.motion_period_s},
+                                     {"clock_period_s", c.clock_period_s}});
     j["songs"].push_back(s);
   }
   for (const DistributionRow& row : report.distributions)

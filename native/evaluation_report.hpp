@@ -14,6 +14,7 @@ struct TempoChange {
   double factor = 1;            // tempo factor of the song (1.1: 10% faster)
   double music_period_s = 0;    // of the changed song
   double motion_period_s = 0;   // of the dance to it
+  double clock_period_s = 0;    // median period of the model's beat clock (0: none)
 };
 
 struct SongReport {
@@ -22,6 +23,7 @@ struct SongReport {
   std::map<std::string, metrics::ClipMetrics> conditions;  // by condition name
   metrics::StabilityReport long_run;
   double long_run_energy_median = 0;
+  double clock_period_s = 0;  // median period of the model's beat clock on the song (0: none)
   std::vector<TempoChange> tempo_changes;
   std::vector<ChartSeries> autocorrelations;
 };

@@ -101,6 +101,13 @@ const float* Performer::step(const float* descriptors) {
   return finish(dancer_.step(context_.data()));
 }
 
+const float* Performer::step_without_music() {
+  if (labels_ > 0) throw Error("performer: this model is driven by labels, not descriptors");
+  context_.setZero();
+  context_[context_.size() - 1] = 1.0f;
+  return finish(dancer_.step(context_.data()));
+}
+
 const float* Performer::step_label(int label) {
   if (label < 0 || label >= labels_) {
     throw Error("performer: label " + std::to_string(label) + " is not one of the model's " + std::to_string(labels_));

@@ -34,7 +34,8 @@ class Performer {
   // Raw values per extractor frame that step() takes (the beat clock's, if the model has it,
   // are computed here from them).
   std::size_t descriptor_dimension() const { return descriptor_dimension_; }
-  bool has_beat_clock() const { return beat_clock_ != nullptr; }
+  // The beat clock the context is computed with; null for a model without one.
+  const BeatClock* beat_clock() const { return beat_clock_.get(); }
   const ContextNormaliser& context_normaliser() const { return context_normaliser_; }
   int label_count() const { return labels_; }
   const motion::Skeleton& skeleton() const { return block_.representation.skeleton(); }
@@ -55,6 +56,9 @@ class Performer {
   // One frame from descriptor_dimension() raw descriptor values. Returns joint positions in
   // metres, x y z per joint, valid until the next call.
   const float* step(const float* descriptors);
+  // One frame with every context value at its training mean (z = 0, the beat clock's included):
+  // the evaluation's motion-only baseline.
+  const float* step_without_music();
   // Label mode: one frame for pattern `label`.
   const float* step_label(int label);
 

@@ -50,6 +50,7 @@ struct Clip {
   std::vector<float> xyz;
   std::size_t joints = 0;
   double fps = 0;
+  double clock_period_s = 0;  // median period of the Performer's beat clock (0: the model has none)
   JointPositions view() const { return {xyz.data(), joints ? xyz.size() / (3 * joints) : 0, joints, fps}; }
 };
 
@@ -62,14 +63,21 @@ Clip real_clip(const dance::DanceTake& take, double units_per_metre, double fps,
   return clip;
 }
 
-// The performer danced for `frames` frames; descriptor frame t comes from `frame(t)`.
+// The performer danced for `frames` frames; descriptor frame t comes from `frame(t)`, or with
+// the context at its mean when `frame` is empty.
 Clip perform(dance::Performer& performer, std::size_t frames, const std::function<const float*(std::size_t)>& frame) {
   performer.reset();
   Clip clip{std::vector<float>(), performer.joint_count(), performer.fps()};
   clip.xyz.reserve(frames * 3 * clip.joints);
+  std::vector<double> clock_periods;
   for (std::size_t t = 0; t < frames; ++t) {
-    const float* positions = performer.step(frame(t));
+    const float* positions = frame ? performer.step(frame(t)) : performer.step_without_music();
     clip.xyz.insert(clip.xyz.end(), positions, positions + 3 * clip.joints);
+    if (performer.beat_clock()) clock_periods.push_back(performer.beat_clock()->period_seconds());
+  }
+  if (!clock_periods.empty()) {
+    std::nth_element(clock_periods.begin(), clock_periods.begin() + std::ptrdiff_t(clock_periods.size() / 2), clock_periods.end());
+    clip.clock_period_s = clock_periods[clock_periods.size() / 2];
   }
   return clip;
 }
@@ -182,7 +190,6 @@ void run_eval(const EvalOptions& options) {
   }
   if (songs.size() < 2) throw Error(options.data + ": the evaluation needs at least two songs");
 
-  std::vector<float> zero_context(file.metadata.audio.mean.begin(), file.metadata.audio.mean.begin() + std::ptrdiff_t(dimension));
   const auto clip_frames = [&](const Song& s) { return std::min(s.frames, std::size_t(std::lround(options.seconds * fps))); };
   const auto looped = [&](const Song& s) {
     return [&s, dimension](std::size_t t) { return s.descriptors.data() + (t % s.frames) * dimension; };
@@ -220,11 +227,12 @@ void run_eval(const EvalOptions& options) {
     std::fprintf(stderr, "eval: %s (%.0f s, music period %.3f s)\n", song.name.c_str(), row.seconds, row.music_period_s);
     const Clip model = perform(performer, frames, looped(song));
     row.conditions["model"] = measure(model);
+    row.clock_period_s = model.clock_period_s;
     append_rows(model_windows, metrics::windowed_kinetic_features(model.view(), options.window_s));
     const Clip with_other = perform(performer, frames, looped(other));
     row.conditions["model, another song's descriptors"] = measure(with_other);
     append_rows(other_windows, metrics::windowed_kinetic_features(with_other.view(), options.window_s));
-    const Clip zero = perform(performer, frames, [&](std::size_t) { return zero_context.data(); });
+    const Clip zero = perform(performer, frames, nullptr);
     row.conditions["model, context zeroed"] = measure(zero);
     append_rows(zero_windows, metrics::windowed_kinetic_features(zero.view(), options.window_s));
     // Autocorrelations for the report's plots: where their peaks fall is the tempo.
@@ -270,6 +278,7 @@ void run_eval(const EvalOptions& options) {
       change.factor = factor;
       change.music_period_s = stretched.music.period.period_s;
       change.motion_period_s = metrics::measure_clip(dance.view(), stretched.music, feet, reference).motion_period.period_s;
+      change.clock_period_s = dance.clock_period_s;
       row.tempo_changes.push_back(change);
     }
     report.songs.push_back(std::move(row));
