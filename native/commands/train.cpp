@@ -9,6 +9,7 @@
 #include "dance/model_descriptors.hpp"
 #include "dance/training_set.hpp"
 #include "line_chart_svg.hpp"
+#include "model/autoregressive_init.hpp"
 #include "model/cd_trainer.hpp"
 #include "model/model_file.hpp"
 #include "model_io.hpp"
@@ -38,6 +39,8 @@ struct TrainCommandOptions {
   TrainingOptions training;
   bool per_song_context = false;
   bool beat_clock = false;
+  bool init_autoregressive = false;
+  double ridge = 1e-3;
   double running_context_seconds = 0;
   float output_smoothing = 0;
   std::vector<double> tempo_factors, speed_factors;
@@ -109,6 +112,11 @@ void run_train(const TrainCommandOptions& options) {
   dance::store_context_running_seconds(options.running_context_seconds, file);
   dance::store_output_smoothing(options.output_smoothing, file);
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
+  if (options.init_autoregressive) {
+    const AutoregressiveFit fit = initialise_autoregressive(file.model, set.train, dims.context - 1, options.ridge);
+    std::fprintf(stderr, "train: autoregressive start, rank %d, one-step MSE on the training frames %.4f\n", fit.rank, fit.one_step_mse);
+    file.metadata.provenance["autoregressive_init"] = {{"ridge", options.ridge}, {"rank", fit.rank}, {"train_one_step_mse", fit.one_step_mse}};
+  }
 
   nlohmann::json curve = nlohmann::json::array();
   CdTrainer trainer(file.model, set.train, training);
@@ -219,6 +227,9 @@ void register_train(CLI::App& app) {
                       "also train on every training take with its song this much faster like a record (tempo and pitch; fast)")
       ->check(CLI::Range(0.5, 2.0))
       ->excludes("--augment-tempo");
+  command->add_flag("--init-autoregressive", options->init_autoregressive,
+                    "start the past-to-visible factors from the ridge-regression linear predictor (model/autoregressive_init.hpp)");
+  command->add_option("--ridge", options->ridge, "ridge of that regression, per frame")->capture_default_str();
   command->add_flag("--beat-clock", options->beat_clock,
                     "add the causal beat clock's onset strength, period and phase to the context (dance/beat_clock.hpp)");
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
