@@ -11,23 +11,31 @@
 namespace groovenet {
 
 AutoregressiveFit initialise_autoregressive(Fcrbm& model, const std::vector<TrainingSequence>& sequences,
-                                            int constant_context, double ridge) {
+                                            int constant_context, const AutoregressiveOptions& options) {
   const FcrbmDims& dims = model.dims;
   if (dims.label_mode()) throw Error("autoregressive initialisation: a label-mode model has no constant context unit");
   if (constant_context < 0 || constant_context >= dims.context)
     throw Error("autoregressive initialisation: context unit " + std::to_string(constant_context) + " is not one of " +
                 std::to_string(dims.context));
   const Eigen::Index D = dims.visible, P = dims.past(), N = dims.order;
+  // The music's direct term uses every context unit but the constant one (the intercept is a).
+  const Eigen::Index K = options.context_term ? dims.context - 1 : 0;
+  auto context_row = [&](Eigen::Index k) { return k < constant_context ? k : k + 1; };
 
-  // Normal equations of [past; 1] -> frame over every frame that has a full past.
-  Eigen::MatrixXd xtx = Eigen::MatrixXd::Zero(P + 1, P + 1), xty = Eigen::MatrixXd::Zero(P + 1, D);
-  Eigen::VectorXd x(P + 1);
+  // Features [past; context; 1] of every frame that has a full past.
+  const Eigen::Index width = P + K + 1;
+  Eigen::VectorXd x(width);
+  auto features = [&](const TrainingSequence& sequence, Eigen::Index t) {
+    // Block n holds frame t - N + n (fcrbm.hpp), the newest last.
+    for (Eigen::Index n = 0; n < N; ++n) x.segment(n * D, D) = sequence.motion.col(t - N + n).cast<double>();
+    for (Eigen::Index k = 0; k < K; ++k) x[P + k] = double(sequence.context(context_row(k), t));
+    x[P + K] = 1.0;
+  };
+  Eigen::MatrixXd xtx = Eigen::MatrixXd::Zero(width, width), xty = Eigen::MatrixXd::Zero(width, D);
   double frames = 0;
   for (const TrainingSequence& sequence : sequences) {
     for (Eigen::Index t = N; t < sequence.motion.cols(); ++t) {
-      // Block n holds frame t - N + n (fcrbm.hpp), the newest last.
-      for (Eigen::Index n = 0; n < N; ++n) x.segment(n * D, D) = sequence.motion.col(t - N + n).cast<double>();
-      x[P] = 1.0;
+      features(sequence, t);
       xtx.selfadjointView<Eigen::Lower>().rankUpdate(x);
       xty.noalias() += x * sequence.motion.col(t).cast<double>().transpose();
       frames += 1;
@@ -35,34 +43,52 @@ AutoregressiveFit initialise_autoregressive(Fcrbm& model, const std::vector<Trai
   }
   if (frames == 0) throw Error("autoregressive initialisation: no frame has a full past");
   xtx = xtx.selfadjointView<Eigen::Lower>();
-  // Ridge on the past weights only, scaled to the data: z-scored inputs have unit variance.
-  xtx.diagonal().head(P).array() += ridge * frames;
-  const Eigen::MatrixXd w = xtx.ldlt().solve(xty);  // (P + 1) x D
+  // Ridge per frame, scaled to the data: z-scored inputs have unit variance, so a past ridge of
+  // s^2 is what noise of std s on the past inputs would do to the fit (Taylor's past noise).
+  xtx.diagonal().head(P).array() += options.past_ridge * frames;
+  xtx.diagonal().segment(P, K).array() += options.context_ridge * frames;
+  const Eigen::MatrixXd w = xtx.ldlt().solve(xty);  // width x D
 
-  // Training error of the linear predictor.
   double squared = 0;
   for (const TrainingSequence& sequence : sequences) {
     for (Eigen::Index t = N; t < sequence.motion.cols(); ++t) {
-      for (Eigen::Index n = 0; n < N; ++n) x.segment(n * D, D) = sequence.motion.col(t - N + n).cast<double>();
-      x[P] = 1.0;
+      features(sequence, t);
       squared += (w.transpose() * x - sequence.motion.col(t).cast<double>()).squaredNorm();
     }
   }
 
-  // M = U S V' (D x P), split evenly: Av = U sqrt(S), Ap = V sqrt(S), gate 1 on the constant unit.
-  const Eigen::MatrixXd m = w.topRows(P).transpose();
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const int rank = int(std::min<Eigen::Index>(std::min<Eigen::Index>(D, P), dims.factors_a));
   FcrbmParams& p = model.params;
+  // Past: M = U S V' (D x P), split evenly: Av = U sqrt(S), Ap = V sqrt(S), gated by the constant unit.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> past_svd(Eigen::MatrixXd(w.topRows(P).transpose()), Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const int rank = int(std::min<Eigen::Index>(std::min<Eigen::Index>(D, P), dims.factors_a));
   for (int f = 0; f < rank; ++f) {
-    const double root = std::sqrt(svd.singularValues()[f]);
-    p.Av.col(f) = (svd.matrixU().col(f) * root).cast<float>();
-    p.Ap.col(f) = (svd.matrixV().col(f) * root).cast<float>();
+    const double root = std::sqrt(past_svd.singularValues()[f]);
+    p.Av.col(f) = (past_svd.matrixU().col(f) * root).cast<float>();
+    p.Ap.col(f) = (past_svd.matrixV().col(f) * root).cast<float>();
     p.Ay.col(f).setZero();
     p.Ay(constant_context, f) = 1.0f;
   }
-  p.a = w.row(P).transpose().cast<float>();
-  return {squared / (frames * double(D)), rank};
+  p.a = w.row(P + K).transpose().cast<float>();
+
+  // Context: C = U S V' (D x K) through hidden unit 0, held on by a large bias. With h_0 = 1 the
+  // visible mean gains Wv ((Wh' h) .* (Wy' y)) = sum over these factors of Wv_f (Wy_f' y) = C y.
+  int context_rank = 0;
+  if (K > 0) {
+    const Eigen::JacobiSVD<Eigen::MatrixXd> context_svd(Eigen::MatrixXd(w.middleRows(P, K).transpose()),
+                                                        Eigen::ComputeThinU | Eigen::ComputeThinV);
+    context_rank = int(std::min<Eigen::Index>(std::min<Eigen::Index>(D, K), dims.factors));
+    p.Wh.row(0).setZero();
+    for (int f = 0; f < context_rank; ++f) {
+      const double root = std::sqrt(context_svd.singularValues()[f]);
+      p.Wv.col(f) = (context_svd.matrixU().col(f) * root).cast<float>();
+      p.Wy.col(f).setZero();
+      for (Eigen::Index k = 0; k < K; ++k) p.Wy(context_row(k), f) = float(context_svd.matrixV()(k, f) * root);
+      p.Wh.col(f).setZero();
+      p.Wh(0, f) = 1.0f;
+    }
+    p.b(0, 0) = kAlwaysOnBias;
+  }
+  return {squared / (frames * double(D)), rank, context_rank};
 }
 
 }  // namespace groovenet

@@ -17,9 +17,23 @@
 
 namespace groovenet {
 
+struct AutoregressiveOptions {
+  // Ridge on the past weights, per frame. Large values make the fit lean on the music rather
+  // than on the history, as noise on the past inputs does in CD training.
+  double past_ridge = 1e-3;
+  double context_ridge = 1e-3;
+  // Also fit a direct linear term from the context (every unit but the constant one) to the
+  // frame, carried by hidden unit 0 (always on) and factors 0..context_rank-1 of Wv, Wh, Wy.
+  bool context_term = false;
+};
+
+// The bias that holds hidden unit 0 on (sigmoid(12) = 0.999994) when it carries the context term.
+constexpr float kAlwaysOnBias = 12.0f;
+
 struct AutoregressiveFit {
   double one_step_mse = 0;  // of the linear predictor on the training frames, per value
-  int rank = 0;             // factors used (min(D, FA))
+  int rank = 0;             // past factors used (min(D, FA))
+  int context_rank = 0;     // context factors used (min(D, K - 1, F)), 0 without the context term
 };
 
 // Writes the ridge solution into model: the visible bias a, and factors 0..rank-1 of Av, Ap and
@@ -27,6 +41,6 @@ struct AutoregressiveFit {
 // context row of those factors is zeroed). The other factors keep their initialisation.
 // Throws groovenet::Error for label-mode models, empty data or a bad constant index.
 AutoregressiveFit initialise_autoregressive(Fcrbm& model, const std::vector<TrainingSequence>& sequences,
-                                            int constant_context, double ridge = 1e-3);
+                                            int constant_context, const AutoregressiveOptions& options = {});
 
 }  // namespace groovenet

@@ -40,7 +40,7 @@ struct TrainCommandOptions {
   bool per_song_context = false;
   bool beat_clock = false;
   bool init_autoregressive = false;
-  double ridge = 1e-3;
+  AutoregressiveOptions autoregressive;
   double running_context_seconds = 0;
   float output_smoothing = 0;
   std::vector<double> tempo_factors, speed_factors;
@@ -113,9 +113,13 @@ void run_train(const TrainCommandOptions& options) {
   dance::store_output_smoothing(options.output_smoothing, file);
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
   if (options.init_autoregressive) {
-    const AutoregressiveFit fit = initialise_autoregressive(file.model, set.train, dims.context - 1, options.ridge);
-    std::fprintf(stderr, "train: autoregressive start, rank %d, one-step MSE on the training frames %.4f\n", fit.rank, fit.one_step_mse);
-    file.metadata.provenance["autoregressive_init"] = {{"ridge", options.ridge}, {"rank", fit.rank}, {"train_one_step_mse", fit.one_step_mse}};
+    const AutoregressiveOptions& ar = options.autoregressive;
+    const AutoregressiveFit fit = initialise_autoregressive(file.model, set.train, dims.context - 1, ar);
+    std::fprintf(stderr, "train: autoregressive start, rank %d (context %d), one-step MSE on the training frames %.4f\n", fit.rank,
+                 fit.context_rank, fit.one_step_mse);
+    file.metadata.provenance["autoregressive_init"] = {{"past_ridge", ar.past_ridge},   {"context_ridge", ar.context_ridge},
+                                                       {"context_term", ar.context_term}, {"rank", fit.rank},
+                                                       {"context_rank", fit.context_rank}, {"train_one_step_mse", fit.one_step_mse}};
   }
 
   nlohmann::json curve = nlohmann::json::array();
@@ -229,7 +233,12 @@ void register_train(CLI::App& app) {
       ->excludes("--augment-tempo");
   command->add_flag("--init-autoregressive", options->init_autoregressive,
                     "start the past-to-visible factors from the ridge-regression linear predictor (model/autoregressive_init.hpp)");
-  command->add_option("--ridge", options->ridge, "ridge of that regression, per frame")->capture_default_str();
+  command->add_option("--past-ridge", options->autoregressive.past_ridge,
+                      "ridge on the past weights of that regression, per frame (like past noise of std sqrt(ridge))")
+      ->capture_default_str();
+  command->add_option("--context-ridge", options->autoregressive.context_ridge, "ridge on its context weights, per frame")->capture_default_str();
+  command->add_flag("--init-context-term", options->autoregressive.context_term,
+                    "also start a direct context-to-pose term (through an always-on hidden unit)");
   command->add_flag("--beat-clock", options->beat_clock,
                     "add the causal beat clock's onset strength, period and phase to the context (dance/beat_clock.hpp)");
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
