@@ -175,3 +175,42 @@ TEST_CASE("performer: output smoothing low-passes what is shown and leaves the m
   }
   CHECK(smooth_change < 0.9 * plain_change);
 }
+
+TEST_CASE("performer: a beat-clock model takes the extractor's frames and computes the clock's context itself") {
+  const int order = 4;
+  std::vector<dance::DanceTake> takes = {take("a", 120, 1.0), take("b", 90, 2.0)};
+  for (dance::DanceTake& t : takes) {
+    t.descriptors = dance::with_beat_clock(t.descriptors, t.descriptor_dimension, 25.0);
+    t.descriptor_dimension += dance::BeatClock::kOutputs;
+  }
+  const dance::TrainingSet set = dance::build_training_set(takes, {}, order);
+  ModelFile file = model_for(set, order);
+  file.model = Fcrbm::initialised({file.model.dims.visible, 16, 12, 12, 12, order,
+                                   int(DescriptorConfig::size() + dance::BeatClock::kOutputs) + 1, 0},
+                                  7, 0.05f);
+  DescriptorConfig config;
+  config.fps = 25;
+  dance::store_descriptor_config(config, file, true);
+  CHECK(dance::uses_beat_clock(file));
+  CHECK(file.metadata.descriptor_layout[DescriptorConfig::size()] == "onset_strength");
+  CHECK(dance::descriptor_config_for(file, "clock.gnm").fps == 25.0);
+
+  dance::Performer performer(file, "clock.gnm");
+  REQUIRE(performer.beat_clock() != nullptr);
+  CHECK(performer.descriptor_dimension() == DescriptorConfig::size());
+  // The Performer's clock is the clock the training set was built with: the same values.
+  const dance::DanceTake music = take("m", 60, 1.0);
+  dance::BeatClock clock(25.0, DescriptorConfig::size());
+  float expected[dance::BeatClock::kOutputs];
+  for (int t = 0; t < 60; ++t) {
+    const float* descriptors = music.descriptors.data() + std::size_t(t) * music.descriptor_dimension;
+    const float* positions = performer.step(descriptors);
+    clock.step(descriptors, expected);
+    CHECK(std::isfinite(positions[0]));
+    CHECK(performer.beat_clock()->phase() == doctest::Approx(clock.phase()));
+  }
+  CHECK(std::isfinite(performer.step_without_music()[0]));
+  // A model trained without the clock is not read as one with it.
+  dance::store_descriptor_config(config, file, false);
+  CHECK_FALSE(dance::uses_beat_clock(file));
+}
