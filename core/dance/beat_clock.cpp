@@ -11,9 +11,11 @@
 namespace groovenet::dance {
 namespace {
 constexpr double kTwoPi = 6.283185307179586;
-// Below this a band is silence: its log energy is floored so that a silent band turning on is
-// one large onset rather than an infinite one.
-constexpr double kEnergyFloor = 1e-10;
+// Bands are compressed as log(1 + kCompression * energy), as the evaluation's onset envelope
+// compresses magnitudes (onset_envelope.hpp). A plain log would turn the near-zero and slightly
+// negative values that the 5 Hz low-pass leaves in quiet bands into huge spurious onsets. Typical
+// Bark energies of music are 1e-5 to 1e-1, so this maps them to about 0.7 to 9.
+constexpr double kCompression = 1e5;
 
 double wrap_half(double x) { return x - std::floor(x + 0.5); }  // into [-0.5, 0.5)
 }  // namespace
@@ -33,6 +35,7 @@ BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSett
   if (!(settings.default_period_seconds * fps >= double(min_lag_))) throw Error("beat clock: the default period is too short");
   previous_log_bark_.assign(descriptor_index::kBarkBands, 0.0);
   ring_.assign(window, 0.0);
+  detrend_.assign(std::max<std::size_t>(1, std::size_t(std::lround(settings.detrend_seconds * fps))), 0.0);
   window_.assign(window, 0.0);
   correlation_.assign(max_lag_ + 2, 0.0);
   reset();
@@ -40,7 +43,9 @@ BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSett
 
 void BeatClock::reset() {
   std::fill(ring_.begin(), ring_.end(), 0.0);
-  head_ = filled_ = 0;
+  std::fill(detrend_.begin(), detrend_.end(), 0.0);
+  head_ = filled_ = detrend_head_ = detrend_filled_ = 0;
+  detrend_sum_ = 0;
   has_previous_ = false;
   period_frames_ = settings_.default_period_seconds * fps_;
   phase_ = 0;
@@ -51,7 +56,7 @@ double BeatClock::onset_strength(const float* descriptors) {
   for (std::size_t b = 0; b < descriptor_index::kBarkBands; ++b) {
     const double energy = double(descriptors[descriptor_index::kBark + b]);
     // A non-finite band (it should not happen) reads as silence rather than poisoning the clock.
-    const double log_energy = std::log(std::isfinite(energy) ? std::max(energy, kEnergyFloor) : kEnergyFloor);
+    const double log_energy = std::log1p(kCompression * (std::isfinite(energy) ? std::max(energy, 0.0) : 0.0));
     if (has_previous_) rise += std::max(0.0, log_energy - previous_log_bark_[b]);
     previous_log_bark_[b] = log_energy;
   }
@@ -96,7 +101,13 @@ double BeatClock::measured_phase() const {
 
 void BeatClock::step(const float* descriptors, float* out) {
   const double onset = onset_strength(descriptors);
-  ring_[head_] = onset;
+  // The mean of the last second is taken off, as the evaluation's envelope does, so that a
+  // crescendo does not read as a long period.
+  detrend_sum_ += onset - detrend_[detrend_head_];
+  detrend_[detrend_head_] = onset;
+  detrend_head_ = (detrend_head_ + 1) % detrend_.size();
+  detrend_filled_ = std::min(detrend_filled_ + 1, detrend_.size());
+  ring_[head_] = onset - detrend_sum_ / double(detrend_filled_);
   head_ = (head_ + 1) % ring_.size();
   filled_ = std::min(filled_ + 1, ring_.size());
 

@@ -3,7 +3,8 @@
 // music it has never heard. The paper's descriptors describe the sound of a frame; none says
 // where the frame falls in the beat, and an FCRBM driven by them alone does not keep the
 // music's tempo. The clock adds four context values per frame:
-//   onset_strength   half-wave rectified log-energy rise summed over the 27 Bark bands
+//   onset_strength   half-wave rectified rise of the log-compressed energy, summed over the
+//                    27 Bark bands (the clock measures it less its mean over the last second)
 //   beat_period      the dominant period of the onset strength over the last few seconds, in
 //                    seconds: the same choice as the evaluation's (metrics/periodicity.hpp, the
 //                    shortest period among near-ties in [kMinPeriodS, kMaxPeriodS])
@@ -20,7 +21,8 @@
 namespace groovenet::dance {
 
 struct BeatClockSettings {
-  double window_seconds = 8.0;  // onset history the period and phase are measured over
+  double window_seconds = 12.0;  // onset history the period and phase are measured over
+  double detrend_seconds = 1.0;  // the onset strength's moving mean over this is subtracted
   double phase_gain = 0.2;      // how far each frame's measured phase pulls the loop, in [0, 1]
   double default_period_seconds = 0.5;  // until the window holds enough to measure (120 BPM)
 };
@@ -50,8 +52,9 @@ class BeatClock {
   double fps_;
   BeatClockSettings settings_;
   std::size_t min_lag_, max_lag_;
-  std::vector<double> previous_log_bark_, ring_, window_, correlation_;
-  std::size_t head_ = 0, filled_ = 0;
+  std::vector<double> previous_log_bark_, ring_, detrend_, window_, correlation_;
+  std::size_t head_ = 0, filled_ = 0, detrend_head_ = 0, detrend_filled_ = 0;
+  double detrend_sum_ = 0;
   bool has_previous_ = false;
   double period_frames_ = 0, phase_ = 0;
 };
