@@ -10,7 +10,7 @@
 
 using groovenet::DescriptorConfig;
 using groovenet::dance::BeatClock;
-namespace index = groovenet::descriptor_index;
+namespace layout = groovenet::descriptor_index;
 
 namespace {
 constexpr double kFps = 25.0;
@@ -21,10 +21,10 @@ std::vector<float> click_track(std::size_t frames, double period_frames, double 
   const std::size_t dimension = DescriptorConfig::size();
   std::vector<float> descriptors(frames * dimension, 0.0f);
   for (std::size_t t = 0; t < frames; ++t)
-    for (std::size_t b = 0; b < index::kBarkBands; ++b) descriptors[t * dimension + index::kBark + b] = 1e-4f;
+    for (std::size_t b = 0; b < layout::kBarkBands; ++b) descriptors[t * dimension + layout::kBark + b] = 1e-4f;
   for (double beat = first; beat < double(frames); beat += period_frames) {
     const auto t = std::size_t(std::lround(beat));
-    for (std::size_t b = 0; b < index::kBarkBands; ++b) descriptors[t * dimension + index::kBark + b] = 1.0f;
+    for (std::size_t b = 0; b < layout::kBarkBands; ++b) descriptors[t * dimension + layout::kBark + b] = 1.0f;
   }
   return descriptors;
 }
@@ -79,13 +79,13 @@ TEST_CASE("the beat clock is causal, survives non-finite bands and allocates not
   REQUIRE(whole.size() == 300 * (dimension + BeatClock::kOutputs));
   // The first 200 frames' clock values do not depend on what comes after them.
   std::vector<float> changed = descriptors;
-  for (std::size_t t = 200; t < 300; ++t) changed[t * dimension + index::kBark] = 50.0f;
+  for (std::size_t t = 200; t < 300; ++t) changed[t * dimension + layout::kBark] = 50.0f;
   const std::vector<float> other = groovenet::dance::with_beat_clock(changed, dimension, kFps);
   for (std::size_t i = 0; i < 200 * (dimension + BeatClock::kOutputs); ++i) REQUIRE(whole[i] == other[i]);
 
   BeatClock clock(kFps, dimension);
-  descriptors[100 * dimension + index::kBark] = std::nanf("");
-  descriptors[101 * dimension + index::kBark + 1] = INFINITY;
+  descriptors[100 * dimension + layout::kBark] = std::nanf("");
+  descriptors[101 * dimension + layout::kBark + 1] = INFINITY;
   float out[BeatClock::kOutputs];
   const std::size_t before = groovenet::testing::allocation_count();
   for (std::size_t t = 0; t < 300; ++t) {
