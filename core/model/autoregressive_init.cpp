@@ -92,3 +92,78 @@ AutoregressiveFit initialise_autoregressive(Fcrbm& model, const std::vector<Trai
 }
 
 }  // namespace groovenet
+
+namespace groovenet {
+
+AutoregressiveFit initialise_label_autoregressive(Fcrbm& model, const std::vector<TrainingSequence>& sequences, double past_ridge) {
+  const FcrbmDims& dims = model.dims;
+  if (!dims.label_mode()) throw Error("label autoregressive initialisation: the model takes descriptors, not labels");
+  const int labels = dims.labels, K = dims.context;
+  if (K < labels + 1) throw Error("label autoregressive initialisation: needs at least labels + 1 label features");
+  const Eigen::Index D = dims.visible, P = dims.past(), N = dims.order;
+  const int rank = int(std::min<Eigen::Index>(D, dims.factors_a / labels));
+  if (rank < 1) throw Error("label autoregressive initialisation: fewer past factors than labels");
+  FcrbmParams& p = model.params;
+  p.L.setZero();
+  for (int l = 0; l < labels; ++l) {
+    p.L(l, l) = 1.0f;
+    p.L(l, K - 1) = 1.0f;
+  }
+  p.Ay.setZero();  // every past factor is gated by its own label alone
+  p.a.setZero();
+
+  Eigen::MatrixXd intercepts(D, labels);
+  Eigen::VectorXd x(P + 1);
+  double squared = 0, frames_total = 0;
+  for (int l = 0; l < labels; ++l) {
+    Eigen::MatrixXd xtx = Eigen::MatrixXd::Zero(P + 1, P + 1), xty = Eigen::MatrixXd::Zero(P + 1, D);
+    double frames = 0;
+    auto each_frame = [&](auto&& visit) {
+      for (const TrainingSequence& sequence : sequences)
+        for (Eigen::Index t = N; t < sequence.motion.cols(); ++t) {
+          if (sequence.labels[std::size_t(t)] != l) continue;
+          for (Eigen::Index n = 0; n < N; ++n) x.segment(n * D, D) = sequence.motion.col(t - N + n).cast<double>();
+          x[P] = 1.0;
+          visit(sequence.motion.col(t).cast<double>());
+        }
+    };
+    each_frame([&](const Eigen::VectorXd& target) {
+      xtx.selfadjointView<Eigen::Lower>().rankUpdate(x);
+      xty.noalias() += x * target.transpose();
+      frames += 1;
+    });
+    if (frames == 0) throw Error("label autoregressive initialisation: label " + std::to_string(l) + " has no frame with a full past");
+    xtx = xtx.selfadjointView<Eigen::Lower>();
+    xtx.diagonal().head(P).array() += past_ridge * frames;
+    const Eigen::MatrixXd w = xtx.ldlt().solve(xty);
+    each_frame([&](const Eigen::VectorXd& target) { squared += (w.transpose() * x - target).squaredNorm(); });
+    frames_total += frames;
+
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(w.topRows(P).transpose()), Eigen::ComputeThinU | Eigen::ComputeThinV);
+    for (int r = 0; r < rank; ++r) {
+      const int f = l * rank + r;
+      const double root = std::sqrt(svd.singularValues()[r]);
+      p.Av.col(f) = (svd.matrixU().col(r) * root).cast<float>();
+      p.Ap.col(f) = (svd.matrixV().col(r) * root).cast<float>();
+      p.Ay(l, f) = 1.0f;
+    }
+    intercepts.col(l) = w.row(P).transpose();
+  }
+
+  // The intercepts: C = U S V' (D x labels) on label features 0..labels-1, through hidden unit 0.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(intercepts, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const int context_rank = int(std::min<Eigen::Index>(std::min<Eigen::Index>(D, labels), dims.factors));
+  p.Wh.row(0).setZero();
+  for (int f = 0; f < context_rank; ++f) {
+    const double root = std::sqrt(svd.singularValues()[f]);
+    p.Wv.col(f) = (svd.matrixU().col(f) * root).cast<float>();
+    p.Wy.col(f).setZero();
+    for (int l = 0; l < labels; ++l) p.Wy(l, f) = float(svd.matrixV()(l, f) * root);
+    p.Wh.col(f).setZero();
+    p.Wh(0, f) = 1.0f;
+  }
+  p.b(0, 0) = kAlwaysOnBias;
+  return {squared / (frames_total * double(D)), rank * labels, context_rank};
+}
+
+}  // namespace groovenet

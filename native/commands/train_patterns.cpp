@@ -12,6 +12,7 @@
 // history of its own pattern. The model's header names the parts (label_names) and records
 // where they lie in the take (provenance "patterns"), for the page and for `eval-patterns`.
 #include "commands.hpp"
+#include "model/autoregressive_init.hpp"
 #include "dance/training_set.hpp"
 #include "metrics/kinetic_features.hpp"
 #include "metrics/patterns.hpp"
@@ -40,6 +41,8 @@ struct TrainPatternsOptions {
   TrainingOptions training;
   float init_scale = 0.03f;
   float label_init_scale = 1.0f;
+  bool init_autoregressive = false;
+  double past_ridge = 1e-3;
   std::string cache = default_cache_folder();
   bool no_cache = false;
 };
@@ -141,6 +144,11 @@ void run_train_patterns(const TrainPatternsOptions& options) {
   // descriptors, and a last feature that is always 1 (model_descriptors.hpp says why).
   file.model.params.L *= options.label_init_scale / options.init_scale;
   file.model.params.L.col(dims.context - 1).setOnes();
+  if (options.init_autoregressive) {
+    const AutoregressiveFit fit = initialise_label_autoregressive(file.model, sequences, options.past_ridge);
+    std::fprintf(stderr, "train-patterns: one linear predictor per part, %d past factors, one-step MSE %.4f\n", fit.rank, fit.one_step_mse);
+    file.metadata.provenance["autoregressive_init"] = {{"past_ridge", options.past_ridge}, {"rank", fit.rank}, {"train_one_step_mse", fit.one_step_mse}};
+  }
   std::fprintf(stderr, "train-patterns: D=%d labels=%d K=%d H=%d F=%d FA=%d FB=%d N=%d, %zu parameters\n", dims.visible, dims.labels,
                dims.context, dims.hidden, dims.factors, dims.factors_a, dims.factors_b, dims.order, file.model.params.parameter_count());
 
@@ -192,6 +200,9 @@ void register_train_patterns(CLI::App& app) {
   command->add_option("--cd", options->training.cd_steps, "CD-k steps")->capture_default_str();
   command->add_option("--batch", options->training.batch_size, "mini-batch size in frames")->capture_default_str();
   command->add_option("--lr", options->training.lr_factors, "learning rate of the visible-hidden factors")->capture_default_str();
+  command->add_flag("--init-autoregressive", options->init_autoregressive,
+                    "start from one ridge-regression linear predictor per part (model/autoregressive_init.hpp)");
+  command->add_option("--past-ridge", options->past_ridge, "ridge on the past weights of those regressions, per frame")->capture_default_str();
   command->add_option("--lr-labels", options->training.lr_labels, "learning rate of the label matrix")->capture_default_str();
   command->add_option("--momentum", options->training.momentum, "momentum after the first --momentum-delay epochs")->capture_default_str();
   command->add_option("--max-update-ratio", options->training.max_update_ratio, "cap on each tensor's update as a fraction of its norm (0 = none)")
