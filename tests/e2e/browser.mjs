@@ -2,6 +2,7 @@
 // Chromium through playwright-core. Collects every console error and uncaught page error.
 import { spawn } from 'node:child_process';
 import { once } from 'node:events';
+import { readFileSync, readdirSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -89,3 +90,27 @@ export async function waitForDance(page, name, frames, timeout = 30000) {
 }
 
 export const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
+
+// Resident memory (MB) of the Chromium processes this node process started (its descendants named
+// chrom*), summed, from /proc: the worklet's WASM instances and decoded songs live outside the JS heap.
+export function browserRssMb(pid = process.pid) {
+  const children = new Map();
+  for (const entry of readdirSync('/proc')) {
+    if (!/^\d+$/.test(entry)) continue;
+    try {
+      const stat = readFileSync(`/proc/${entry}/stat`, 'utf8');
+      const parent = Number(stat.slice(stat.lastIndexOf(')') + 2).split(' ')[1]);
+      if (!children.has(parent)) children.set(parent, []);
+      children.get(parent).push(Number(entry));
+    } catch { /* gone */ }
+  }
+  let kb = 0;
+  const visit = (p) => {
+    try {
+      if (/^chrom/.test(readFileSync(`/proc/${p}/comm`, 'utf8'))) kb += Number(readFileSync(`/proc/${p}/status`, 'utf8').match(/VmRSS:\s+(\d+)/)?.[1] ?? 0);
+    } catch { /* gone */ }
+    for (const c of children.get(p) ?? []) visit(c);
+  };
+  visit(pid);
+  return kb / 1024;
+}

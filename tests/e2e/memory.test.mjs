@@ -5,10 +5,10 @@
 // instances live in the renderer). It prints them and asserts no steady growth.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
+import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { startSession, waitForDance } from './browser.mjs';
+import { browserRssMb, startSession, waitForDance } from './browser.mjs';
 import { songSample, writeWav } from './wav.mjs';
 
 let session, page, errors, scratch, cdp;
@@ -25,30 +25,6 @@ after(async () => {
   await session?.close();
   rmSync(scratch, { recursive: true, force: true });
 });
-
-// Resident memory (MB) of the Chromium processes this test started (descendants of this process
-// named chrom*), from /proc.
-function browserRssMb(pid = process.pid) {
-  const children = new Map();
-  for (const entry of readdirSync('/proc')) {
-    if (!/^\d+$/.test(entry)) continue;
-    try {
-      const stat = readFileSync(`/proc/${entry}/stat`, 'utf8');
-      const parent = Number(stat.slice(stat.lastIndexOf(')') + 2).split(' ')[1]);
-      if (!children.has(parent)) children.set(parent, []);
-      children.get(parent).push(Number(entry));
-    } catch { /* gone */ }
-  }
-  let kb = 0;
-  const visit = (p) => {
-    try {
-      if (/^chrom/.test(readFileSync(`/proc/${p}/comm`, 'utf8'))) kb += Number(readFileSync(`/proc/${p}/status`, 'utf8').match(/VmRSS:\s+(\d+)/)?.[1] ?? 0);
-    } catch { /* gone */ }
-    for (const c of children.get(p) ?? []) visit(c);
-  };
-  visit(pid);
-  return kb / 1024;
-}
 
 test('ten songs in a row: JS heap, WASM memory and browser memory stay steady', async () => {
   const rows = [];
