@@ -327,6 +327,16 @@ window.grooveNetDebug = {
     return { name: timeline.name, decoded: since(timeline.decoded), playing: since(timeline.playing), firstStep: since(dance?.firstFrameAt ?? null), firstDrawn: since(timeline.firstDrawn) };
   },
   wasmMemoryBytes: async () => (await ready).HEAP8.buffer.byteLength,
+  // The audio clock (AudioContext.currentTime, s): on a starved machine it falls behind the wall
+  // clock, and the descriptor frames, hence the dance, with it.
+  audioTime: () => engine.context?.currentTime ?? 0,
+  // Bytes of the decoded song that plays (float32 samples at the context's rate): the browser holds
+  // them outside the JS heap, and they differ from song to song; the page soak sets them apart
+  // from Chromium's resident memory.
+  songBufferBytes: () => {
+    const buffer = engine.source?.source?.buffer;
+    return buffer ? 4 * buffer.length * buffer.numberOfChannels : 0;
+  },
   // The descriptor worklet's cost per 128-sample block: renders `seconds` of a test signal
   // offline through it and without it (best of `repeats`), and returns ms per block and the
   // share of the real-time budget of a block (128 / sampleRate). Medians of `repeats` runs.
