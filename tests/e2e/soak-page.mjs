@@ -102,7 +102,7 @@ async function chooseModel(page) {
   await page.waitForFunction(() => /^Dancing with your model|not a model/.test(window.grooveNetDebug.state().status), null, { timeout: 30000 });
   const state = await debug(page, 'state');
   if (state.error) throw new Error(`${args.model}: ${state.status}`);
-  return `${path.basename(args.model)} (dropped)`;
+  return `${path.basename(args.model)} (dropped on the page)`;
 }
 
 const columns = [
@@ -131,7 +131,7 @@ async function main() {
     model = await chooseModel(page);
     modelFps = (await debug(page, 'model')).fps;
     await withTimeout(page.evaluate(installSoakWatch, { stillSpeed: 0.02 }), 'installSoakWatch');
-    console.log(`soak-page: ${minutes} min in Chromium, model ${model} (${modelFps} fps), ${songs.length} songs in turn (${songSeconds > 0 ? `${songSeconds} s of each` : 'each to its end'}, looped), a sample every ${sampleSeconds} s`);
+    console.log(`soak-page: ${minutes} min in Chromium, model ${model}, ${modelFps} fps, ${songs.length} songs in turn (${songSeconds > 0 ? `${songSeconds} s of each` : 'each to its end'}, looped), a sample every ${sampleSeconds} s`);
     console.log(row(columns.map(([name]) => name)));
 
     let next = 0, current = null, songStarted = 0, failedInARow = 0;
@@ -180,7 +180,7 @@ async function main() {
   const verdict = soakVerdict(samples, { durationSeconds: measured || durationSeconds, modelFps: modelFps ?? 0, errors: [...session.errors, ...harnessErrors] });
   const f = verdict.figures;
   if (samples.length > 0) {
-    console.log(`soak-page: ${(measured / 60).toFixed(1)} min, ${f.frames} frames danced, ${songsPlayed} songs started; model ${model}`);
+    console.log(`soak-page: ${(measured / 60).toFixed(1)} min, ${f.frames} frames danced, ${songsPlayed} song${songsPlayed === 1 ? '' : 's'} started; model ${model}`);
     console.log(`  JS heap ${f.heap.first.toFixed(2)} MB first sample, ${f.heap.last.toFixed(2)} MB last; WASM ${f.wasm.first.toFixed(1)} → ${f.wasm.last.toFixed(1)} MB; Chromium RSS ${f.rss.first.toFixed(0)} → ${f.rss.last.toFixed(0)} MB (max ${f.rss.max.toFixed(0)})`);
     console.log(`  fps median ${f.fps.median.toFixed(1)} (min ${f.fps.min.toFixed(1)}; ${f.fps.early?.toFixed(1)} early, ${f.fps.late?.toFixed(1)} late); model step median ${f.stepMs.median?.toFixed(3)} ms (max ${f.stepMs.max.toFixed(3)}; ${f.stepMs.early?.toFixed(3)} early, ${f.stepMs.late?.toFixed(3)} late)`);
   }
