@@ -65,6 +65,7 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   features_.resize(dims.visible);
   smoothed_.resize(dims.visible);
   set_output_smoothing(output_smoothing_for(file));
+  set_floor_radius(kFloorRadiusMetres);
   channels_.resize(Eigen::Index(skeleton().channel_count()));
   positions_.resize(3, Eigen::Index(joint_count()));
   positions_out_.resize(Eigen::Index(3 * joint_count()));
@@ -79,6 +80,11 @@ void Performer::reset() {
   context_normaliser_.reset();
   if (beat_clock_) beat_clock_->reset();
   smoothed_valid_ = false;
+}
+
+void Performer::set_floor_radius(double metres) {
+  if (!(metres >= 0)) throw Error("performer: the floor radius must be >= 0 metres");
+  decoder_.set_floor_keeping(metres * block_.units_per_metre, kFloorRampMetres * block_.units_per_metre);
 }
 
 void Performer::set_output_smoothing(float s) {

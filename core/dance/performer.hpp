@@ -22,6 +22,12 @@ namespace groovenet::dance {
 // a weak model, then bends the dance instead of blowing it up.
 constexpr float kPerformerLimit = kContextLimit;
 
+// Floor keeping (PoseDecoder::set_floor_keeping): the captured dancers stayed within about 3 m of
+// their floor's centre (DANCE_C_7: x -2.3..2.7 m, z -2.6..1.5 m); past that radius the dancer
+// turns back in, fully at 1 m beyond it.
+constexpr double kFloorRadiusMetres = 3.0;
+constexpr double kFloorRampMetres = 1.0;
+
 class Performer {
  public:
   // `source` names the model in error messages.
@@ -51,6 +57,8 @@ class Performer {
   // s delays the motion by s / (1 - s) frames (0.5: one frame, 40 ms at 25 fps). The model file
   // may carry a value (output_smoothing_for); the constructor applies it.
   void set_output_smoothing(float s);
+  // Floor keeping radius in metres (0: off; kFloorRadiusMetres by default).
+  void set_floor_radius(double metres);
   float output_smoothing() const { return smoothing_; }
 
   // One frame from descriptor_dimension() raw descriptor values. Returns joint positions in

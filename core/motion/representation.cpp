@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace groovenet::motion {
@@ -231,6 +232,13 @@ void PoseDecoder::reset(const RootState& start) {
   std::fill(previous_channels_.begin(), previous_channels_.end(), 0.0);
 }
 
+void PoseDecoder::set_floor_keeping(double radius, double ramp, double max_turn) {
+  if (!(radius >= 0) || !(ramp > 0) || !(max_turn > 0)) throw Error("pose decoder: floor keeping needs radius >= 0, ramp > 0 and max_turn > 0");
+  floor_radius_ = radius;
+  floor_ramp_ = ramp;
+  floor_max_turn_ = max_turn;
+}
+
 void PoseDecoder::decode(const double* features, double* channels) {
   const MotionRepresentation& r = representation_;
   const Skeleton& skeleton = r.skeleton();
@@ -239,9 +247,19 @@ void PoseDecoder::decode(const double* features, double* channels) {
   for (std::size_t k = 0; k < kept.size(); ++k) full_[kept[k]] = features[k];
 
   if (!first_) {
-    const double turn = full_[0] * frame_time_;
-    const Eigen::Vector3d step =
-        yaw_rotation(state_.yaw + 0.5 * turn) * Eigen::Vector3d(full_[1], 0, full_[2]) * frame_time_;
+    double turn = full_[0] * frame_time_;
+    const Eigen::Vector3d velocity(full_[1], 0, full_[2]);
+    auto step_for = [&](double t) { return Eigen::Vector3d(yaw_rotation(state_.yaw + 0.5 * t) * velocity * frame_time_); };
+    const double distance = std::hypot(state_.x, state_.z);
+    if (floor_radius_ > 0 && distance > floor_radius_) {
+      const Eigen::Vector3d outward(state_.x / distance, 0, state_.z / distance);
+      if (step_for(turn).dot(outward) > 0) {
+        // Whichever way of turning takes the step less outward, as fast as the overshoot asks.
+        const double rate = floor_max_turn_ * std::min(1.0, (distance - floor_radius_) / floor_ramp_) * frame_time_;
+        turn += step_for(turn + rate).dot(outward) < step_for(turn - rate).dot(outward) ? rate : -rate;
+      }
+    }
+    const Eigen::Vector3d step = step_for(turn);
     state_.yaw += turn;
     state_.x += step.x();
     state_.z += step.z();

@@ -97,11 +97,22 @@ class PoseDecoder {
   // `features` has representation.dimension() values; `channels` receives channel_count().
   void decode(const double* features, double* channels);
 
+  // Floor keeping. The representation is position-free by design (velocities in the heading
+  // frame), so nothing in a model knows where on the floor it is, and a generated dance wanders
+  // like a random walk: metres per minute, while the captured dancers stayed within about 3 m of
+  // the centre. Beyond `radius` from the origin (skeleton units), a root that travels outwards
+  // turns its heading towards the centre, at up to max_turn radians per second, reached
+  // `ramp` units past the radius: a dancer turning at the edge of the floor. Turning about the
+  // root moves the feet far less than pulling the root back would. 0 (the default) is off.
+  void set_floor_keeping(double radius, double ramp, double max_turn = 1.0);
+  const RootState& root() const { return state_; }
+
  private:
   const MotionRepresentation& representation_;
   double frame_time_;
   RootState state_;
   bool first_ = true;
+  double floor_radius_ = 0, floor_ramp_ = 1, floor_max_turn_ = 1;
   std::vector<double> full_;
   std::vector<double> previous_channels_;
 };

@@ -214,3 +214,32 @@ TEST_CASE("performer: a beat-clock model takes the extractor's frames and comput
   dance::store_descriptor_config(config, file, false);
   CHECK_FALSE(dance::uses_beat_clock(file));
 }
+
+TEST_CASE("floor keeping turns a dancer who walks straight on back in at the edge of the floor") {
+  const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0)}, {}, 4);
+  const motion::MotionRepresentation& representation = set.motion_block.representation;
+  // The walker goes forward at 20 units per second: repeat one of its frames for ten minutes.
+  const motion::FeatureClip clip = representation.encode(swinging_walker(120, 1.0));
+  Eigen::VectorXd frame = clip.frames.row(10).transpose();
+  const std::vector<std::string> names = representation.names();
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == "root.yaw_velocity") frame[Eigen::Index(k)] = 0.0;  // straight ahead, no turning of its own
+  std::vector<double> channels(representation.skeleton().channel_count());
+  auto furthest = [&](double radius) {
+    motion::PoseDecoder decoder(representation, 1.0 / 25);
+    decoder.set_floor_keeping(radius, 100.0);
+    decoder.reset({});
+    double far = 0;
+    for (int t = 0; t < 25 * 600; ++t) {
+      decoder.decode(frame.data(), channels.data());
+      far = std::max(far, std::hypot(decoder.root().x, decoder.root().z));
+    }
+    return far;
+  };
+  CHECK(furthest(0.0) == doctest::Approx(20.0 * 600).epsilon(0.01));  // off: 12,000 units in a straight line
+  const double kept = furthest(300.0);
+  CHECK(kept > 300.0);  // it reaches the edge, and turns there
+  CHECK(kept < 400.0);
+  motion::PoseDecoder decoder(representation, 1.0 / 25);
+  CHECK_THROWS(decoder.set_floor_keeping(-1.0, 100.0));
+}
