@@ -16,18 +16,30 @@ pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile>=1.1)
 pkg_check_modules(RUBBERBAND REQUIRED IMPORTED_TARGET rubberband>=2)
 # Speed changes (tempo and pitch together) for the training augmentation.
 pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
+# PNG plots (`features --plot x.png`): lines, text and the PNG encoder in one library.
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo>=1.16)
 find_package(Threads REQUIRED)
 
 file(GLOB_RECURSE GROOVENET_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/native/*.cpp)
 add_executable(groovenet ${GROOVENET_CLI_SOURCES})
 target_include_directories(groovenet PRIVATE ${CMAKE_SOURCE_DIR}/native)
-target_link_libraries(groovenet PRIVATE groovenet_core CLI11::CLI11 PkgConfig::SNDFILE PkgConfig::RUBBERBAND PkgConfig::SAMPLERATE Threads::Threads)
+target_link_libraries(groovenet PRIVATE groovenet_core CLI11::CLI11 PkgConfig::SNDFILE PkgConfig::RUBBERBAND PkgConfig::SAMPLERATE PkgConfig::CAIRO Threads::Threads)
 target_compile_options(groovenet PRIVATE -Wall -Wextra)
 set_target_properties(groovenet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # Tier 1: the core's doctest suite, one CTest entry per test case.
 include(doctest)
 doctest_discover_tests(groovenet_core_tests TEST_PREFIX "native:" ADD_LABELS 1
+  PROPERTIES LABELS native)
+
+# Tier 1 too: doctest cases for the CLI's own pieces that need native libraries (the plots).
+file(GLOB GROOVENET_NATIVE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/native/*.cpp)
+add_executable(groovenet_native_tests ${GROOVENET_NATIVE_TEST_SOURCES}
+  ${CMAKE_SOURCE_DIR}/native/descriptor_chart.cpp ${CMAKE_SOURCE_DIR}/native/png_plot.cpp
+  ${CMAKE_SOURCE_DIR}/native/svg_plot.cpp ${CMAKE_SOURCE_DIR}/native/text_files.cpp)
+target_include_directories(groovenet_native_tests PRIVATE ${CMAKE_SOURCE_DIR}/native)
+target_link_libraries(groovenet_native_tests PRIVATE groovenet_core groovenet::doctest_headers PkgConfig::CAIRO)
+doctest_discover_tests(groovenet_native_tests TEST_PREFIX "native:" ADD_LABELS 1
   PROPERTIES LABELS native)
 
 # -DGROOVENET_NATIVE_ARCH=native (or x86-64-v3, ...) compiles the core and the CLI for that CPU

@@ -1,8 +1,9 @@
-// `groovenet features <audio> -o out.csv|out.f32 [--plot out.svg]`: the descriptor frames of an
+// `groovenet features <audio> -o out.csv|out.f32 [--plot out.svg|out.png]`: the descriptor frames of an
 // audio file, computed by the same core code as the AudioWorklet, aligned with the audio (frame
 // k centred on time k / fps; the low-pass filter's delay is compensated offline).
 #include "commands.hpp"
 #include "file_descriptors.hpp"
+#include "png_plot.hpp"
 #include "svg_plot.hpp"
 #include "util/error.hpp"
 
@@ -40,7 +41,10 @@ std::vector<std::string> split_names(const std::string& list) {
 void run_features(const FeaturesOptions& o) {
   const bool csv = ends_with(o.output, ".csv");
   if (!csv && !ends_with(o.output, ".f32")) throw Error(o.output + ": output must end in .csv or .f32");
-  if (!o.plot.empty() && !ends_with(o.plot, ".svg")) throw Error(o.plot + ": --plot writes SVG (name it .svg)");
+  const bool png = ends_with(o.plot, ".png");
+  if (!o.plot.empty() && !png && !ends_with(o.plot, ".svg")) {
+    throw Error(o.plot + ": --plot writes SVG or PNG (name it .svg or .png)");
+  }
   const auto plot_names = split_names(o.plot_descriptors);
 
   DescriptorConfig config;
@@ -57,7 +61,11 @@ void run_features(const FeaturesOptions& o) {
   } else {
     write_descriptor_f32(table, o.output);
   }
-  if (!o.plot.empty()) write_descriptor_svg(table, plot_names, o.plot);
+  if (png) {
+    write_descriptor_png(table, plot_names, o.plot);
+  } else if (!o.plot.empty()) {
+    write_descriptor_svg(table, plot_names, o.plot);
+  }
 }
 
 void register_features(CLI::App& app) {
@@ -71,7 +79,7 @@ void register_features(CLI::App& app) {
       ->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--lowpass-hz", o->lowpass_hz, "cut-off of the linear-phase low-pass FIR; 0 for raw frames")
       ->capture_default_str();
-  command->add_option("--plot", o->plot, "also draw descriptors over time into this SVG file");
+  command->add_option("--plot", o->plot, "also draw descriptors over time into this .svg or .png file");
   command->add_option("--plot-descriptors", o->plot_descriptors, "comma-separated names to plot")->capture_default_str();
   command->add_flag("-q,--quiet", o->quiet, "no progress on stderr");
   command->callback([o] { run_features(*o); });

@@ -155,3 +155,21 @@ test('an unknown output type or an unwritable output is refused by message', () 
   assert.match(nowhere.stderr, /missing\/out\.f32: cannot open for writing/);
   assert.ok(!existsSync(path.join(dir, 'missing')));
 }));
+
+test('--plot x.png writes a PNG of the chart (1200 wide, 120 rows a panel), other types are refused', () => withDir((dir) => {
+  const input = path.join(dir, 'tone.wav');
+  writeFileSync(input, floatWav([tone(440, 0.5, 44100)], 44100));
+  const png = path.join(dir, 'plot.png');
+  const run = spawnSync(nativeCli, ['features', input, '-o', path.join(dir, 'out.f32'), '--quiet', '--plot', png,
+    '--plot-descriptors', 'rms,pitch'], { encoding: 'utf8' });
+  assert.equal(run.status, 0, run.stderr);
+  const bytes = readFileSync(png);
+  assert.deepEqual([...bytes.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+  assert.equal(bytes.toString('ascii', 12, 16), 'IHDR');
+  assert.equal(bytes.readUInt32BE(16), 1200);
+  assert.equal(bytes.readUInt32BE(20), 2 * 120 + 30);
+  const jpeg = spawnSync(nativeCli, ['features', input, '-o', path.join(dir, 'out2.f32'), '--quiet', '--plot',
+    path.join(dir, 'plot.jpg')], { encoding: 'utf8' });
+  assert.equal(jpeg.status, 1);
+  assert.match(jpeg.stderr, /plot\.jpg: --plot writes SVG or PNG/);
+}));
