@@ -1,6 +1,7 @@
 #include "audio/real_fft.hpp"
 
 #include "util/error.hpp"
+#include "util/lane4.hpp"
 
 #include <unsupported/Eigen/FFT>
 
@@ -39,6 +40,7 @@ struct RealFft::Impl {
   std::size_t half = 0;
   std::vector<Stage> stages;
   std::vector<float> twiddle_re, twiddle_im;  // per stage: m x (radix - 1)
+  std::vector<float> first_re, first_im;      // a radix-4 first stage's twiddles by r, then j
   std::vector<float> split_re, split_im;      // M: e^{-2 pi i k / size}, for the real split
   std::vector<float> re[2], im[2];
   bool use_kiss = false;
@@ -48,65 +50,139 @@ struct RealFft::Impl {
 };
 
 namespace {
+// Loads, stores and constants for the butterfly, one float or four (util/lane4.hpp) at a time.
+template <class T>
+struct Lanes;
+template <>
+struct Lanes<float> {
+  static float splat(float c) { return c; }
+  static float load(const float* p) { return *p; }
+  static void store(float* p, float v) { *p = v; }
+};
+template <>
+struct Lanes<Lane4> {
+  static Lane4 splat(float c) { return splat4(c); }
+  static Lane4 load(const float* p) { return load4(p); }
+  static void store(float* p, Lane4 v) { store4(p, v); }
+};
+
+// The DFT of P points (a_r + i a_i) into o_r + i o_i, for one transform or four side by side:
+// the same operations in the same order either way, so both give the same bits.
+template <int P, class T>
+inline void dft(const T* a_r, const T* a_i, T* o_r, T* o_i) {
+  using L = Lanes<T>;
+  if constexpr (P == 2) {
+    o_r[0] = a_r[0] + a_r[1], o_i[0] = a_i[0] + a_i[1];
+    o_r[1] = a_r[0] - a_r[1], o_i[1] = a_i[0] - a_i[1];
+  } else if constexpr (P == 3) {
+    const T c3 = L::splat(-0.5f), s3 = L::splat(0.86602540378443864676f);  // e^{-2 pi i / 3} = c3 - i s3
+    const T tr = a_r[1] + a_r[2], ti = a_i[1] + a_i[2];
+    const T ur = a_r[0] + c3 * tr, ui = a_i[0] + c3 * ti;
+    const T vr = s3 * (a_i[1] - a_i[2]), vi = -s3 * (a_r[1] - a_r[2]);  // -i s3 (a1 - a2)
+    o_r[0] = a_r[0] + tr, o_i[0] = a_i[0] + ti;
+    o_r[1] = ur + vr, o_i[1] = ui + vi;
+    o_r[2] = ur - vr, o_i[2] = ui - vi;
+  } else if constexpr (P == 4) {
+    const T t0r = a_r[0] + a_r[2], t0i = a_i[0] + a_i[2];
+    const T t1r = a_r[0] - a_r[2], t1i = a_i[0] - a_i[2];
+    const T t2r = a_r[1] + a_r[3], t2i = a_i[1] + a_i[3];
+    const T t3r = a_i[1] - a_i[3], t3i = a_r[3] - a_r[1];  // -i (a1 - a3)
+    o_r[0] = t0r + t2r, o_i[0] = t0i + t2i;
+    o_r[2] = t0r - t2r, o_i[2] = t0i - t2i;
+    o_r[1] = t1r + t3r, o_i[1] = t1i + t3i;
+    o_r[3] = t1r - t3r, o_i[3] = t1i - t3i;
+  } else {  // P == 5
+    const T c51 = L::splat(0.30901699437494742410f), c52 = L::splat(-0.80901699437494742410f);  // cos(2 pi / 5), cos(4 pi / 5)
+    const T s51 = L::splat(0.95105651629515357212f), s52 = L::splat(0.58778525229247312917f);   // sin(2 pi / 5), sin(4 pi / 5)
+    const T t1r = a_r[1] + a_r[4], t1i = a_i[1] + a_i[4];
+    const T t2r = a_r[2] + a_r[3], t2i = a_i[2] + a_i[3];
+    const T t3r = a_r[1] - a_r[4], t3i = a_i[1] - a_i[4];
+    const T t4r = a_r[2] - a_r[3], t4i = a_i[2] - a_i[3];
+    const T u1r = a_r[0] + c51 * t1r + c52 * t2r, u1i = a_i[0] + c51 * t1i + c52 * t2i;
+    const T u2r = a_r[0] + c52 * t1r + c51 * t2r, u2i = a_i[0] + c52 * t1i + c51 * t2i;
+    const T v1r = s51 * t3i + s52 * t4i, v1i = -(s51 * t3r + s52 * t4r);  // -i (s51 t3 + s52 t4)
+    const T v2r = s52 * t3i - s51 * t4i, v2i = -(s52 * t3r - s51 * t4r);  // -i (s52 t3 - s51 t4)
+    o_r[0] = a_r[0] + t1r + t2r, o_i[0] = a_i[0] + t1i + t2i;
+    o_r[1] = u1r + v1r, o_i[1] = u1i + v1i;
+    o_r[4] = u1r - v1r, o_i[4] = u1i - v1i;
+    o_r[2] = u2r + v2r, o_i[2] = u2i + v2i;
+    o_r[3] = u2r - v2r, o_i[3] = u2i - v2i;
+  }
+}
+
+// Butterfly j of a stage for transforms q .. q + lanes: reads x[in + r in_step + q], writes
+// y[out + r s + q] = w^r DFT_P(a)_r.
+template <int P, class T>
+inline void butterfly(const float* __restrict xr, const float* __restrict xi, float* __restrict yr,
+                      float* __restrict yi, std::size_t in, std::size_t in_step, std::size_t out, std::size_t s,
+                      const float* wr, const float* wi) {
+  using L = Lanes<T>;
+  T a_r[P], a_i[P], o_r[P], o_i[P];
+#pragma GCC unroll 5
+  for (int r = 0; r < P; ++r) a_r[r] = L::load(xr + in + r * in_step), a_i[r] = L::load(xi + in + r * in_step);
+  dft<P, T>(a_r, a_i, o_r, o_i);
+  L::store(yr + out, o_r[0]), L::store(yi + out, o_i[0]);
+#pragma GCC unroll 5
+  for (int r = 1; r < P; ++r) {
+    const T w_r = L::splat(wr[r]), w_i = L::splat(wi[r]);
+    L::store(yr + out + r * s, o_r[r] * w_r - o_i[r] * w_i);
+    L::store(yi + out + r * s, o_r[r] * w_i + o_i[r] * w_r);
+  }
+}
+
 // One Stockham stage of radix P: for each of the m butterflies j and each of the s interleaved
-// transforms q, a_r = x[s (j + r m) + q] -> y[s (P j + r) + q] = w^{j r} DFT_P(a)_r.
+// transforms q, a_r = x[s (j + r m) + q] -> y[s (P j + r) + q] = w^{j r} DFT_P(a)_r. The q loop
+// runs four transforms at a time (the compiler left the radix-3 and radix-5 loops scalar when it
+// had to find that itself), then the remainder one by one.
 template <int P>
 void stockham_stage(std::size_t m, std::size_t s, const float* __restrict twr, const float* __restrict twi,
                     const float* __restrict xr, const float* __restrict xi, float* __restrict yr,
                     float* __restrict yi) {
-  const float c3 = -0.5f, s3 = 0.86602540378443864676f;  // e^{-2 pi i / 3} = c3 - i s3
-  const float c51 = 0.30901699437494742410f, c52 = -0.80901699437494742410f;  // cos(2 pi / 5), cos(4 pi / 5)
-  const float s51 = 0.95105651629515357212f, s52 = 0.58778525229247312917f;   // sin(2 pi / 5), sin(4 pi / 5)
   for (std::size_t j = 0; j < m; ++j) {
     float wr[P], wi[P];
 #pragma GCC unroll 5
     for (int r = 1; r < P; ++r) wr[r] = twr[j * (P - 1) + r - 1], wi[r] = twi[j * (P - 1) + r - 1];
     const std::size_t in = s * j, in_step = s * m, out = s * P * j;
-    for (std::size_t q = 0; q < s; ++q) {
-      float a_r[P], a_i[P], o_r[P], o_i[P];
-#pragma GCC unroll 5
-      for (int r = 0; r < P; ++r) a_r[r] = xr[in + r * in_step + q], a_i[r] = xi[in + r * in_step + q];
-      if constexpr (P == 2) {
-        o_r[0] = a_r[0] + a_r[1], o_i[0] = a_i[0] + a_i[1];
-        o_r[1] = a_r[0] - a_r[1], o_i[1] = a_i[0] - a_i[1];
-      } else if constexpr (P == 3) {
-        const float tr = a_r[1] + a_r[2], ti = a_i[1] + a_i[2];
-        const float ur = a_r[0] + c3 * tr, ui = a_i[0] + c3 * ti;
-        const float vr = s3 * (a_i[1] - a_i[2]), vi = -s3 * (a_r[1] - a_r[2]);  // -i s3 (a1 - a2)
-        o_r[0] = a_r[0] + tr, o_i[0] = a_i[0] + ti;
-        o_r[1] = ur + vr, o_i[1] = ui + vi;
-        o_r[2] = ur - vr, o_i[2] = ui - vi;
-      } else if constexpr (P == 4) {
-        const float t0r = a_r[0] + a_r[2], t0i = a_i[0] + a_i[2];
-        const float t1r = a_r[0] - a_r[2], t1i = a_i[0] - a_i[2];
-        const float t2r = a_r[1] + a_r[3], t2i = a_i[1] + a_i[3];
-        const float t3r = a_i[1] - a_i[3], t3i = a_r[3] - a_r[1];  // -i (a1 - a3)
-        o_r[0] = t0r + t2r, o_i[0] = t0i + t2i;
-        o_r[2] = t0r - t2r, o_i[2] = t0i - t2i;
-        o_r[1] = t1r + t3r, o_i[1] = t1i + t3i;
-        o_r[3] = t1r - t3r, o_i[3] = t1i - t3i;
-      } else {  // P == 5
-        const float t1r = a_r[1] + a_r[4], t1i = a_i[1] + a_i[4];
-        const float t2r = a_r[2] + a_r[3], t2i = a_i[2] + a_i[3];
-        const float t3r = a_r[1] - a_r[4], t3i = a_i[1] - a_i[4];
-        const float t4r = a_r[2] - a_r[3], t4i = a_i[2] - a_i[3];
-        const float u1r = a_r[0] + c51 * t1r + c52 * t2r, u1i = a_i[0] + c51 * t1i + c52 * t2i;
-        const float u2r = a_r[0] + c52 * t1r + c51 * t2r, u2i = a_i[0] + c52 * t1i + c51 * t2i;
-        const float v1r = s51 * t3i + s52 * t4i, v1i = -(s51 * t3r + s52 * t4r);  // -i (s51 t3 + s52 t4)
-        const float v2r = s52 * t3i - s51 * t4i, v2i = -(s52 * t3r - s51 * t4r);  // -i (s52 t3 - s51 t4)
-        o_r[0] = a_r[0] + t1r + t2r, o_i[0] = a_i[0] + t1i + t2i;
-        o_r[1] = u1r + v1r, o_i[1] = u1i + v1i;
-        o_r[4] = u1r - v1r, o_i[4] = u1i - v1i;
-        o_r[2] = u2r + v2r, o_i[2] = u2i + v2i;
-        o_r[3] = u2r - v2r, o_i[3] = u2i - v2i;
-      }
-      yr[out + q] = o_r[0], yi[out + q] = o_i[0];
-#pragma GCC unroll 5
-      for (int r = 1; r < P; ++r) {
-        yr[out + r * s + q] = o_r[r] * wr[r] - o_i[r] * wi[r];
-        yi[out + r * s + q] = o_r[r] * wi[r] + o_i[r] * wr[r];
-      }
+    std::size_t q = 0;
+    for (; q + 4 <= s; q += 4) butterfly<P, Lane4>(xr, xi, yr, yi, in + q, in_step, out + q, s, wr, wi);
+    for (; q < s; ++q) butterfly<P, float>(xr, xi, yr, yi, in + q, in_step, out + q, s, wr, wi);
+  }
+}
+// The first stage when it is radix 4 (stride 1): the q loop has one transform, so the four
+// lanes run four butterflies j .. j + 3 instead. Their outputs y[4 j + r] are a 4 x 4 transpose
+// of the lanes away from four contiguous stores. twr/twi are this stage's twiddles by r then j
+// (w^{j r} at [(r - 1) m + j]), so that four j load at once; the arithmetic per value is the
+// scalar stage's.
+Lane4 interleave(Lane4 a, Lane4 b, int half) {
+  return half == 0 ? __builtin_shufflevector(a, b, 0, 4, 1, 5) : __builtin_shufflevector(a, b, 2, 6, 3, 7);
+}
+void transpose4(Lane4 (&v)[4]) {
+  const Lane4 t0 = interleave(v[0], v[1], 0), t1 = interleave(v[0], v[1], 1);
+  const Lane4 t2 = interleave(v[2], v[3], 0), t3 = interleave(v[2], v[3], 1);
+  v[0] = __builtin_shufflevector(t0, t2, 0, 1, 4, 5), v[1] = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+  v[2] = __builtin_shufflevector(t1, t3, 0, 1, 4, 5), v[3] = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+}
+void first_stage_radix4(std::size_t m, const float* __restrict by_r_re, const float* __restrict by_r_im,
+                        const float* __restrict twr, const float* __restrict twi, const float* __restrict xr,
+                        const float* __restrict xi, float* __restrict yr, float* __restrict yi) {
+  std::size_t j = 0;
+  for (; j + 4 <= m; j += 4) {
+    Lane4 a_r[4], a_i[4], o_r[4], o_i[4];
+    for (int r = 0; r < 4; ++r) a_r[r] = load4(xr + j + r * m), a_i[r] = load4(xi + j + r * m);
+    dft<4, Lane4>(a_r, a_i, o_r, o_i);
+    for (int r = 1; r < 4; ++r) {
+      const Lane4 w_r = load4(by_r_re + (r - 1) * m + j), w_i = load4(by_r_im + (r - 1) * m + j);
+      const Lane4 t_r = o_r[r] * w_r - o_i[r] * w_i, t_i = o_r[r] * w_i + o_i[r] * w_r;
+      o_r[r] = t_r, o_i[r] = t_i;
     }
+    transpose4(o_r);
+    transpose4(o_i);
+    for (int k = 0; k < 4; ++k) store4(yr + 4 * (j + k), o_r[k]), store4(yi + 4 * (j + k), o_i[k]);
+  }
+  for (; j < m; ++j) {
+    float wr[4], wi[4];
+    for (int r = 1; r < 4; ++r) wr[r] = twr[j * 3 + r - 1], wi[r] = twi[j * 3 + r - 1];
+    butterfly<4, float>(xr, xi, yr, yi, j, m, 4 * j, 1, wr, wi);
   }
 }
 }  // namespace
@@ -120,7 +196,8 @@ void RealFft::Impl::complex_forward(const float* in, std::size_t& result) {
     float *yr = re[1 - from].data(), *yi = im[1 - from].data();
     const float* twr = twiddle_re.data() + st.twiddle_offset;
     const float* twi = twiddle_im.data() + st.twiddle_offset;
-    switch (st.radix) {
+    switch (st.stride == 1 && st.radix == 4 ? 0 : st.radix) {
+      case 0: first_stage_radix4(st.m, first_re.data(), first_im.data(), twr, twi, xr, xi, yr, yi); break;
       case 2: stockham_stage<2>(st.m, st.stride, twr, twi, xr, xi, yr, yi); break;
       case 3: stockham_stage<3>(st.m, st.stride, twr, twi, xr, xi, yr, yi); break;
       case 4: stockham_stage<4>(st.m, st.stride, twr, twi, xr, xi, yr, yi); break;
@@ -158,6 +235,15 @@ RealFft::RealFft(std::size_t size) : size_(size), impl_(std::make_unique<Impl>()
       }
     length = m;
     stride *= std::size_t(p);
+  }
+  if (!f.stages.empty() && f.stages[0].radix == 4) {
+    const std::size_t m = f.stages[0].m;
+    f.first_re.resize(3 * m), f.first_im.resize(3 * m);
+    for (std::size_t j = 0; j < m; ++j)
+      for (int r = 1; r < 4; ++r) {
+        f.first_re[std::size_t(r - 1) * m + j] = f.twiddle_re[j * 3 + std::size_t(r) - 1];
+        f.first_im[std::size_t(r - 1) * m + j] = f.twiddle_im[j * 3 + std::size_t(r) - 1];
+      }
   }
   f.split_re.resize(f.half);
   f.split_im.resize(f.half);

@@ -1,0 +1,25 @@
+#pragma once
+// Four floats in one register (SSE natively, SIMD128 in WASM), through the vector extension that
+// GCC and clang share, for the few loops the compilers do not vectorise by themselves. Without a
+// SIMD target the compiler lowers each operation to four scalar ones. Each lane is computed with
+// the same operations in the same order as the scalar code would, so results are bit for bit
+// those of the scalar loop.
+#include <cstring>
+
+namespace groovenet {
+
+using Lane4 = float __attribute__((vector_size(16)));
+// What comparisons of Lane4 give: -1 (all bits set) where true, 0 where false.
+using Mask4 = int __attribute__((vector_size(16)));
+
+inline Lane4 splat4(float c) { return Lane4{c, c, c, c}; }
+inline Lane4 load4(const float* p) {
+  Lane4 v;
+  std::memcpy(&v, p, sizeof v);  // unaligned load
+  return v;
+}
+inline void store4(float* p, Lane4 v) { std::memcpy(p, &v, sizeof v); }
+// (v[0] + v[1]) + (v[2] + v[3])
+inline float sum4(Lane4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+
+}  // namespace groovenet
