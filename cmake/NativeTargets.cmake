@@ -39,8 +39,13 @@ add_executable(groovenet_native_tests ${GROOVENET_NATIVE_TEST_SOURCES}
   ${CMAKE_SOURCE_DIR}/native/svg_plot.cpp ${CMAKE_SOURCE_DIR}/native/text_files.cpp)
 target_include_directories(groovenet_native_tests PRIVATE ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(groovenet_native_tests PRIVATE groovenet_core groovenet::doctest_headers PkgConfig::CAIRO)
+set(native_test_properties LABELS native)
+if(GROOVENET_SANITIZE)
+  # fontconfig (cairo's text) keeps its caches until exit on purpose; LeakSanitizer would count them.
+  list(APPEND native_test_properties ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/native/lsan.supp")
+endif()
 doctest_discover_tests(groovenet_native_tests TEST_PREFIX "native:" ADD_LABELS 1
-  PROPERTIES LABELS native)
+  PROPERTIES ${native_test_properties})
 
 # -DGROOVENET_NATIVE_ARCH=native (or x86-64-v3, ...) compiles the core and the CLI for that CPU
 # (AVX2/AVX-512 kernels in Eigen and in the compiler's vectorised loops; bench/README.md has the

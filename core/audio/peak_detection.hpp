@@ -8,7 +8,7 @@
 // YIN curves those branches are coin flips. When the scanned span has no two equal neighbours
 // and no non-finite value (the usual case), the walk finds exactly the strict local maxima, so
 // detect() takes them with one branch-free pass instead; otherwise (plateaus, NaN, very short
-// arrays) it walks as Essentia does. Both paths give the same peaks (tests/core/test_descriptors.cpp).
+// arrays) it walks as Essentia does. Both paths give the same peaks (tests/core/test_peak_detection.cpp).
 #include <cstddef>
 #include <vector>
 
