@@ -19,7 +19,5 @@ inline Lane4 load4(const float* p) {
   return v;
 }
 inline void store4(float* p, Lane4 v) { std::memcpy(p, &v, sizeof v); }
-// (v[0] + v[1]) + (v[2] + v[3])
-inline float sum4(Lane4 v) { return (v[0] + v[1]) + (v[2] + v[3]); }
 
 }  // namespace groovenet
