@@ -9,6 +9,40 @@
 #include <cmath>
 
 namespace groovenet {
+namespace {
+// M = U S V' (D x P) into past factors first .. first + rank - 1, split evenly: Av = U sqrt(S),
+// Ap = V sqrt(S), each gated by context row `gate` alone.
+void write_past_factors(FcrbmParams& p, const Eigen::MatrixXd& m, int first, int rank, Eigen::Index gate) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(m, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  for (int r = 0; r < rank; ++r) {
+    const int f = first + r;
+    const double root = std::sqrt(svd.singularValues()[r]);
+    p.Av.col(f) = (svd.matrixU().col(r) * root).cast<float>();
+    p.Ap.col(f) = (svd.matrixV().col(r) * root).cast<float>();
+    p.Ay.col(f).setZero();
+    p.Ay(gate, f) = 1.0f;
+  }
+}
+
+// C = U S V' (D x R) through hidden unit 0, held on by a large bias: with h_0 = 1 the visible mean
+// gains Wv ((Wh' h) .* (Wy' y)) = sum over the first rank factors of Wv_f (Wy_f' y) = C y, where
+// column r of C belongs to context row rows[r]. Returns the rank used.
+int write_context_term(FcrbmParams& p, const Eigen::MatrixXd& c, const std::vector<Eigen::Index>& rows, int max_factors) {
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(c, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const int rank = int(std::min<Eigen::Index>(std::min(c.rows(), c.cols()), max_factors));
+  p.Wh.row(0).setZero();
+  for (int f = 0; f < rank; ++f) {
+    const double root = std::sqrt(svd.singularValues()[f]);
+    p.Wv.col(f) = (svd.matrixU().col(f) * root).cast<float>();
+    p.Wy.col(f).setZero();
+    for (std::size_t r = 0; r < rows.size(); ++r) p.Wy(rows[r], f) = float(svd.matrixV()(Eigen::Index(r), f) * root);
+    p.Wh.col(f).setZero();
+    p.Wh(0, f) = 1.0f;
+  }
+  p.b(0, 0) = kAlwaysOnBias;
+  return rank;
+}
+}  // namespace
 
 AutoregressiveFit initialise_autoregressive(Fcrbm& model, const std::vector<TrainingSequence>& sequences,
                                             int constant_context, const AutoregressiveOptions& options) {
@@ -58,35 +92,16 @@ AutoregressiveFit initialise_autoregressive(Fcrbm& model, const std::vector<Trai
   }
 
   FcrbmParams& p = model.params;
-  // Past: M = U S V' (D x P), split evenly: Av = U sqrt(S), Ap = V sqrt(S), gated by the constant unit.
-  const Eigen::JacobiSVD<Eigen::MatrixXd> past_svd(Eigen::MatrixXd(w.topRows(P).transpose()), Eigen::ComputeThinU | Eigen::ComputeThinV);
+  // Past weights into the past->visible factors, gated by the constant unit.
   const int rank = int(std::min<Eigen::Index>(std::min<Eigen::Index>(D, P), dims.factors_a));
-  for (int f = 0; f < rank; ++f) {
-    const double root = std::sqrt(past_svd.singularValues()[f]);
-    p.Av.col(f) = (past_svd.matrixU().col(f) * root).cast<float>();
-    p.Ap.col(f) = (past_svd.matrixV().col(f) * root).cast<float>();
-    p.Ay.col(f).setZero();
-    p.Ay(constant_context, f) = 1.0f;
-  }
+  write_past_factors(p, w.topRows(P).transpose(), 0, rank, constant_context);
   p.a = w.row(P + K).transpose().cast<float>();
-
-  // Context: C = U S V' (D x K) through hidden unit 0, held on by a large bias. With h_0 = 1 the
-  // visible mean gains Wv ((Wh' h) .* (Wy' y)) = sum over these factors of Wv_f (Wy_f' y) = C y.
+  // Context weights through the always-on hidden unit.
   int context_rank = 0;
   if (K > 0) {
-    const Eigen::JacobiSVD<Eigen::MatrixXd> context_svd(Eigen::MatrixXd(w.middleRows(P, K).transpose()),
-                                                        Eigen::ComputeThinU | Eigen::ComputeThinV);
-    context_rank = int(std::min<Eigen::Index>(std::min<Eigen::Index>(D, K), dims.factors));
-    p.Wh.row(0).setZero();
-    for (int f = 0; f < context_rank; ++f) {
-      const double root = std::sqrt(context_svd.singularValues()[f]);
-      p.Wv.col(f) = (context_svd.matrixU().col(f) * root).cast<float>();
-      p.Wy.col(f).setZero();
-      for (Eigen::Index k = 0; k < K; ++k) p.Wy(context_row(k), f) = float(context_svd.matrixV()(k, f) * root);
-      p.Wh.col(f).setZero();
-      p.Wh(0, f) = 1.0f;
-    }
-    p.b(0, 0) = kAlwaysOnBias;
+    std::vector<Eigen::Index> rows;
+    for (Eigen::Index k = 0; k < K; ++k) rows.push_back(context_row(k));
+    context_rank = write_context_term(p, w.middleRows(P, K).transpose(), rows, dims.factors);
   }
   return {squared / (frames * double(D)), rank, context_rank};
 }
@@ -139,30 +154,14 @@ AutoregressiveFit initialise_label_autoregressive(Fcrbm& model, const std::vecto
     each_frame([&](const Eigen::VectorXd& target) { squared += (w.transpose() * x - target).squaredNorm(); });
     frames_total += frames;
 
-    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(Eigen::MatrixXd(w.topRows(P).transpose()), Eigen::ComputeThinU | Eigen::ComputeThinV);
-    for (int r = 0; r < rank; ++r) {
-      const int f = l * rank + r;
-      const double root = std::sqrt(svd.singularValues()[r]);
-      p.Av.col(f) = (svd.matrixU().col(r) * root).cast<float>();
-      p.Ap.col(f) = (svd.matrixV().col(r) * root).cast<float>();
-      p.Ay(l, f) = 1.0f;
-    }
+    write_past_factors(p, w.topRows(P).transpose(), l * rank, rank, l);
     intercepts.col(l) = w.row(P).transpose();
   }
 
-  // The intercepts: C = U S V' (D x labels) on label features 0..labels-1, through hidden unit 0.
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(intercepts, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const int context_rank = int(std::min<Eigen::Index>(std::min<Eigen::Index>(D, labels), dims.factors));
-  p.Wh.row(0).setZero();
-  for (int f = 0; f < context_rank; ++f) {
-    const double root = std::sqrt(svd.singularValues()[f]);
-    p.Wv.col(f) = (svd.matrixU().col(f) * root).cast<float>();
-    p.Wy.col(f).setZero();
-    for (int l = 0; l < labels; ++l) p.Wy(l, f) = float(svd.matrixV()(l, f) * root);
-    p.Wh.col(f).setZero();
-    p.Wh(0, f) = 1.0f;
-  }
-  p.b(0, 0) = kAlwaysOnBias;
+  // The intercepts, on label features 0 .. labels - 1, through the always-on hidden unit.
+  std::vector<Eigen::Index> rows;
+  for (int l = 0; l < labels; ++l) rows.push_back(l);
+  const int context_rank = write_context_term(p, intercepts, rows, dims.factors);
   return {squared / (frames_total * double(D)), rank * labels, context_rank};
 }
 
