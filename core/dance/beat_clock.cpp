@@ -33,6 +33,8 @@ BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSett
   if (window < max_lag_ + 2)
     throw Error("beat clock: a window of " + std::to_string(settings.window_seconds) + " s is shorter than the longest period");
   if (!(settings.default_period_seconds * fps >= double(min_lag_))) throw Error("beat clock: the default period is too short");
+  if (!(settings.tempo_prior_seconds >= 0) || !(settings.tempo_prior_octaves > 0))
+    throw Error("beat clock: the tempo prior's period must be >= 0 and its width positive");
   previous_log_bark_.assign(descriptor_index::kBarkBands, 0.0);
   ring_.assign(window, 0.0);
   detrend_.assign(std::max<std::size_t>(1, std::size_t(std::lround(settings.detrend_seconds * fps))), 0.0);
@@ -115,7 +117,11 @@ void BeatClock::step(const float* descriptors, float* out) {
   if (filled_ >= max_lag_ + 2) {
     for (std::size_t i = 0; i < filled_; ++i) window_[i] = history(double(filled_ - 1 - i));
     metrics::autocorrelation(window_.data(), filled_, max_lag_ + 1, correlation_.data());
-    const metrics::Periodicity peak = metrics::dominant_peak(correlation_.data(), min_lag_, max_lag_, fps_);
+    const metrics::Periodicity peak =
+        settings_.tempo_prior_seconds > 0
+            ? metrics::preferred_peak(correlation_.data(), min_lag_, max_lag_, fps_, settings_.tempo_prior_seconds,
+                                      settings_.tempo_prior_octaves)
+            : metrics::dominant_peak(correlation_.data(), min_lag_, max_lag_, fps_);
     if (peak.period_s > 0) period_frames_ = peak.period_s * fps_;
   }
 

@@ -7,7 +7,8 @@
 //                    27 Bark bands (the clock measures it less its mean over the last second)
 //   beat_period      the dominant period of the onset strength over the last few seconds, in
 //                    seconds: the same choice as the evaluation's (metrics/periodicity.hpp, the
-//                    shortest period among near-ties in [kMinPeriodS, kMaxPeriodS])
+//                    shortest period among near-ties in [kMinPeriodS, kMaxPeriodS]), or with
+//                    a tempo prior (BeatClockSettings::tempo_prior_seconds)
 //   beat_phase.sin   sin and cos of the phase within that period, 0 on a beat: a phase-locked
 //   beat_phase.cos   loop that advances one period per period and is pulled towards the
 //                    phase that best lines a comb of beats up with the recent onsets
@@ -25,6 +26,12 @@ struct BeatClockSettings {
   double detrend_seconds = 1.0;  // the onset strength's moving mean over this is subtracted
   double phase_gain = 0.2;      // how far each frame's measured phase pulls the loop, in [0, 1]
   double default_period_seconds = 0.5;  // until the window holds enough to measure (120 BPM)
+  // 0: the period is the evaluation's choice (the shortest among near-ties). Otherwise the peak
+  // preferred by a log-Gaussian tempo prior centred here, tempo_prior_octaves wide
+  // (metrics::preferred_peak), which holds the beat level when a song is played faster or
+  // slower; a tempo-warped model (tempo_warp.hpp) needs that. Stored in the model.
+  double tempo_prior_seconds = 0.0;
+  double tempo_prior_octaves = 0.5;
 };
 
 class BeatClock {

@@ -1,6 +1,7 @@
 #include "dance/performer.hpp"
 
 #include "dance/model_descriptors.hpp"
+#include "dance/model_timing.hpp"
 #include "motion/kinematics.hpp"
 #include "util/error.hpp"
 
@@ -60,7 +61,16 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   descriptor_dimension_ = std::size_t(context_normaliser_.dimension());
   if (!dims.label_mode() && uses_beat_clock(file)) {
     descriptor_dimension_ -= BeatClock::kOutputs;
-    beat_clock_ = std::make_unique<BeatClock>(fps_, descriptor_dimension_);
+    beat_clock_ = std::make_unique<BeatClock>(fps_, descriptor_dimension_, beat_clock_settings_for(file));
+  }
+  if (const std::optional<TempoWarpSettings> warp = tempo_warp_for(file)) {
+    if (!beat_clock_) throw Error(source + ": a tempo-warped model needs the beat clock in its context");
+    warp_.emplace(fps_, *warp);
+    const std::vector<std::string> names = block_.representation.names();
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i].rfind("root.", 0) == 0 && names[i].find("velocity") != std::string::npos) velocity_dims_.push_back(Eigen::Index(i));
+    model_previous_.resize(dims.visible);
+    model_current_.resize(dims.visible);
   }
   features_.resize(dims.visible);
   smoothed_.resize(dims.visible);
@@ -80,6 +90,14 @@ void Performer::reset() {
   context_normaliser_.reset();
   if (beat_clock_) beat_clock_->reset();
   smoothed_valid_ = false;
+  if (warp_) {
+    warp_->reset();
+    warp_phase_ = 0;
+    warp_started_ = false;
+    denormalise(history.data() + (order - 1) * history.rows(), model_current_);
+    model_previous_ = model_current_;
+  }
+  rate_ = 1;
 }
 
 void Performer::set_floor_radius(double metres) {
@@ -104,25 +122,56 @@ const float* Performer::step(const float* descriptors) {
   }
   context_normaliser_.apply(raw, context_.data(), kPerformerLimit);
   context_[context_normaliser_.dimension()] = 1.0f;
-  return finish(dancer_.step(context_.data()));
+  advance(warp_ ? warp_->advance(beat_clock_->period_seconds()) : 1.0, false, 0);
+  return show();
 }
 
 const float* Performer::step_without_music() {
   if (labels_ > 0) throw Error("performer: this model is driven by labels, not descriptors");
   context_.setZero();
   context_[context_.size() - 1] = 1.0f;
-  return finish(dancer_.step(context_.data()));
+  advance(1.0, false, 0);
+  return show();
 }
 
 const float* Performer::step_label(int label) {
   if (label < 0 || label >= labels_) {
     throw Error("performer: label " + std::to_string(label) + " is not one of the model's " + std::to_string(labels_));
   }
-  return finish(dancer_.step_label(label));
+  advance(1.0, true, label);
+  return show();
 }
 
-const float* Performer::finish(const float* pose) {
-  for (Eigen::Index i = 0; i < features_.size(); ++i) features_[i] = double(pose[i]) * motion_std_[i] + motion_mean_[i];
+void Performer::advance(double rate, bool step_label_mode, int label) {
+  auto model_step = [&] { return step_label_mode ? dancer_.step_label(label) : dancer_.step(context_.data()); };
+  if (!warp_) {
+    denormalise(model_step(), features_);
+    return;
+  }
+  // The same loop as warp_frames (tempo_warp.cpp), which made the training takes.
+  rate_ = rate;
+  if (!warp_started_) {
+    warp_started_ = true;
+    model_previous_ = model_current_;
+    denormalise(model_step(), model_current_);
+  } else {
+    warp_phase_ += rate;
+    while (warp_phase_ >= 1) {
+      warp_phase_ -= 1;
+      model_previous_ = model_current_;
+      denormalise(model_step(), model_current_);
+    }
+  }
+  features_ = model_previous_ + warp_phase_ * (model_current_ - model_previous_);
+  // The model's velocities are per second of model time; the output's, per second of music.
+  for (const Eigen::Index i : velocity_dims_) features_[i] *= rate;
+}
+
+void Performer::denormalise(const float* pose, Eigen::VectorXd& features) const {
+  for (Eigen::Index i = 0; i < features.size(); ++i) features[i] = double(pose[i]) * motion_std_[i] + motion_mean_[i];
+}
+
+const float* Performer::show() {
   if (!smoothed_valid_ || smoothing_ == 0.0f) {
     smoothed_ = features_;
     smoothed_valid_ = true;

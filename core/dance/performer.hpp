@@ -7,6 +7,7 @@
 #include "dance/beat_clock.hpp"
 #include "dance/context_normaliser.hpp"
 #include "dance/motion_block.hpp"
+#include "dance/tempo_warp.hpp"
 #include "model/dancer.hpp"
 #include "model/model_file.hpp"
 
@@ -14,6 +15,8 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <vector>
 
 namespace groovenet::dance {
 
@@ -47,6 +50,11 @@ class Performer {
   const motion::Skeleton& skeleton() const { return block_.representation.skeleton(); }
   const MotionBlock& motion_block() const { return block_; }
   const DancerOptions& options() const { return dancer_.options(); }
+  // For a tempo-warped model (tempo_warp.hpp), the warp, and the model frames the last step
+  // advanced; null and 1 otherwise. A warped model's output is its motion interpolated between
+  // its last two frames, so it runs one model frame behind the newest.
+  const TempoWarp* tempo_warp() const { return warp_ ? &*warp_ : nullptr; }
+  double tempo_rate() const { return rate_; }
 
   // Starts again from the model's seed history, at the origin, facing +z.
   void reset();
@@ -65,7 +73,7 @@ class Performer {
   // metres, x y z per joint, valid until the next call.
   const float* step(const float* descriptors);
   // One frame with every context value at its training mean (z = 0, the beat clock's included):
-  // the evaluation's motion-only baseline.
+  // the evaluation's motion-only baseline. A tempo-warped model runs at its reference tempo.
   const float* step_without_music();
   // Label mode: one frame for pattern `label`.
   const float* step_label(int label);
@@ -76,7 +84,11 @@ class Performer {
   const float* visible() const { return dancer_.pose(); }
 
  private:
-  const float* finish(const float* pose);
+  // The model's step for one output frame: one Dancer step, or for a warped model as many as
+  // the rate asks (0 to 2) and the interpolation between the last two.
+  void advance(double rate, bool step_label_mode, int label);
+  void denormalise(const float* pose, Eigen::VectorXd& features) const;
+  const float* show();  // features_ -> smoothing, decoding, kinematics
 
   double fps_;
   int labels_;
@@ -90,6 +102,11 @@ class Performer {
   Eigen::VectorXf raw_context_, context_;
   Eigen::VectorXd features_, smoothed_, channels_;
   float smoothing_ = 0.0f;
+  std::optional<TempoWarp> warp_;
+  double warp_phase_ = 0, rate_ = 1;
+  bool warp_started_ = false;
+  Eigen::VectorXd model_previous_, model_current_;  // the warped model's last two frames, denormalised
+  std::vector<Eigen::Index> velocity_dims_;          // per-second root velocities: scaled by the rate
   bool smoothed_valid_ = false;
   Eigen::Matrix3Xd positions_;
   Eigen::VectorXf positions_out_;

@@ -37,25 +37,52 @@ void autocorrelation(const double* signal, std::size_t n, std::size_t max_lag, d
   }
 }
 
+namespace {
+// A local maximum refined by the parabola through it and its neighbours: returns the vertex's
+// height and sets `offset` to its position relative to `lag`.
+double refine_peak(const double* r, std::size_t lag, double& offset) {
+  const double a = r[lag - 1], b = r[lag], c = r[lag + 1];
+  const double denominator = a - 2 * b + c;
+  offset = std::abs(denominator) > 1e-12 ? 0.5 * (a - c) / denominator : 0.0;
+  return b - 0.25 * (a - c) * offset;
+}
+bool is_peak(const double* r, std::size_t lag) { return r[lag] > r[lag - 1] && r[lag] >= r[lag + 1]; }
+}  // namespace
+
 Periodicity dominant_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps) {
-  // Each local maximum refined by the parabola through it and its neighbours.
-  auto refine = [&](std::size_t lag, double& offset) {
-    const double a = r[lag - 1], b = r[lag], c = r[lag + 1];
-    const double denominator = a - 2 * b + c;
-    offset = std::abs(denominator) > 1e-12 ? 0.5 * (a - c) / denominator : 0.0;
-    return b - 0.25 * (a - c) * offset;  // the parabola's vertex
-  };
-  auto is_peak = [&](std::size_t lag) { return r[lag] > r[lag - 1] && r[lag] >= r[lag + 1]; };
   min_lag = std::max<std::size_t>(min_lag, 1);
   double highest = -2, offset = 0;
   for (std::size_t lag = min_lag; lag <= max_lag; ++lag)
-    if (is_peak(lag)) highest = std::max(highest, refine(lag, offset));
+    if (is_peak(r, lag)) highest = std::max(highest, refine_peak(r, lag, offset));
   for (std::size_t lag = min_lag; lag <= max_lag; ++lag) {
-    if (!is_peak(lag)) continue;
-    const double height = refine(lag, offset);
+    if (!is_peak(r, lag)) continue;
+    const double height = refine_peak(r, lag, offset);
     if (height >= highest - kPeakTolerance * std::abs(highest)) return {(double(lag) + offset) / fps, height};
   }
   return {};
+}
+
+Periodicity preferred_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps, double prior_period_s,
+                           double prior_octaves) {
+  if (!(prior_period_s > 0) || !(prior_octaves > 0)) throw Error("preferred peak: the prior's period and width must be positive");
+  min_lag = std::max<std::size_t>(min_lag, 1);
+  Periodicity best;
+  double best_score = 0;
+  bool found = false;
+  for (std::size_t lag = min_lag; lag <= max_lag; ++lag) {
+    if (!is_peak(r, lag)) continue;
+    double offset = 0;
+    const double height = refine_peak(r, lag, offset), period = (double(lag) + offset) / fps;
+    const double octaves = std::log2(period / prior_period_s) / prior_octaves;
+    const double score = height * std::exp(-0.5 * octaves * octaves);
+    // Only positive correlation is periodicity; a lone negative peak is no tempo.
+    if (height > 0 && (!found || score > best_score)) {
+      best = {period, height};
+      best_score = score;
+      found = true;
+    }
+  }
+  return best;
 }
 
 Periodicity dominant_period(const std::vector<double>& signal, double fps, double min_period_s, double max_period_s) {

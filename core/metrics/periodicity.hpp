@@ -27,6 +27,15 @@ Periodicity dominant_period(const std::vector<double>& signal, double fps, doubl
 // lags in frames; allocates nothing.
 Periodicity dominant_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps);
 
+// A tempo prior instead of the near-tie rule: the local maximum whose height times
+// exp(-0.5 * (log2(period / prior_period_s) / prior_octaves)^2) is highest (Ellis's weighting of
+// the tempo autocorrelation). The beat clock uses it to hold one metrical level: the near-tie
+// rule flips between a beat and a bar when two peaks trade places by a few percent, which a
+// song played 10% faster or slower easily does; with the prior, a peak an octave from the
+// preferred period needs over e^2 (prior_octaves 0.5) times the height to win. Allocates nothing.
+Periodicity preferred_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps, double prior_period_s,
+                           double prior_octaves);
+
 // True when period is within relative tolerance of one half, one or two times reference.
 bool period_matches(double period, double reference, double tolerance = 0.05);
 

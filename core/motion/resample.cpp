@@ -3,6 +3,7 @@
 #include "motion/kinematics.hpp"
 #include "util/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace groovenet::motion {
@@ -11,18 +12,28 @@ Motion resample(const Motion& motion, double frame_time) {
   if (!(frame_time > 0) || !std::isfinite(frame_time)) throw Error("resample: frame time must be positive");
   const Eigen::Index in_frames = motion.frames.rows();
   if (in_frames == 0) throw Error("resample: zero frames");
-  const Skeleton& skeleton = motion.skeleton;
   const double duration = double(in_frames - 1) * motion.frame_time;
   // A tiny slack so 1901 frames at 1/30 s give exactly 3801 at 1/60 s despite rounding.
   const auto out_frames = Eigen::Index(std::floor(duration / frame_time + 1e-6)) + 1;
+  std::vector<double> positions(static_cast<std::size_t>(out_frames));
+  for (Eigen::Index k = 0; k < out_frames; ++k) positions[std::size_t(k)] = double(k) * frame_time / motion.frame_time;
+  return resample_at(motion, positions, frame_time);
+}
+
+Motion resample_at(const Motion& motion, const std::vector<double>& positions, double frame_time) {
+  if (!(frame_time > 0) || !std::isfinite(frame_time)) throw Error("resample: frame time must be positive");
+  const Eigen::Index in_frames = motion.frames.rows();
+  if (in_frames == 0) throw Error("resample: zero frames");
+  const Skeleton& skeleton = motion.skeleton;
   Motion out;
   out.skeleton = skeleton;
   out.frame_time = frame_time;
-  out.frames.resize(out_frames, motion.frames.cols());
-  for (Eigen::Index k = 0; k < out_frames; ++k) {
-    const double t = double(k) * frame_time / motion.frame_time;
-    Eigen::Index i = std::min(Eigen::Index(std::floor(t + 1e-9)), in_frames - 1);
-    double a = std::max(0.0, t - double(i));
+  out.frames.resize(Eigen::Index(positions.size()), motion.frames.cols());
+  for (Eigen::Index k = 0; k < out.frames.rows(); ++k) {
+    const double t = positions[std::size_t(k)];
+    if (!std::isfinite(t)) throw Error("resample: a frame position is not finite");
+    Eigen::Index i = std::clamp(Eigen::Index(std::floor(t + 1e-9)), Eigen::Index(0), in_frames - 1);
+    double a = std::clamp(t - double(i), 0.0, 1.0);
     if (i == in_frames - 1) a = 0;
     const Eigen::Index i1 = std::min(i + 1, in_frames - 1);
     const double* f0 = motion.frames.row(i).data();

@@ -7,6 +7,8 @@
 #include "commands.hpp"
 #include "dance/beat_clock.hpp"
 #include "dance/model_descriptors.hpp"
+#include "dance/model_timing.hpp"
+#include "dance/warped_take.hpp"
 #include "dance/training_set.hpp"
 #include "line_chart_svg.hpp"
 #include "model/autoregressive_init.hpp"
@@ -39,6 +41,8 @@ struct TrainCommandOptions {
   TrainingOptions training;
   bool per_song_context = false;
   bool beat_clock = false;
+  dance::BeatClockSettings clock;
+  double tempo_warp_reference_s = 0;  // 0: the model dances in seconds
   bool init_autoregressive = false;
   AutoregressiveOptions autoregressive;
   double running_context_seconds = 0;
@@ -69,12 +73,17 @@ void run_train(const TrainCommandOptions& options) {
   LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress, options.no_cache ? "" : options.cache,
                                       options.speed_factors.empty() ? options.tempo_factors : options.speed_factors,
                                       options.speed_factors.empty());
+  if (options.tempo_warp_reference_s > 0 && !options.beat_clock) throw Error("train: --tempo-warp needs --beat-clock");
+  dance::TempoWarpSettings warp;
+  warp.reference_period_s = options.tempo_warp_reference_s;
   if (options.beat_clock) {
     // The clock runs over each take from its first frame, as the Performer runs it over a song.
     for (auto* list : {&takes.train, &takes.validation})
       for (dance::DanceTake& take : *list) {
-        take.descriptors = dance::with_beat_clock(take.descriptors, take.descriptor_dimension, descriptors.fps);
+        const std::size_t period_column = take.descriptor_dimension + 1;  // BeatClock::names(): onset, period, sin, cos
+        take.descriptors = dance::with_beat_clock(take.descriptors, take.descriptor_dimension, descriptors.fps, options.clock);
         take.descriptor_dimension += dance::BeatClock::kOutputs;
+        if (options.tempo_warp_reference_s > 0) take = dance::warped_take(take, period_column, descriptors.fps, warp);
       }
   }
   dance::TrainingSetOptions set_options;
@@ -109,6 +118,8 @@ void run_train(const TrainCommandOptions& options) {
                               {"speed_augmentation", options.speed_factors},
                               {"groovenet_version", version()}};
   dance::store_descriptor_config(descriptors, file, options.beat_clock);
+  if (options.beat_clock) dance::store_beat_clock_settings(options.clock, file);
+  if (options.tempo_warp_reference_s > 0) dance::store_tempo_warp(warp, file);
   dance::store_context_running_seconds(options.running_context_seconds, file);
   dance::store_output_smoothing(options.output_smoothing, file);
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
@@ -241,6 +252,14 @@ void register_train(CLI::App& app) {
                     "also start a direct context-to-pose term (through an always-on hidden unit)");
   command->add_flag("--beat-clock", options->beat_clock,
                     "add the causal beat clock's onset strength, period and phase to the context (dance/beat_clock.hpp)");
+  command->add_option("--clock-tempo-prior", options->clock.tempo_prior_seconds,
+                      "beat clock period by a tempo prior centred here, seconds (0: the evaluation's near-tie rule)")
+      ->check(CLI::Range(0.0, 3.0))
+      ->capture_default_str();
+  command->add_option("--tempo-warp", options->tempo_warp_reference_s,
+                      "train and dance in model time where a beat lasts this many seconds (dance/tempo_warp.hpp; 0: off)")
+      ->check(CLI::Range(0.0, 3.0))
+      ->capture_default_str();
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
   command->callback([options] { run_train(*options); });
 }

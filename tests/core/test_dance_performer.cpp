@@ -1,10 +1,14 @@
 #include "audio/descriptor_config.hpp"
 #include "dance/model_descriptors.hpp"
+#include "dance/model_timing.hpp"
+#include "dance/warped_take.hpp"
 #include "dance/performer.hpp"
 #include "dance/training_set.hpp"
 #include "model/model_file.hpp"
 #include "motion/kinematics.hpp"
 #include "util/error.hpp"
+
+#include "allocation_counter.hpp"
 
 #include <doctest/doctest.h>
 
@@ -242,4 +246,81 @@ TEST_CASE("floor keeping turns a dancer who walks straight on back in at the edg
   CHECK(kept < 400.0);
   motion::PoseDecoder decoder(representation, 1.0 / 25);
   CHECK_THROWS(decoder.set_floor_keeping(-1.0, 100.0));
+}
+
+TEST_CASE("a warped take is the take in model time: more frames for a fast beat, velocities per model second") {
+  dance::DanceTake t = take("a", 120, 1.0);
+  t.descriptors = dance::with_beat_clock(t.descriptors, t.descriptor_dimension, 25.0);
+  const std::size_t period_column = t.descriptor_dimension + 1;
+  t.descriptor_dimension += dance::BeatClock::kOutputs;
+  for (int f = 0; f < 120; ++f) t.descriptors[std::size_t(f) * t.descriptor_dimension + period_column] = 0.44f;  // a beat 1.25x the reference's
+  dance::TempoWarpSettings settings;  // reference 0.55 s
+  const dance::DanceTake warped = dance::warped_take(t, period_column, 25.0, settings);
+  CHECK(warped.motion.frames.rows() == 1 + 148);  // 1 + floor(119 * 1.25)
+  CHECK(warped.descriptors.size() == std::size_t(warped.motion.frames.rows()) * t.descriptor_dimension);
+  CHECK(warped.motion.frame_time == t.motion.frame_time);
+  // The walker covers 20 cm per second of music; a model second is 1/1.25 of one.
+  const dance::TrainingSet set = dance::build_training_set({warped}, {}, 4);
+  const motion::FeatureClip clip = set.motion_block.representation.encode(warped.motion);
+  const std::vector<std::string> names = set.motion_block.representation.names();
+  for (std::size_t k = 0; k < names.size(); ++k)
+    if (names[k] == "root.floor_velocity.z") CHECK(clip.frames(60, Eigen::Index(k)) == doctest::Approx(16.0).epsilon(0.05));
+  CHECK_THROWS_AS(dance::warped_take(t, t.descriptor_dimension, 25.0, settings), Error);
+}
+
+TEST_CASE("performer: a tempo-warped model dances 10% faster to the same clicks 10% faster, allocating nothing") {
+  const int order = 4;
+  dance::BeatClockSettings clock;
+  clock.tempo_prior_seconds = 0.55;
+  std::vector<dance::DanceTake> takes = {take("a", 120, 1.0), take("b", 90, 2.0)};
+  for (dance::DanceTake& t : takes) {
+    t.descriptors = dance::with_beat_clock(t.descriptors, t.descriptor_dimension, 25.0, clock);
+    t.descriptor_dimension += dance::BeatClock::kOutputs;
+  }
+  const dance::TrainingSet set = dance::build_training_set(takes, {}, order);
+  ModelFile file = model_for(set, order);
+  file.model = Fcrbm::initialised({file.model.dims.visible, 16, 12, 12, 12, order,
+                                   int(DescriptorConfig::size() + dance::BeatClock::kOutputs) + 1, 0},
+                                  7, 0.05f);
+  DescriptorConfig config;
+  config.fps = 25;
+  dance::store_descriptor_config(config, file, true);
+  dance::store_beat_clock_settings(clock, file);
+  dance::store_tempo_warp(dance::TempoWarpSettings{}, file);
+  dance::Performer performer(file, "warp.gnm");
+  REQUIRE(performer.tempo_warp() != nullptr);
+
+  // Clicks every 0.5 s, then the same 10% faster: the median rate follows by 1.1.
+  auto median_rate = [&](double period_s) {
+    const std::size_t dimension = DescriptorConfig::size(), frames = 750;
+    std::vector<float> d(frames * dimension, 0.0f);
+    for (std::size_t f = 0; f < frames; ++f)
+      for (std::size_t b = 0; b < descriptor_index::kBarkBands; ++b) d[f * dimension + descriptor_index::kBark + b] = 1e-4f;
+    for (double beat = 2; beat < double(frames); beat += period_s * 25)
+      for (std::size_t b = 0; b < descriptor_index::kBarkBands; ++b)
+        d[std::size_t(std::lround(beat)) * dimension + descriptor_index::kBark + b] = 1.0f;
+    performer.reset();
+    std::vector<double> rates;
+    std::size_t allocations = 0;
+    for (std::size_t f = 0; f < frames; ++f) {
+      const std::size_t before = groovenet::testing::allocation_count();
+      const float* positions = performer.step(d.data() + f * dimension);
+      allocations += groovenet::testing::allocation_count() - before;
+      CHECK(std::isfinite(positions[0]));
+      if (f > 400) rates.push_back(performer.tempo_rate());
+    }
+    CHECK(allocations == 0);
+    std::nth_element(rates.begin(), rates.begin() + std::ptrdiff_t(rates.size() / 2), rates.end());
+    return rates[rates.size() / 2];
+  };
+  const double normal = median_rate(0.5), fast = median_rate(0.5 / 1.1);
+  CHECK(normal == doctest::Approx(0.55 / 0.5).epsilon(0.03));
+  CHECK(fast / normal == doctest::Approx(1.1).epsilon(0.02));
+  // Without music it keeps the reference tempo.
+  performer.step_without_music();
+  CHECK(performer.tempo_rate() == 1.0);
+  // A warped model without the clock cannot keep time and is refused.
+  ModelFile no_clock = model_for(dance::build_training_set({take("a", 120, 1.0)}, {}, order), order);
+  dance::store_tempo_warp(dance::TempoWarpSettings{}, no_clock);
+  CHECK_THROWS_WITH(dance::Performer(no_clock, "bad.gnm"), doctest::Contains("bad.gnm: a tempo-warped model needs the beat clock"));
 }

@@ -1,0 +1,68 @@
+#include "dance/model_timing.hpp"
+
+#include "util/error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace groovenet::dance {
+namespace {
+constexpr const char* kClock = "beat_clock";
+constexpr const char* kWarp = "tempo_warp";
+
+// A number from an object entry of the provenance, with the entry named in the error.
+double number(const nlohmann::json& object, const char* entry, const char* key, double fallback) {
+  if (!object.contains(key)) return fallback;
+  const nlohmann::json& value = object[key];
+  if (!value.is_number()) throw Error(std::string("model: provenance.") + entry + "." + key + " must be a number");
+  return value.get<double>();
+}
+const nlohmann::json* entry(const ModelFile& file, const char* name) {
+  const nlohmann::json& provenance = file.metadata.provenance;
+  if (!provenance.is_object() || !provenance.contains(name)) return nullptr;
+  if (!provenance[name].is_object()) throw Error(std::string("model: provenance.") + name + " must be an object");
+  return &provenance[name];
+}
+}  // namespace
+
+BeatClockSettings beat_clock_settings_for(const ModelFile& file) {
+  BeatClockSettings settings;
+  if (const nlohmann::json* clock = entry(file, kClock)) {
+    settings.tempo_prior_seconds = number(*clock, kClock, "tempo_prior_seconds", settings.tempo_prior_seconds);
+    settings.tempo_prior_octaves = number(*clock, kClock, "tempo_prior_octaves", settings.tempo_prior_octaves);
+    if (!(settings.tempo_prior_seconds >= 0) || !(settings.tempo_prior_octaves > 0))
+      throw Error("model: provenance.beat_clock has a negative tempo prior or a width that is not positive");
+  }
+  return settings;
+}
+
+void store_beat_clock_settings(const BeatClockSettings& settings, ModelFile& file) {
+  file.metadata.provenance[kClock] = {{"tempo_prior_seconds", settings.tempo_prior_seconds},
+                                      {"tempo_prior_octaves", settings.tempo_prior_octaves}};
+}
+
+std::optional<TempoWarpSettings> tempo_warp_for(const ModelFile& file) {
+  const nlohmann::json* warp = entry(file, kWarp);
+  if (!warp) return std::nullopt;
+  TempoWarpSettings settings;
+  settings.reference_period_s = number(*warp, kWarp, "reference_period_s", settings.reference_period_s);
+  settings.min_rate = number(*warp, kWarp, "min_rate", settings.min_rate);
+  settings.max_rate = number(*warp, kWarp, "max_rate", settings.max_rate);
+  settings.smoothing_seconds = number(*warp, kWarp, "smoothing_seconds", settings.smoothing_seconds);
+  try {
+    TempoWarp check(file.metadata.fps > 0 ? file.metadata.fps : 25.0, settings);
+  } catch (const Error& e) {
+    throw Error(std::string("model: provenance.tempo_warp: ") + e.what());
+  }
+  return settings;
+}
+
+void store_tempo_warp(const TempoWarpSettings& settings, ModelFile& file) {
+  file.metadata.provenance[kWarp] = {{"reference_period_s", settings.reference_period_s},
+                                     {"min_rate", settings.min_rate},
+                                     {"max_rate", settings.max_rate},
+                                     {"smoothing_seconds", settings.smoothing_seconds}};
+}
+
+}  // namespace groovenet::dance
