@@ -117,22 +117,33 @@ std::vector<Table> tables(const EvaluationReport& report) {
 
   // The beat clock's own tempo, for a model that has one: whether a miss is the clock's or the dance's.
   Table clock{"Beat clock of the model's context: its median period against the music's (match: within 5% of 1/2, 1 or 2 times)",
-              {"song", "tempo factor", "music period (s)", "clock period (s)", "clock matches the music", "motion period (s)"},
+              {"song", "tempo factor", "music period (s)", "clock period (s)", "clock matches the music", "clock follows the change",
+               "motion period (s)"},
               {}};
-  int clock_matches = 0, clock_rows = 0;
+  int clock_matches = 0, clock_rows = 0, clock_follows = 0, clock_changes = 0;
   for (const SongReport& song : report.songs) {
     if (song.clock_period_s <= 0) continue;
     auto add = [&](double factor, double music, double clock_period, double motion) {
       const bool ok = metrics::period_matches(clock_period, music);
       clock_matches += ok ? 1 : 0;
       ++clock_rows;
-      clock.rows.push_back({song.name, fixed(factor, 2), fixed(music, 3), fixed(clock_period, 3), ok ? "yes" : "no", fixed(motion, 3)});
+      // The clock's own following, by the rule the motion is held to: where the clock slips an
+      // octave, a dance that follows the clock cannot follow the song.
+      std::string follows = "—";
+      if (factor != 1.0) {
+        const bool kept = follows_tempo(clock_period, song.clock_period_s, factor);
+        clock_follows += kept ? 1 : 0;
+        ++clock_changes;
+        follows = kept ? "yes" : "no";
+      }
+      clock.rows.push_back({song.name, fixed(factor, 2), fixed(music, 3), fixed(clock_period, 3), ok ? "yes" : "no", follows, fixed(motion, 3)});
     };
     add(1.0, song.music_period_s, song.clock_period_s, song.conditions.at("model").motion_period.period_s);
     for (const TempoChange& c : song.tempo_changes) add(c.factor, c.music_period_s, c.clock_period_s, c.motion_period_s);
   }
   if (clock_rows) {
     clock.title += ": " + std::to_string(clock_matches) + " of " + std::to_string(clock_rows);
+    if (clock_changes) clock.title += "; the clock follows the tempo change within 3%: " + std::to_string(clock_follows) + " of " + std::to_string(clock_changes);
     out.push_back(clock);
   }
 
