@@ -1,5 +1,6 @@
 #include "audio/frame_analyzer.hpp"
 
+#include "audio/spectrum_sums.hpp"
 #include "audio/tonal_descriptors.hpp"
 
 #include <algorithm>
@@ -65,6 +66,7 @@ FrameAnalyzer::FrameAnalyzer(const DescriptorConfig& config)
       padded_(config.fft_size(), 0.0f),
       bins_(config.spectrum_size()),
       spectrum_(config.spectrum_size(), 0.0f),
+      power_(config.spectrum_size(), 0.0f),
       previous_spectrum_(config.spectrum_size(), 0.0f),
       fft_(config.fft_size()),
       mel_(kMelBands, 0.0, below_nyquist(kMfccHighHz, config), config.sample_rate, config.spectrum_size()),
@@ -138,35 +140,25 @@ void FrameAnalyzer::analyze(const float* window, float* out) {
   using namespace descriptor_index;
   const std::size_t bins = spectrum_.size();
 
-  double square_sum = 0.0;
-  for (std::size_t i = 0; i < window_size_; ++i) {
-    square_sum += double(window[i]) * window[i];
-    padded_[i] = window[i] * hann_[i];
-  }
-  out[kRms] = float(std::sqrt(square_sum / double(window_size_)));
+  for (std::size_t i = 0; i < window_size_; ++i) padded_[i] = window[i] * hann_[i];
+  out[kRms] = float(std::sqrt(sum_squares_double(window, window_size_) / double(window_size_)));
 
   // Zero padding at the end; Essentia pads around a zero-phase window instead, which only
   // changes the phase, not the magnitude used here.
   fft_.forward(padded_.data(), bins_.data());
-  peak_magnitude_ = 0.0f;
-  for (std::size_t k = 0; k < bins; ++k) {
-    // sqrt of the squares, not std::abs (hypot guards against overflow that cannot happen here).
-    spectrum_[k] = std::sqrt(bins_[k].real() * bins_[k].real() + bins_[k].imag() * bins_[k].imag());
-    peak_magnitude_ = std::max(peak_magnitude_, spectrum_[k]);
-  }
+  peak_magnitude_ = magnitudes(bins_.data(), spectrum_.data(), bins);
+  // |X_k|^2, shared by the band energies, the mel bands and YIN (the same float products each
+  // of them computed before).
+  squares(spectrum_.data(), power_.data(), bins);
 
   for (std::size_t b = 0; b < kBarkBands; ++b) {
-    float energy = 0.0f;
     const BandWeights& band = bark_bands_[b];
-    const float* x = spectrum_.data() + band.first_bin;
-    const float* w = bark_weights_.data() + band.offset;
-    for (std::size_t k = 0; k < band.count; ++k) energy += x[k] * x[k] * w[k];
+    const float energy = dot_float(power_.data() + band.first_bin, bark_weights_.data() + band.offset, band.count);
     out[kBark + b] = energy * power_scale_;
   }
   for (std::size_t b = 0; b < 4; ++b) {
-    float energy = 0.0f;
-    for (std::size_t k = energy_bins_[b].begin; k < energy_bins_[b].end; ++k) energy += spectrum_[k] * spectrum_[k];
-    out[kEnergyLow + b] = energy * power_scale_;
+    const BinRange& range = energy_bins_[b];
+    out[kEnergyLow + b] = sum_float(power_.data() + range.begin, range.end - range.begin) * power_scale_;
   }
 
   spectral_shape(out);
@@ -180,17 +172,13 @@ void FrameAnalyzer::analyze(const float* window, float* out) {
   }
   out[kCrest] = band_max == 0.0f ? 0.0f : float(band_max / (band_sum / double(kBarkBands)));
 
-  double flux = 0.0;
-  for (std::size_t k = 0; k < bins; ++k) {
-    const double d = double(spectrum_[k]) - previous_spectrum_[k];
-    flux += d * d;
-  }
+  const double flux = squared_distance_double(spectrum_.data(), previous_spectrum_.data(), bins);
   out[kFlux] = float(std::sqrt(flux * power_scale_));
   std::copy(spectrum_.begin(), spectrum_.end(), previous_spectrum_.begin());
 
   out[kComplexity] = float(complexity_peaks_.detect(spectrum_.data(), bins));
 
-  mel_.apply(spectrum_.data(), mel_bands_.data());
+  mel_.apply_to_power(power_.data(), mel_bands_.data());
   for (float& band : mel_bands_) band = band < kMfccSilence ? kMfccSilenceDb : 20.0f * std::log10(band);
   for (std::size_t i = 0; i < kMfcc; ++i) {
     float c = 0.0f;
@@ -198,7 +186,7 @@ void FrameAnalyzer::analyze(const float* window, float* out) {
     out[kMfccFirst + i] = c;
   }
 
-  const PitchEstimate pitch = pitch_.estimate(spectrum_.data());
+  const PitchEstimate pitch = pitch_.estimate_from_power(power_.data());
   out[kPitch] = pitch.pitch;
   out[kPitchConfidence] = pitch.confidence;
   out[kPitchSalience] = salience_.salience(spectrum_.data());
@@ -222,36 +210,22 @@ void FrameAnalyzer::spectral_shape(float* out) const {
   using namespace descriptor_index;
   const std::size_t bins = spectrum_.size();
   const double range = nyquist(config_);
-  double norm = 0.0;
-  double weighted = 0.0;
-  double energy = 0.0;
-  for (std::size_t k = 0; k < bins; ++k) {
-    const double x = spectrum_[k];
-    norm += x;
-    weighted += double(k) * x;
-    energy += x * x;
-  }
+  const ShapeSums sums = shape_sums(spectrum_.data(), bins);
+  const double norm = sums.norm;
   double spread = 0.0, skewness = 0.0, kurtosis = -3.0, centroid = 0.0;
   if (norm > 0.0) {
     const double scale = 1.0 / double(bins - 1);
-    const double c = weighted / norm * scale;  // on 0..1
+    const double c = sums.weighted / norm * scale;  // on 0..1
     centroid = c * range;
-    double m2 = 0.0, m3 = 0.0, m4 = 0.0;
-    for (std::size_t k = 0; k < bins; ++k) {
-      const double v = double(k) * scale - c;
-      const double v2f = v * v * spectrum_[k];
-      m2 += v2f;
-      m3 += v2f * v;
-      m4 += v2f * v * v;
-    }
-    m2 /= norm;
-    m3 /= norm;
-    m4 /= norm;
-    spread = m2 * range * range;
-    if (m2 > 0.0) {
+    Moments m = central_moments(spectrum_.data(), bins, scale, c);
+    m.m2 /= norm;
+    m.m3 /= norm;
+    m.m4 /= norm;
+    spread = m.m2 * range * range;
+    if (m.m2 > 0.0) {
       // Ratios of moments do not depend on the range: computed on 0..1 to stay in range of float.
-      skewness = m3 / std::pow(m2, 1.5);
-      kurtosis = m4 / (m2 * m2) - 3.0;
+      skewness = m.m3 / std::pow(m.m2, 1.5);
+      kurtosis = m.m4 / (m.m2 * m.m2) - 3.0;
     }
   }
   out[kCentroid] = float(centroid);
@@ -259,16 +233,9 @@ void FrameAnalyzer::spectral_shape(float* out) const {
   out[kSkewness] = float(skewness);
   out[kKurtosis] = float(kurtosis);
 
-  double rolloff = 0.0;
-  const double cutoff = kRolloffFraction * energy;
-  double cumulative = 0.0;
-  for (std::size_t k = 0; k < bins; ++k) {
-    cumulative += double(spectrum_[k]) * spectrum_[k];
-    if (cumulative >= cutoff) {
-      rolloff = double(k);
-      break;
-    }
-  }
+  // The first bin where the cumulative energy reaches the fraction (0 if none does).
+  const std::size_t crossing = first_cumulative_crossing(spectrum_.data(), bins, kRolloffFraction * sums.energy);
+  const double rolloff = crossing < bins ? double(crossing) : 0.0;
   out[kRolloff] = float(rolloff * range / double(bins - 1));
 }
 

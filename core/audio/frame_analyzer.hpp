@@ -44,6 +44,7 @@ class FrameAnalyzer {
   std::vector<float> padded_;
   std::vector<std::complex<float>> bins_;
   std::vector<float> spectrum_;
+  std::vector<float> power_;  // spectrum_ squared, for the band energies, mel bands and YIN
   std::vector<float> previous_spectrum_;
   float peak_magnitude_ = 0.0f;
   float power_scale_ = 1.0f;  // turns sums of |X_k|^2 into mean squares (see the constructor)

@@ -1,6 +1,7 @@
 #include "audio/mel_filterbank.hpp"
 
 #include "audio/essentia_scales.hpp"
+#include "audio/spectrum_sums.hpp"
 #include "util/error.hpp"
 
 #include <cmath>
@@ -54,6 +55,13 @@ void MelFilterbank::apply(const float* spectrum, float* out) const {
     float sum = 0.0f;
     for (std::size_t k = 0; k < n; ++k) sum += x[k] * x[k] * w[k];
     out[b] = sum;
+  }
+}
+
+void MelFilterbank::apply_to_power(const float* power, float* out) const {
+  for (std::size_t b = 0; b < first_bin_.size(); ++b) {
+    const std::size_t n = weight_offset_[b + 1] - weight_offset_[b];
+    out[b] = dot_float(power + first_bin_[b], weights_.data() + weight_offset_[b], n);
   }
 }
 

@@ -14,6 +14,8 @@ class MelFilterbank {
   std::size_t bands() const { return first_bin_.size(); }
   // out[b] = sum over the band's bins of weight * spectrum[j]^2. Does not allocate.
   void apply(const float* spectrum, float* out) const;
+  // The same from the squared spectrum (power[j] = spectrum[j]^2), summed in partial sums.
+  void apply_to_power(const float* power, float* out) const;
 
  private:
   std::vector<std::size_t> first_bin_;

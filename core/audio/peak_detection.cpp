@@ -154,8 +154,20 @@ bool PeakDetection::strict_maxima(const float* array, int size, int start, std::
     if (count > before) best = std::max(best, peaks_[count - 1].value);
   }
   // Past the pass: the next maximum before size - 2 stops the walk; a maximum at size - 2 with
-  // none before it is kept.
-  for (int j = end + 1; j <= size - 2 && !stopped; ++j) {
+  // none before it is kept. Above a high threshold (the strong spectral peaks) that maximum
+  // may be far away or absent: four values at a time are passed over while none of them is a
+  // maximum above the threshold or needs the walk (equal neighbours, non-finite), and the value
+  // by value scan below settles the four that hold one.
+  j = end + 1;
+  if (!stopped) {
+    for (; j + 3 <= size - 2; j += 4) {
+      const Lane4 left = load4(array + j - 1), middle = load4(array + j), right = load4(array + j + 1);
+      const Mask4 settle = ((left < middle) & (middle > right) & (middle > threshold4)) | (left == middle) |
+                           (middle == right) | ((right - right) != zero4);
+      if (settle[0] | settle[1] | settle[2] | settle[3]) break;
+    }
+  }
+  for (; j <= size - 2 && !stopped; ++j) {
     const float left = array[j - 1], middle = array[j], right = array[j + 1];
     if (left == middle || middle == right || !finite(right)) return false;  // the walk decides
     if (left < middle && middle > right && middle > threshold) {

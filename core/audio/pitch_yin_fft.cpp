@@ -1,6 +1,7 @@
 #include "audio/pitch_yin_fft.hpp"
 
 #include "audio/descriptor_config.hpp"
+#include "audio/spectrum_sums.hpp"
 #include "util/error.hpp"
 
 #include <algorithm>
@@ -72,23 +73,42 @@ PitchYinFft::PitchYinFft(double sample_rate, std::size_t frame_size, double min_
 
 PitchEstimate PitchYinFft::estimate(const float* spectrum) {
   const std::size_t bins = frame_size_ / 2 + 1;
-  double sum = 0.0;
-  squared_[0] = spectrum[0] * spectrum[0] * weights_[0];
-  sum += squared_[0];
-  for (std::size_t l = 1; l < bins; ++l) {
-    squared_[l] = spectrum[l] * spectrum[l] * weights_[l];
-    sum += squared_[l];
-  }
-  sum *= 2.0;
+  for (std::size_t l = 0; l < bins; ++l) squared_[l] = spectrum[l] * spectrum[l] * weights_[l];
+  return estimate_weighted();
+}
+
+PitchEstimate PitchYinFft::estimate_from_power(const float* power) {
+  const std::size_t bins = frame_size_ / 2 + 1;
+  for (std::size_t l = 0; l < bins; ++l) squared_[l] = power[l] * weights_[l];
+  return estimate_weighted();
+}
+
+PitchEstimate PitchYinFft::estimate_weighted() {
+  const std::size_t bins = frame_size_ / 2 + 1;
+  const double sum = 2.0 * sum_double(squared_.data(), bins);
   if (sum == 0.0) return {};
 
   // The autocorrelation: the FFT of the mirrored squared_ (frame_size values), real and even.
   transform_.forward(squared_.data(), autocorrelation_.data());
   // YIN difference d(tau) = sum - r(tau), cumulatively mean-normalised; negated so that its
-  // minimum is a peak for PeakDetection.
+  // minimum is a peak for PeakDetection. The running sum moves on once per four lags (their
+  // partial sums are formed beside it), so its chain of dependent adds is a quarter as long;
+  // the divisions are independent of each other.
   yin_[0] = -1.0f;
   double running = 0.0;
-  for (std::size_t tau = 1; tau < bins; ++tau) {
+  std::size_t tau = 1;
+  for (; tau + 4 <= bins; tau += 4) {
+    double d[4], r[4];
+    for (std::size_t l = 0; l < 4; ++l) d[l] = sum - double(autocorrelation_[tau + l]);
+    const double p1 = d[0] + d[1], p2 = p1 + d[2], p3 = p2 + d[3];
+    r[0] = running + d[0], r[1] = running + p1, r[2] = running + p2, r[3] = running + p3;
+    running = r[3];
+    for (std::size_t l = 0; l < 4; ++l) {
+      const double q = d[l] * double(tau + l) / (r[l] > 0.0 ? r[l] : 1.0);
+      yin_[tau + l] = float(-(r[l] > 0.0 ? q : 1.0));
+    }
+  }
+  for (; tau < bins; ++tau) {
     double d = sum - double(autocorrelation_[tau]);
     running += d;
     d = running > 0.0 ? d * double(tau) / running : 1.0;

@@ -22,8 +22,12 @@ class PitchYinFft {
   PitchYinFft(double sample_rate, std::size_t frame_size, double min_hz = 20.0, double max_hz = 22050.0);
 
   PitchEstimate estimate(const float* spectrum);
+  // The same from the squared spectrum (power[k] = spectrum[k]^2), which the caller may share.
+  PitchEstimate estimate_from_power(const float* power);
 
  private:
+  PitchEstimate estimate_weighted();  // from squared_, already weighted
+
   double sample_rate_;
   std::size_t frame_size_;
   EvenRealTransform transform_;              // of the mirrored weighted power spectrum

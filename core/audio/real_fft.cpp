@@ -1,5 +1,6 @@
 #include "audio/real_fft.hpp"
 
+#include "audio/spectrum_sums.hpp"
 #include "util/error.hpp"
 #include "util/lane4.hpp"
 
@@ -293,22 +294,33 @@ EvenRealTransform::EvenRealTransform(std::size_t half)
 // X_{2m} = 2 Re Z_m, and X_{2m+1} = X_{2m-1} - 2 Im Z_m from X_1, which is summed directly.
 void EvenRealTransform::forward(const float* in, float* out) {
   const std::size_t n = half_;
-  double odd = 0.5 * (double(in[0]) - double(in[n]));  // X_1 / 2
   folded_[0] = 0.5f * (in[0] + in[n]);
   for (std::size_t j = 1; j < n; ++j) {
     const float a = in[j], b = in[n - j];
     folded_[j] = 0.5f * (a + b) - sines_[j] * (a - b);
-    odd += double(a) * cosines_[j];
   }
+  // X_1 / 2, its sum in partial sums (spectrum_sums.hpp).
+  double odd = 0.5 * (double(in[0]) - double(in[n])) + dot_double(in + 1, cosines_.data() + 1, n - 1);
   fft_.forward(folded_.data(), bins_.data());
   out[0] = 2.0f * bins_[0].real();
   out[1] = float(2.0 * odd);
-  for (std::size_t m = 1; m <= n / 2; ++m) {
-    out[2 * m] = 2.0f * bins_[m].real();
-    if (2 * m + 1 <= n) {
-      odd -= double(bins_[m].imag());
-      out[2 * m + 1] = float(2.0 * odd);
-    }
+  for (std::size_t m = 1; m <= n / 2; ++m) out[2 * m] = 2.0f * bins_[m].real();
+  // X_{2m+1} for 2m + 1 <= n: the running difference moves on once per four terms, whose own
+  // partial sums are formed beside it (a chain a quarter as long).
+  const std::size_t last = (n - 1) / 2;
+  std::size_t m = 1;
+  for (; m + 3 <= last; m += 4) {
+    const double i0 = bins_[m].imag(), i1 = i0 + double(bins_[m + 1].imag());
+    const double i2 = i1 + double(bins_[m + 2].imag()), i3 = i2 + double(bins_[m + 3].imag());
+    out[2 * m + 1] = float(2.0 * (odd - i0));
+    out[2 * m + 3] = float(2.0 * (odd - i1));
+    out[2 * m + 5] = float(2.0 * (odd - i2));
+    out[2 * m + 7] = float(2.0 * (odd - i3));
+    odd -= i3;
+  }
+  for (; m <= last; ++m) {
+    odd -= double(bins_[m].imag());
+    out[2 * m + 1] = float(2.0 * odd);
   }
 }
 

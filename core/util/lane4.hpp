@@ -4,7 +4,13 @@
 // SIMD target the compiler lowers each operation to four scalar ones. Each lane is computed with
 // the same operations in the same order as the scalar code would, so results are bit for bit
 // those of the scalar loop.
+#include <cmath>
 #include <cstring>
+#if defined(__wasm_simd128__)
+#include <wasm_simd128.h>
+#elif defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace groovenet {
 
@@ -19,5 +25,16 @@ inline Lane4 load4(const float* p) {
   return v;
 }
 inline void store4(float* p, Lane4 v) { std::memcpy(p, &v, sizeof v); }
+// Square root of each lane, correctly rounded like std::sqrt (one instruction where there is
+// one: GCC keeps a scalar std::sqrt loop scalar because of errno).
+inline Lane4 sqrt4(Lane4 v) {
+#if defined(__wasm_simd128__)
+  return Lane4(wasm_f32x4_sqrt(v128_t(v)));
+#elif defined(__SSE2__)
+  return Lane4(_mm_sqrt_ps(__m128(v)));
+#else
+  return Lane4{std::sqrt(v[0]), std::sqrt(v[1]), std::sqrt(v[2]), std::sqrt(v[3])};
+#endif
+}
 
 }  // namespace groovenet
