@@ -1,6 +1,7 @@
 #include "audio/descriptor_extractor.hpp"
 
 #include "util/error.hpp"
+#include "util/lane4.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +21,18 @@ std::size_t output_frames_needed(const DescriptorConfig& c, std::size_t capacity
 // silence, infinities and huge values are clipped to +-kMaxSample, and values too small to hear
 // (denormals included) become 0. Real audio (|x| <= 1, a little over in float files) is untouched.
 void sanitize_samples(float* samples, std::size_t n) {
-  for (std::size_t i = 0; i < n; ++i) {
+  // Four at a time as selects (the branches below cost a few percent of the whole extractor);
+  // the same value for every input, NaN included (it fails a >= kMinSample).
+  const Lane4 zero = splat4(0.0f), low = splat4(kMinSample), high = splat4(kMaxSample);
+  std::size_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const Lane4 x = load4(samples + i);
+    const Lane4 a = x < zero ? -x : x;
+    const Lane4 kept = a >= low ? x : zero;
+    const Lane4 clipped = x > zero ? high : -high;
+    store4(samples + i, a > high ? clipped : kept);
+  }
+  for (; i < n; ++i) {
     const float x = samples[i];
     if (std::isnan(x) || std::fabs(x) < kMinSample) {
       samples[i] = 0.0f;

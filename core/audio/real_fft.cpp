@@ -146,7 +146,40 @@ void stockham_stage(std::size_t m, std::size_t s, const float* __restrict twr, c
     const std::size_t in = s * j, in_step = s * m, out = s * P * j;
     std::size_t q = 0;
     for (; q + 4 <= s; q += 4) butterfly<P, Lane4>(xr, xi, yr, yi, in + q, in_step, out + q, s, wr, wi);
-    for (; q < s; ++q) butterfly<P, float>(xr, xi, yr, yi, in + q, in_step, out + q, s, wr, wi);
+    if (q < s && s >= 4) {
+      // The last four transforms, overlapping ones just done: y is not x, so those are only
+      // written again with the same values (strides of 2 mod 4, as in the FFT of 810 points,
+      // would otherwise leave two of every six transforms scalar).
+      butterfly<P, Lane4>(xr, xi, yr, yi, in + s - 4, in_step, out + s - 4, s, wr, wi);
+    } else {
+      for (; q < s; ++q) butterfly<P, float>(xr, xi, yr, yi, in + q, in_step, out + q, s, wr, wi);
+    }
+  }
+}
+// Lanes 0, 1 (half 0) or 2, 3 (half 1) of a and b, alternating: a0 b0 a1 b1 or a2 b2 a3 b3.
+Lane4 interleave(Lane4 a, Lane4 b, int half) {
+  return half == 0 ? __builtin_shufflevector(a, b, 0, 4, 1, 5) : __builtin_shufflevector(a, b, 2, 6, 3, 7);
+}
+// The first stage when it is radix 2 (stride 1, m butterflies of one transform each): four
+// butterflies j .. j + 3 in the lanes, their outputs y[2 j + r] interleaved into place. The
+// twiddles w^j lie at [j] already; the arithmetic per value is the scalar stage's.
+void first_stage_radix2(std::size_t m, const float* __restrict twr, const float* __restrict twi,
+                        const float* __restrict xr, const float* __restrict xi, float* __restrict yr,
+                        float* __restrict yi) {
+  std::size_t j = 0;
+  for (; j + 4 <= m; j += 4) {
+    Lane4 a_r[2], a_i[2], o_r[2], o_i[2];
+    for (int r = 0; r < 2; ++r) a_r[r] = load4(xr + j + r * m), a_i[r] = load4(xi + j + r * m);
+    dft<2, Lane4>(a_r, a_i, o_r, o_i);
+    const Lane4 w_r = load4(twr + j), w_i = load4(twi + j);
+    const Lane4 t_r = o_r[1] * w_r - o_i[1] * w_i, t_i = o_r[1] * w_i + o_i[1] * w_r;
+    store4(yr + 2 * j, interleave(o_r[0], t_r, 0)), store4(yr + 2 * j + 4, interleave(o_r[0], t_r, 1));
+    store4(yi + 2 * j, interleave(o_i[0], t_i, 0)), store4(yi + 2 * j + 4, interleave(o_i[0], t_i, 1));
+  }
+  for (; j < m; ++j) {
+    float wr[2], wi[2];
+    wr[1] = twr[j], wi[1] = twi[j];
+    butterfly<2, float>(xr, xi, yr, yi, j, m, 2 * j, 1, wr, wi);
   }
 }
 // The first stage when it is radix 4 (stride 1): the q loop has one transform, so the four
@@ -154,9 +187,6 @@ void stockham_stage(std::size_t m, std::size_t s, const float* __restrict twr, c
 // of the lanes away from four contiguous stores. twr/twi are this stage's twiddles by r then j
 // (w^{j r} at [(r - 1) m + j]), so that four j load at once; the arithmetic per value is the
 // scalar stage's.
-Lane4 interleave(Lane4 a, Lane4 b, int half) {
-  return half == 0 ? __builtin_shufflevector(a, b, 0, 4, 1, 5) : __builtin_shufflevector(a, b, 2, 6, 3, 7);
-}
 void transpose4(Lane4 (&v)[4]) {
   const Lane4 t0 = interleave(v[0], v[1], 0), t1 = interleave(v[0], v[1], 1);
   const Lane4 t2 = interleave(v[2], v[3], 0), t3 = interleave(v[2], v[3], 1);
@@ -197,8 +227,9 @@ void RealFft::Impl::complex_forward(const float* in, std::size_t& result) {
     float *yr = re[1 - from].data(), *yi = im[1 - from].data();
     const float* twr = twiddle_re.data() + st.twiddle_offset;
     const float* twi = twiddle_im.data() + st.twiddle_offset;
-    switch (st.stride == 1 && st.radix == 4 ? 0 : st.radix) {
-      case 0: first_stage_radix4(st.m, first_re.data(), first_im.data(), twr, twi, xr, xi, yr, yi); break;
+    switch (st.stride == 1 && (st.radix == 4 || st.radix == 2) ? -st.radix : st.radix) {
+      case -4: first_stage_radix4(st.m, first_re.data(), first_im.data(), twr, twi, xr, xi, yr, yi); break;
+      case -2: first_stage_radix2(st.m, twr, twi, xr, xi, yr, yi); break;
       case 2: stockham_stage<2>(st.m, st.stride, twr, twi, xr, xi, yr, yi); break;
       case 3: stockham_stage<3>(st.m, st.stride, twr, twi, xr, xi, yr, yi); break;
       case 4: stockham_stage<4>(st.m, st.stride, twr, twi, xr, xi, yr, yi); break;
