@@ -1,8 +1,10 @@
 #pragma once
-// Sums over the float arrays of one analysis frame (window, spectrum, power spectrum), each
-// split into independent partial sums so that the adds overlap and run several at a time
-// (util/lane4.hpp, util/lane2d.hpp) instead of as one serial chain. Results differ from the
-// serial sums in the last bits only; the double ones are at least as accurate.
+// The per-frame loops of FrameAnalyzer over its float arrays (window, spectrum, power spectrum):
+// sums, each split into independent partial sums so that the adds overlap and run several at a
+// time (util/lane4.hpp, util/lane2d.hpp) instead of as one serial chain, and the two
+// element-wise passes that feed them (magnitudes, squares). The sums differ from serial ones in
+// the last bits only (the double ones are at least as accurate); the element-wise passes give
+// the same bits as scalar code.
 #include <complex>
 #include <cstddef>
 
