@@ -47,6 +47,13 @@ endif()
 doctest_discover_tests(groovenet_native_tests TEST_PREFIX "native:" ADD_LABELS 1
   PROPERTIES ${native_test_properties})
 
+# The Dancer's AVX2 + FMA kernels: only this file is built for AVX2 and FMA, and the dispatcher
+# (core/model/dancer_kernels.cpp) calls into it only where the CPU has both, so the binary still
+# runs on any x86-64 (bench/README.md has the figures).
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set_source_files_properties(${CMAKE_SOURCE_DIR}/core/model/dancer_kernels_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+endif()
+
 # -DGROOVENET_NATIVE_ARCH=native (or x86-64-v3, ...) compiles the core and the CLI for that CPU
 # (AVX2/AVX-512 kernels in Eigen and in the compiler's vectorised loops; bench/README.md has the
 # figures). The binary then runs only on such CPUs, so the default, empty, stays portable x86-64.

@@ -1,5 +1,6 @@
 #include "model/dancer.hpp"
 
+#include "model/dancer_kernels.hpp"
 #include "util/error.hpp"
 
 #include <algorithm>
@@ -30,22 +31,8 @@ void start_from_previous(Rng& rng, const Eigen::VectorXf& past, int d, float noi
 // Draws all uniforms first, then compares in one vectorised, branch-free pass (a per-unit
 // branch on a random outcome mispredicts half the time). `uniforms` is scratch of size H.
 void sample_binary(Rng& rng, const Eigen::VectorXf& probabilities, Eigen::VectorXf& uniforms, Eigen::VectorXf& h) {
-  for (Eigen::Index j = 0; j < uniforms.size(); ++j) uniforms[j] = rng.uniform();
+  rng.fill_uniform(uniforms.data(), std::size_t(uniforms.size()));
   h = (uniforms.array() < probabilities.array()).cast<float>().matrix();
-}
-// out[t*T + i] = sum_k y[k] * tiles[(t*K + k)*T + i] for every tile t: one pass over the tiles
-// with T accumulators (registers), which compilers vectorise (SSE2, AVX, WASM SIMD128).
-template <int T>
-void tiled_combination_impl(const float* tiles, const float* y, int k_count, Eigen::Index tile_count, float* out) {
-  for (Eigen::Index t = 0; t < tile_count; ++t) {
-    float acc[T] = {};
-    const float* b = tiles + std::size_t(t) * k_count * T;
-    for (int k = 0; k < k_count; ++k, b += T) {
-      const float yk = y[k];
-      for (int i = 0; i < T; ++i) acc[i] += yk * b[i];
-    }
-    for (int i = 0; i < T; ++i) out[t * T + i] = acc[i];
-  }
 }
 void sigmoid(Eigen::VectorXf& x) { x = (1.0f + (-x.array()).exp()).inverse().matrix(); }
 void push_history(Eigen::VectorXf& past, const Eigen::VectorXf& v) {
@@ -55,7 +42,9 @@ void push_history(Eigen::VectorXf& past, const Eigen::VectorXf& v) {
 }
 }  // namespace
 
-Dancer::Dancer(const Fcrbm& model, DancerOptions options) : dims_(model.dims), options_(options), rng_(options.seed) {
+Dancer::Dancer(const Fcrbm& model, DancerOptions options)
+    : dims_(model.dims), options_(options), rng_(options.seed), kernels_(&dancer_kernels::selected()) {
+  static_assert(kBasisTile == dancer_kernels::kTile, "the Dancer lays out the tiles the kernels read");
   model.validate("dancer model");
   check_options(options);
   const FcrbmParams& p = model.params;
@@ -106,44 +95,45 @@ void Dancer::seed_history(const float* frames, int frame_count) {
 }
 
 void Dancer::prepare_frame() {
-  const int d = dims_.visible, h = dims_.hidden, fa = dims_.factors_a, fb = dims_.factors_b;
+  const int d = dims_.visible, h = dims_.hidden, k = dims_.context, fa = dims_.factors_a, fb = dims_.factors_b;
+  const dancer_kernels::Table& kern = *kernels_;
   // Dynamic biases: one pass over the past for both interactions.
-  projected_.noalias() = past_factors_.transpose() * past_;
-  gated_.noalias() = context_factors_.transpose() * context_;
+  projected_.setZero();
+  kern.add_transposed_product(past_factors_.data(), dims_.past(), fa + fb, past_.data(), projected_.data());
+  gated_.setZero();
+  kern.add_transposed_product(context_factors_.data(), k, fa + fb, context_.data(), gated_.data());
   gated_.array() *= projected_.array();
   a_hat_ = a_;
-  a_hat_.noalias() += av_ * gated_.head(fa);
+  kern.add_product(av_.data(), d, fa, gated_.data(), a_hat_.data());
   b_hat_ = b_;
-  b_hat_.noalias() += bh_ * gated_.tail(fb);
+  kern.add_product(bh_.data(), h, fb, gated_.data() + fa, b_hat_.data());
   // M is recomputed only when the context changed.
   if (!have_last_context_ || last_context_ != context_) {
-    tiled_combination_impl<kBasisTile>(basis_tiles_.data(), context_.data(), dims_.context,
-                                       m_flat_.size() / kBasisTile, m_flat_.data());
+    kern.tiled_combination(basis_tiles_.data(), context_.data(), k, m_flat_.size() / kBasisTile, m_flat_.data());
     last_context_ = context_;
     have_last_context_ = true;
   }
-  (void)d;
-  (void)h;
 }
 
 const float* Dancer::generate() {
   const int d = dims_.visible, h = dims_.hidden;
   prepare_frame();
-  const Eigen::Map<const Eigen::MatrixXf> m(m_flat_.data(), h, d);
+  const dancer_kernels::Table& kern = *kernels_;
+  const float* m = m_flat_.data();  // H x D
   start_from_previous(rng_, past_, d, options_.init_noise, v_);
   for (int it = 0; it < options_.gibbs_iterations; ++it) {
     x_ = b_hat_;
-    x_.noalias() += m * v_;
+    kern.add_product(m, h, d, v_.data(), x_.data());
     sigmoid(x_);
     sample_binary(rng_, x_, uniforms_, h_);
     v_ = a_hat_;
-    v_.noalias() += m.transpose() * h_;
+    kern.add_transposed_product(m, h, d, h_.data(), v_.data());
   }
   x_ = b_hat_;
-  x_.noalias() += m * v_;
+  kern.add_product(m, h, d, v_.data(), x_.data());
   sigmoid(x_);
   pose_ = a_hat_;
-  pose_.noalias() += m.transpose() * x_;
+  kern.add_transposed_product(m, h, d, x_.data(), pose_.data());
   // A pose that overflowed must not poison the history forever: the mean pose (0) stands in.
   if (!pose_.allFinite()) pose_ = pose_.unaryExpr([](float x) { return std::isfinite(x) ? x : 0.0f; });
   if (options_.pose_limit > 0) pose_ = pose_.cwiseMax(-options_.pose_limit).cwiseMin(options_.pose_limit);

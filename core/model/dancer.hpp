@@ -20,6 +20,9 @@
 #include <vector>
 
 namespace groovenet {
+namespace dancer_kernels {
+struct Table;
+}
 
 struct DancerOptions {
   int gibbs_iterations = 30;
@@ -65,8 +68,11 @@ class Dancer {
   // configuration) per frame and is bound by memory bandwidth; the tiled form keeps kBasisTile
   // accumulators in registers and reads each byte once, in order (bench/README.md: faster than
   // Eigen's row-major product with its short rows and horizontal sums, natively and in WASM).
-  static constexpr int kBasisTile = 32;
+  static constexpr int kBasisTile = 32;  // dancer_kernels::kTile
   std::vector<float> basis_tiles_;
+  // The loops over the basis, the factors and M (dancer_kernels.hpp: AVX2 + FMA where the CPU has
+  // them).
+  const dancer_kernels::Table* kernels_;
   Eigen::MatrixXf labels_;              // labels x K (label mode)
   // Per-frame state.
   Eigen::VectorXf past_, context_, last_context_, projected_, gated_, m_flat_;

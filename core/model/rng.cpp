@@ -19,6 +19,13 @@ std::uint32_t derive_seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, 
   return static_cast<std::uint32_t>(x >> 32);
 }
 
+void Rng::fill_uniform(float* out, std::size_t n) {
+  engine_.for_each_run(n, [out](std::size_t first, const std::uint32_t* words, std::size_t count) {
+    float* o = out + first;
+    for (std::size_t i = 0; i < count; ++i) o[i] = to_uniform(Mt19937::temper(words[i]));
+  });
+}
+
 float Rng::normal() {
   if (has_spare_) {
     has_spare_ = false;

@@ -1,10 +1,12 @@
 #pragma once
 // Random numbers that are the same natively (libstdc++) and in WASM (libc++): only the raw
-// std::mt19937 bit stream is trusted (the standard fixes it); every transform to uniform or
-// normal variates is our own, because std::uniform_real_distribution and
+// mt19937 bit stream is trusted (the standard fixes it; Mt19937 gives the same stream); every
+// transform to uniform or normal variates is our own, because std::uniform_real_distribution and
 // std::normal_distribution differ between the two libraries.
+#include "model/mt19937.hpp"
+
+#include <cstddef>
 #include <cstdint>
-#include <random>
 
 namespace groovenet {
 
@@ -20,7 +22,9 @@ class Rng {
   void seed(std::uint32_t seed) { engine_.seed(seed); has_spare_ = false; }
 
   // Uniform in [0, 1) with 24 random bits: exactly representable as float.
-  float uniform() { return float(engine_() >> 8) * (1.0f / 16777216.0f); }
+  float uniform() { return to_uniform(engine_()); }
+  // n uniforms, the same as n calls of uniform(), in one vectorised pass per run of the state.
+  void fill_uniform(float* out, std::size_t n);
 
   // Standard normal by the Box-Muller transform on two uniforms (the second value is kept).
   float normal();
@@ -29,7 +33,11 @@ class Rng {
   std::uint32_t below(std::uint32_t n);
 
  private:
-  std::mt19937 engine_;
+  // Through a signed int: the 24-bit value is exact either way, and int -> float is one vector
+  // instruction where uint32 -> float is not.
+  static float to_uniform(std::uint32_t bits) { return float(std::int32_t(bits >> 8)) * (1.0f / 16777216.0f); }
+
+  Mt19937 engine_;
   float spare_ = 0.0f;
   bool has_spare_ = false;
 };
