@@ -7,6 +7,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 using namespace groovenet;
@@ -79,5 +80,5 @@ TEST_CASE("Dancer kernels: the selected table is one of those the machine runs")
   const Table& chosen = selected();
   const bool known = &chosen == &portable() || &chosen == avx2_fma();
   CHECK(known);
-  MESSAGE("Dancer kernels in use: " << chosen.name);
+  MESSAGE("Dancer kernels in use: " << std::string(chosen.name));
 }
