@@ -18,19 +18,24 @@ const setupStart = performance.now();
 const dancer = new gn.Dancer(model, { gibbsIterations: gibbs, initNoise: 0.05, seed: 1 });
 const setupMs = performance.now() - setupStart;
 const contexts = Array.from({ length: frames }, (_, t) => benchContext(model.context, t));
-const perFrame = [];
+// Wall time, and the process's CPU time (user + system, as the native bench's std::clock): on a
+// shared machine the CPU time is the fairer figure for this single-threaded loop.
+const perFrame = [], perFrameCpu = [];
 for (let r = 0; r <= rounds; ++r) {
   dancer.historyView().set(benchHistory(model.visible, model.order));
   dancer.seedHistory();
-  const start = performance.now();
+  const start = performance.now(), cpuStart = process.cpuUsage();
   for (let t = 0; t < frames; ++t) {
     dancer.contextView().set(contexts[t]);
     dancer.step();
   }
+  const cpu = process.cpuUsage(cpuStart);
   if (r > 0) perFrame.push((performance.now() - start) / frames);
+  if (r > 0) perFrameCpu.push((cpu.user + cpu.system) / 1000 / frames);
 }
 perFrame.sort((a, b) => a - b);
+perFrameCpu.sort((a, b) => a - b);
 console.log(`WASM (node ${process.version}) Dancer D=${model.visible} H=${model.hidden} F=${model.factors} N=${model.order} K=${model.context}, ${gibbs} Gibbs: ` +
-  `median ${perFrame[perFrame.length >> 1].toFixed(4)} ms/frame over ${rounds} rounds of ${frames} frames (setup ${setupMs.toFixed(0)} ms)`);
+  `median ${perFrame[perFrame.length >> 1].toFixed(4)} ms/frame wall, ${perFrameCpu[perFrameCpu.length >> 1].toFixed(4)} ms/frame CPU over ${rounds} rounds of ${frames} frames (setup ${setupMs.toFixed(0)} ms)`);
 dancer.delete();
 model.delete();

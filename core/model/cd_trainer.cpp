@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numeric>
 #include <thread>
+#include <utility>
+#include <vector>
 
 namespace groovenet {
 

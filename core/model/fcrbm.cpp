@@ -3,6 +3,10 @@
 #include "model/rng.hpp"
 #include "util/error.hpp"
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace groovenet {
 
 void FcrbmDims::validate() const {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <thread>
+#include <vector>
 
 namespace {
 using namespace groovenet;
