@@ -120,9 +120,15 @@ const float* Performer::step(const float* descriptors) {
     beat_clock_->step(descriptors, raw_context_.data() + descriptor_dimension_);
     raw = raw_context_.data();
   }
+  double rate = 1.0;
+  if (warp_) {
+    rate = warp_->advance(beat_clock_->period_seconds());
+    // The model knows the period in model time (tempo_warp.hpp), as warped_take gave it.
+    raw_context_[Eigen::Index(descriptor_dimension_ + 1)] = float(double(raw_context_[Eigen::Index(descriptor_dimension_ + 1)]) * rate);
+  }
   context_normaliser_.apply(raw, context_.data(), kPerformerLimit);
   context_[context_normaliser_.dimension()] = 1.0f;
-  advance(warp_ ? warp_->advance(beat_clock_->period_seconds()) : 1.0, false, 0);
+  advance(rate, false, 0);
   return show();
 }
 

@@ -46,18 +46,21 @@ WarpedFrames warp_frames(const float* clock_periods, std::size_t stride, std::si
   TempoWarp warp(fps, settings);
   out.positions.reserve(std::size_t(double(frames) * settings.max_rate) + 2);
   out.made_at.reserve(out.positions.capacity());
+  out.rates.reserve(out.positions.capacity());
+  double rate = warp.advance(double(clock_periods[0]));  // real frame 0 makes model frame 0
   out.positions.push_back(0.0);
   out.made_at.push_back(0);
+  out.rates.push_back(rate);
   double phase = 0;
-  for (std::size_t t = 0; t < frames; ++t) {
-    const double rate = warp.advance(double(clock_periods[t * stride]));
-    if (t == 0) continue;  // real frame 0 made model frame 0
+  for (std::size_t t = 1; t < frames; ++t) {
+    rate = warp.advance(double(clock_periods[t * stride]));
     phase += rate;
     while (phase >= 1) {
       phase -= 1;
       // The accumulated rate reached the next whole frame phase / rate of a frame ago.
       out.positions.push_back(std::max(0.0, double(t) - phase / rate));
       out.made_at.push_back(t);
+      out.rates.push_back(rate);
     }
   }
   return out;

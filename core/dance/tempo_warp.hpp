@@ -8,7 +8,10 @@
 // model frames per output frame, so a faster song plays the same dance faster. The rate is
 // smoothed in the log domain (an octave slip of the clock does not jerk the dance) and
 // clamped, and training (warp_frames) walks each take through exactly the loop the Performer
-// runs, so both see the same time. Allocates nothing after construction.
+// runs, so both see the same time. The model is given the clock's period in model time
+// (period * rate, the reference once the rate has settled), not in seconds: a song played 10%
+// faster then reaches the model as the same context at the same model times, and the model
+// cannot tell the two apart. Allocates nothing after construction.
 #include <cstddef>
 #include <vector>
 
@@ -45,6 +48,7 @@ class TempoWarp {
 struct WarpedFrames {
   std::vector<double> positions;     // real frame index of each model frame (fractional)
   std::vector<std::size_t> made_at;  // the real frame whose step made it
+  std::vector<double> rates;         // the rate at that frame
 };
 // clock_periods[t * stride] is the beat clock's period at real frame t, for t < frames.
 WarpedFrames warp_frames(const float* clock_periods, std::size_t stride, std::size_t frames, double fps,

@@ -21,8 +21,11 @@ DanceTake warped_take(const DanceTake& take, std::size_t period_column, double f
   // Frame times stay the model's own: velocities come out per second of model time.
   out.motion = motion::resample_at(take.motion, warped.positions, take.motion.frame_time);
   out.descriptors.resize(warped.made_at.size() * width);
-  for (std::size_t k = 0; k < warped.made_at.size(); ++k)
-    std::copy_n(take.descriptors.data() + warped.made_at[k] * width, width, out.descriptors.data() + k * width);
+  for (std::size_t k = 0; k < warped.made_at.size(); ++k) {
+    float* row = out.descriptors.data() + k * width;
+    std::copy_n(take.descriptors.data() + warped.made_at[k] * width, width, row);
+    row[period_column] = float(double(row[period_column]) * warped.rates[k]);  // the period in model time
+  }
   return out;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // A training take in model time (tempo_warp.hpp): its motion resampled where the Performer's
 // stepping loop would make each model frame, and each model frame given the context of the
-// output frame that made it. Training a tempo-warped model on these takes makes it see time
+// output frame that made it, with the clock's period in model time (tempo_warp.hpp). Training a tempo-warped model on these takes makes it see time
 // exactly as it will while it dances.
 #include "dance/tempo_warp.hpp"
 #include "dance/training_set.hpp"

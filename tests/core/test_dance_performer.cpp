@@ -259,6 +259,8 @@ TEST_CASE("a warped take is the take in model time: more frames for a fast beat,
   CHECK(warped.motion.frames.rows() == 1 + 148);  // 1 + floor(119 * 1.25)
   CHECK(warped.descriptors.size() == std::size_t(warped.motion.frames.rows()) * t.descriptor_dimension);
   CHECK(warped.motion.frame_time == t.motion.frame_time);
+  // The model reads the clock's period in model time: the reference, once the rate settled.
+  CHECK(warped.descriptors[100 * t.descriptor_dimension + period_column] == doctest::Approx(0.55).epsilon(1e-5));
   // The walker covers 20 cm per second of music; a model second is 1/1.25 of one.
   const dance::TrainingSet set = dance::build_training_set({warped}, {}, 4);
   const motion::FeatureClip clip = set.motion_block.representation.encode(warped.motion);

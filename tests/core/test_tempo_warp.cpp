@@ -114,6 +114,7 @@ TEST_CASE("warped frames: one per output frame at the reference tempo, rate per 
   for (std::size_t k = 0; k < 100; ++k) {
     CHECK(identity.positions[k] == doctest::Approx(double(k)));
     CHECK(identity.made_at[k] == k);
+    CHECK(identity.rates[k] == doctest::Approx(1.0));
   }
   const dance::WarpedFrames quick = dance::warp_frames(faster.data(), 1, faster.size(), kFps, settings);
   CHECK(quick.positions.size() == 1 + std::size_t(std::floor(99 * 1.25 + 1e-9)));  // 1.25 model frames per frame
