@@ -98,21 +98,27 @@ std::vector<Table> tables(const EvaluationReport& report) {
                       {{"real motion, its own song", std::to_string(c.own_matches) + " / " + std::to_string(c.takes), fixed(c.own_beat_align, 3)},
                        {"real motion, another take's song", std::to_string(c.other_matches) + " / " + std::to_string(c.takes), fixed(c.other_beat_align, 3)}}});
 
-  Table tempo{"Tempo following when the song is played faster or slower (follows: within 3% of the unchanged period / factor)",
-              {"song", "tempo factor", "music period (s)", "changed", "motion period (s)", "changed", "expected", "follows"},
+  Table tempo{"Tempo following when the song is played faster or slower (peak rule: the motion's dominant period within 3% of the "
+              "unchanged one / factor; whole autocorrelation: the motion's fitted tempo ratio within 3% of the factor)",
+              {"song", "tempo factor", "music period (s)", "changed", "motion period (s)", "changed", "expected", "follows (peak rule)",
+               "motion tempo ratio (fit r)", "follows (whole autocorrelation)"},
               {}};
-  int follows = 0, changes = 0;
+  int follows = 0, ratio_follows = 0, changes = 0;
   for (const SongReport& song : report.songs) {
     const double motion = song.conditions.at("model").motion_period.period_s;
     for (const TempoChange& c : song.tempo_changes) {
       const bool ok = follows_tempo(c.motion_period_s, motion, c.factor);
+      const bool ratio_ok = c.motion_ratio > 0 && std::abs(c.motion_ratio - c.factor) <= 0.03 * c.factor;
       follows += ok ? 1 : 0;
+      ratio_follows += ratio_ok ? 1 : 0;
       ++changes;
       tempo.rows.push_back({song.name, fixed(c.factor, 2), fixed(song.music_period_s, 3), fixed(c.music_period_s, 3), fixed(motion, 3),
-                            fixed(c.motion_period_s, 3), fixed(motion / c.factor, 3), ok ? "yes" : "no"});
+                            fixed(c.motion_period_s, 3), fixed(motion / c.factor, 3), ok ? "yes" : "no",
+                            fixed(c.motion_ratio, 3) + " (" + fixed(c.motion_ratio_fit, 2) + ")", ratio_ok ? "yes" : "no"});
     }
   }
-  tempo.title += ": " + std::to_string(follows) + " of " + std::to_string(changes);
+  tempo.title += ": peak rule " + std::to_string(follows) + " of " + std::to_string(changes) + ", whole autocorrelation " +
+                 std::to_string(ratio_follows) + " of " + std::to_string(changes);
   out.push_back(tempo);
 
   // The beat clock's own tempo, for a model that has one: whether a miss is the clock's or the dance's.
@@ -231,6 +237,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
     for (const auto& [name, m] : song.conditions) s["conditions"][name] = clip_json(m);
     for (const TempoChange& c : song.tempo_changes)
       s["tempo_changes"].push_back({{"factor", c.factor}, {"music_period_s", c.music_period_s}, {"motion_period_s", c.motion_period_s},
+                                    {"motion_tempo_ratio", c.motion_ratio}, {"motion_tempo_ratio_fit", c.motion_ratio_fit},
                                      {"clock_period_s", c.clock_period_s}});
     j["songs"].push_back(s);
   }

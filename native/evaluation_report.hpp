@@ -15,6 +15,9 @@ struct TempoChange {
   double music_period_s = 0;    // of the changed song
   double motion_period_s = 0;   // of the dance to it
   double clock_period_s = 0;    // median period of the model's beat clock (0: none)
+  // How much faster the dance moved than to the unchanged song, from the whole autocorrelation
+  // of its kinematic envelope (metrics::tempo_ratio), and how well that fit.
+  double motion_ratio = 0, motion_ratio_fit = 0;
 };
 
 struct SongReport {

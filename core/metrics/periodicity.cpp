@@ -97,6 +97,49 @@ Periodicity dominant_period(const std::vector<double>& signal, double fps, doubl
   return dominant_peak(r.data(), min_lag, max_lag, fps);
 }
 
+TempoRatio tempo_ratio(const std::vector<double>& reference, const std::vector<double>& changed, double fps, double min_period_s,
+                       double max_period_s, double min_ratio, double max_ratio) {
+  if (!(fps > 0) || !(min_period_s > 0) || !(max_period_s > min_period_s) || !(min_ratio > 0) || !(max_ratio > min_ratio))
+    throw Error("tempo ratio: invalid periods or ratios");
+  const auto min_lag = std::size_t(std::max(1.0, std::floor(min_period_s * fps)));
+  const auto max_lag = std::size_t(std::ceil(max_period_s * fps));
+  const auto reference_lags = std::size_t(std::ceil(double(max_lag) * max_ratio)) + 1;
+  if (changed.size() < max_lag + 2 || reference.size() < reference_lags + 2) return {};
+  const std::vector<double> r_changed = autocorrelation(changed, max_lag), r_reference = autocorrelation(reference, reference_lags);
+  const std::size_t n = max_lag - min_lag + 1;
+  std::vector<double> scaled(n);
+  TempoRatio best;
+  best.correlation = -2;
+  const auto steps = std::size_t(std::lround((max_ratio - min_ratio) / 0.001));
+  for (std::size_t i = 0; i <= steps; ++i) {
+    const double s = min_ratio + double(i) * 0.001;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double lag = s * double(min_lag + k);
+      const auto base = std::size_t(lag);
+      const double fraction = lag - double(base);
+      scaled[k] = r_reference[base] + fraction * (r_reference[std::min(base + 1, reference_lags)] - r_reference[base]);
+    }
+    // Pearson correlation of r_changed[min_lag..max_lag] with scaled.
+    double mean_a = 0, mean_b = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      mean_a += r_changed[min_lag + k];
+      mean_b += scaled[k];
+    }
+    mean_a /= double(n);
+    mean_b /= double(n);
+    double ab = 0, aa = 0, bb = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double a = r_changed[min_lag + k] - mean_a, b = scaled[k] - mean_b;
+      ab += a * b;
+      aa += a * a;
+      bb += b * b;
+    }
+    const double correlation = aa > 0 && bb > 0 ? ab / std::sqrt(aa * bb) : 0.0;
+    if (correlation > best.correlation) best = {s, correlation};
+  }
+  return best;
+}
+
 bool period_matches(double period, double reference, double tolerance) {
   if (period <= 0 || reference <= 0) return false;
   for (double factor : {0.5, 1.0, 2.0}) {

@@ -36,6 +36,20 @@ Periodicity dominant_peak(const double* r, std::size_t min_lag, std::size_t max_
 Periodicity preferred_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps, double prior_period_s,
                            double prior_octaves);
 
+// How much faster `changed` moves than `reference` (both sampled at fps): the factor s in
+// [min_ratio, max_ratio] for which the changed signal's autocorrelation best matches the
+// reference's read at s times the lag, r_changed(tau) ~ r_reference(s * tau), over lags in
+// [min_period_s, max_period_s] (Pearson correlation across the lags; a grid of 0.1% steps).
+// It weighs every periodicity and every time scale of the signal at once, so for weakly
+// periodic motion, whose dominant peak can jump to another multiple of the beat, it still
+// measures how the whole motion's timing changed. ratio is 0 when a signal is too short.
+struct TempoRatio {
+  double ratio = 0;
+  double correlation = 0;  // of the best match
+};
+TempoRatio tempo_ratio(const std::vector<double>& reference, const std::vector<double>& changed, double fps, double min_period_s,
+                       double max_period_s, double min_ratio = 0.8, double max_ratio = 1.25);
+
 // True when period is within relative tolerance of one half, one or two times reference.
 bool period_matches(double period, double reference, double tolerance = 0.05);
 

@@ -16,6 +16,7 @@
 #include "evaluation_report.hpp"
 #include "metrics/dance_evaluation.hpp"
 #include "metrics/beat_alignment.hpp"
+#include "metrics/periodicity.hpp"
 #include "metrics/kinetic_features.hpp"
 #include "model_io.hpp"
 #include "motion/kinematics.hpp"
@@ -279,6 +280,11 @@ void run_eval(const EvalOptions& options) {
       change.music_period_s = stretched.music.period.period_s;
       change.motion_period_s = metrics::measure_clip(dance.view(), stretched.music, feet, reference).motion_period.period_s;
       change.clock_period_s = dance.clock_period_s;
+      const metrics::TempoRatio ratio = metrics::tempo_ratio(metrics::kinematic_envelope(model.view()),
+                                                             metrics::kinematic_envelope(dance.view()), fps, metrics::kMinPeriodS,
+                                                             metrics::kMaxPeriodS);
+      change.motion_ratio = ratio.ratio;
+      change.motion_ratio_fit = ratio.correlation;
       row.tempo_changes.push_back(change);
     }
     report.songs.push_back(std::move(row));

@@ -85,3 +85,35 @@ TEST_CASE("beat tracker finds 120 BPM pulses in a noisy onset envelope") {
     CHECK(std::abs(phase) < 1.5 / fps);
   }
 }
+
+TEST_CASE("tempo ratio: the same weakly periodic signal played 10% faster reads 1.1, itself 1.0") {
+  // 120 s at 25 fps of smoothed pseudo-random motion energy with a faint 0.9 s pulse: its
+  // dominant peak is weak, but the whole autocorrelation scales with the tempo.
+  const double fps = 25;
+  std::uint32_t state = 12345;
+  auto noise = [&] {
+    state = state * 1664525u + 1013904223u;
+    return double(state >> 8) / double(1u << 24) - 0.5;
+  };
+  std::vector<double> base(3600), smooth = {0.0};
+  for (std::size_t t = 0; t < base.size(); ++t) {
+    smooth[0] += 0.3 * (noise() - smooth[0]);
+    base[t] = smooth[0] + 0.05 * std::sin(2 * 3.14159265358979 * double(t) / (0.9 * fps));
+  }
+  auto played = [&](double factor) {  // the signal `factor` times as fast: x(factor * t)
+    std::vector<double> out(std::size_t(double(base.size() - 1) / factor));
+    for (std::size_t t = 0; t < out.size(); ++t) {
+      const double at = double(t) * factor;
+      const auto i = std::size_t(at);
+      out[t] = base[i] + (at - double(i)) * (base[std::min(i + 1, base.size() - 1)] - base[i]);
+    }
+    return out;
+  };
+  const TempoRatio same = tempo_ratio(base, base, fps, 0.25, 3.0);
+  CHECK(same.ratio == doctest::Approx(1.0).epsilon(0.002));
+  CHECK(same.correlation == doctest::Approx(1.0).epsilon(1e-6));
+  CHECK(tempo_ratio(base, played(1.1), fps, 0.25, 3.0).ratio == doctest::Approx(1.1).epsilon(0.01));
+  CHECK(tempo_ratio(base, played(0.9), fps, 0.25, 3.0).ratio == doctest::Approx(0.9).epsilon(0.01));
+  CHECK(tempo_ratio(base, std::vector<double>(10, 1.0), fps, 0.25, 3.0).ratio == 0.0);  // too short
+  CHECK_THROWS(tempo_ratio(base, base, fps, 0.25, 3.0, 1.2, 1.1));
+}
