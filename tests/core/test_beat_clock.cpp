@@ -2,6 +2,7 @@
 #include "dance/beat_clock.hpp"
 
 #include "allocation_counter.hpp"
+#include "click_descriptors.hpp"
 
 #include <doctest/doctest.h>
 
@@ -12,22 +13,10 @@ using groovenet::DescriptorConfig;
 using groovenet::dance::BeatClock;
 namespace layout = groovenet::descriptor_index;
 
+using groovenet::testing::click_descriptors;
+
 namespace {
 constexpr double kFps = 25.0;
-
-// Descriptor frames of a click track: every Bark band jumps from quiet to loud for one frame
-// on every beat. A beat every period_frames frames, the first at frame `first`.
-std::vector<float> click_track(std::size_t frames, double period_frames, double first) {
-  const std::size_t dimension = DescriptorConfig::size();
-  std::vector<float> descriptors(frames * dimension, 0.0f);
-  for (std::size_t t = 0; t < frames; ++t)
-    for (std::size_t b = 0; b < layout::kBarkBands; ++b) descriptors[t * dimension + layout::kBark + b] = 1e-4f;
-  for (double beat = first; beat < double(frames); beat += period_frames) {
-    const auto t = std::size_t(std::lround(beat));
-    for (std::size_t b = 0; b < layout::kBarkBands; ++b) descriptors[t * dimension + layout::kBark + b] = 1.0f;
-  }
-  return descriptors;
-}
 }  // namespace
 
 TEST_CASE("the beat clock finds a click track's period and is at phase 0 on its beats") {
@@ -35,7 +24,7 @@ TEST_CASE("the beat clock finds a click track's period and is at phase 0 on its 
   for (double period_s : {0.48, 0.6, 0.8}) {
     CAPTURE(period_s);
     const double period_frames = period_s * kFps;
-    const std::vector<float> descriptors = click_track(750, period_frames, 3.0);
+    const std::vector<float> descriptors = click_descriptors(750, period_frames, 3.0);
     BeatClock clock(kFps, dimension);
     float out[BeatClock::kOutputs];
     std::vector<double> phase_errors;
@@ -60,7 +49,7 @@ TEST_CASE("the beat clock finds a click track's period and is at phase 0 on its 
 
 TEST_CASE("the beat clock follows a tempo change") {
   const std::size_t dimension = DescriptorConfig::size();
-  std::vector<float> slow = click_track(500, 15.0, 0.0), fast = click_track(500, 12.0, 0.0);
+  std::vector<float> slow = click_descriptors(500, 15.0, 0.0), fast = click_descriptors(500, 12.0, 0.0);
   BeatClock clock(kFps, dimension);
   float out[BeatClock::kOutputs];
   for (std::size_t t = 0; t < 500; ++t) clock.step(slow.data() + t * dimension, out);
@@ -74,7 +63,7 @@ TEST_CASE("the beat clock follows a tempo change") {
 
 TEST_CASE("the beat clock is causal, survives non-finite bands and allocates nothing per frame") {
   const std::size_t dimension = DescriptorConfig::size();
-  std::vector<float> descriptors = click_track(300, 14.0, 2.0);
+  std::vector<float> descriptors = click_descriptors(300, 14.0, 2.0);
   const std::vector<float> whole = groovenet::dance::with_beat_clock(descriptors, dimension, kFps);
   REQUIRE(whole.size() == 300 * (dimension + BeatClock::kOutputs));
   // The first 200 frames' clock values do not depend on what comes after them.

@@ -9,6 +9,7 @@
 #include "util/error.hpp"
 
 #include "allocation_counter.hpp"
+#include "click_descriptors.hpp"
 
 #include <doctest/doctest.h>
 
@@ -69,6 +70,24 @@ ModelFile model_for(const dance::TrainingSet& set, int order) {
   file.metadata.motion = set.motion;
   file.metadata.audio = set.audio;
   file.metadata.skeleton = dance::motion_block_to_json(set.motion_block);
+  return file;
+}
+
+// A random beat-clock model on the walker takes, whose context has the clock's values computed
+// with `clock` (a tempo prior, or the defaults).
+ModelFile beat_clock_model(int order, const dance::BeatClockSettings& clock) {
+  std::vector<dance::DanceTake> takes = {take("a", 120, 1.0), take("b", 90, 2.0)};
+  for (dance::DanceTake& t : takes) {
+    t.descriptors = dance::with_beat_clock(t.descriptors, t.descriptor_dimension, 25.0, clock);
+    t.descriptor_dimension += dance::BeatClock::kOutputs;
+  }
+  ModelFile file = model_for(dance::build_training_set(takes, {}, order), order);
+  file.model = Fcrbm::initialised({file.model.dims.visible, 16, 12, 12, 12, order,
+                                   int(DescriptorConfig::size() + dance::BeatClock::kOutputs) + 1, 0},
+                                  7, 0.05f);
+  DescriptorConfig config;
+  config.fps = 25;
+  dance::store_descriptor_config(config, file, true);
   return file;
 }
 }  // namespace
@@ -182,19 +201,9 @@ TEST_CASE("performer: output smoothing low-passes what is shown and leaves the m
 
 TEST_CASE("performer: a beat-clock model takes the extractor's frames and computes the clock's context itself") {
   const int order = 4;
-  std::vector<dance::DanceTake> takes = {take("a", 120, 1.0), take("b", 90, 2.0)};
-  for (dance::DanceTake& t : takes) {
-    t.descriptors = dance::with_beat_clock(t.descriptors, t.descriptor_dimension, 25.0);
-    t.descriptor_dimension += dance::BeatClock::kOutputs;
-  }
-  const dance::TrainingSet set = dance::build_training_set(takes, {}, order);
-  ModelFile file = model_for(set, order);
-  file.model = Fcrbm::initialised({file.model.dims.visible, 16, 12, 12, 12, order,
-                                   int(DescriptorConfig::size() + dance::BeatClock::kOutputs) + 1, 0},
-                                  7, 0.05f);
+  ModelFile file = beat_clock_model(order, {});
   DescriptorConfig config;
   config.fps = 25;
-  dance::store_descriptor_config(config, file, true);
   CHECK(dance::uses_beat_clock(file));
   CHECK(file.metadata.descriptor_layout[DescriptorConfig::size()] == "onset_strength");
   CHECK(dance::descriptor_config_for(file, "clock.gnm").fps == 25.0);
@@ -274,19 +283,7 @@ TEST_CASE("performer: a tempo-warped model dances 10% faster to the same clicks 
   const int order = 4;
   dance::BeatClockSettings clock;
   clock.tempo_prior_seconds = 0.55;
-  std::vector<dance::DanceTake> takes = {take("a", 120, 1.0), take("b", 90, 2.0)};
-  for (dance::DanceTake& t : takes) {
-    t.descriptors = dance::with_beat_clock(t.descriptors, t.descriptor_dimension, 25.0, clock);
-    t.descriptor_dimension += dance::BeatClock::kOutputs;
-  }
-  const dance::TrainingSet set = dance::build_training_set(takes, {}, order);
-  ModelFile file = model_for(set, order);
-  file.model = Fcrbm::initialised({file.model.dims.visible, 16, 12, 12, 12, order,
-                                   int(DescriptorConfig::size() + dance::BeatClock::kOutputs) + 1, 0},
-                                  7, 0.05f);
-  DescriptorConfig config;
-  config.fps = 25;
-  dance::store_descriptor_config(config, file, true);
+  ModelFile file = beat_clock_model(order, clock);
   dance::store_beat_clock_settings(clock, file);
   dance::store_tempo_warp(dance::TempoWarpSettings{}, file);
   dance::Performer performer(file, "warp.gnm");
@@ -295,12 +292,7 @@ TEST_CASE("performer: a tempo-warped model dances 10% faster to the same clicks 
   // Clicks every 0.5 s, then the same 10% faster: the median rate follows by 1.1.
   auto median_rate = [&](double period_s) {
     const std::size_t dimension = DescriptorConfig::size(), frames = 750;
-    std::vector<float> d(frames * dimension, 0.0f);
-    for (std::size_t f = 0; f < frames; ++f)
-      for (std::size_t b = 0; b < descriptor_index::kBarkBands; ++b) d[f * dimension + descriptor_index::kBark + b] = 1e-4f;
-    for (double beat = 2; beat < double(frames); beat += period_s * 25)
-      for (std::size_t b = 0; b < descriptor_index::kBarkBands; ++b)
-        d[std::size_t(std::lround(beat)) * dimension + descriptor_index::kBark + b] = 1.0f;
+    const std::vector<float> d = groovenet::testing::click_descriptors(frames, period_s * 25, 2.0);
     performer.reset();
     std::vector<double> rates;
     std::size_t allocations = 0;

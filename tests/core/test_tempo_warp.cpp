@@ -10,6 +10,7 @@
 #include "util/error.hpp"
 
 #include "allocation_counter.hpp"
+#include "click_descriptors.hpp"
 
 #include <doctest/doctest.h>
 
@@ -17,7 +18,7 @@
 #include <vector>
 
 using namespace groovenet;
-namespace layout = groovenet::descriptor_index;
+using groovenet::testing::click_descriptors;
 
 namespace {
 constexpr double kFps = 25.0;
@@ -29,17 +30,6 @@ std::vector<double> bumps(std::size_t max_lag, const std::vector<std::pair<doubl
   for (std::size_t lag = 0; lag < r.size(); ++lag)
     for (const auto& [at, height] : peaks) r[lag] += height * std::exp(-0.5 * std::pow((double(lag) - at) / 1.5, 2));
   return r;
-}
-
-// Descriptor frames of a click track (every Bark band loud for one frame on each beat).
-std::vector<float> clicks(std::size_t frames, double period_frames) {
-  const std::size_t dimension = DescriptorConfig::size();
-  std::vector<float> d(frames * dimension, 0.0f);
-  for (std::size_t t = 0; t < frames; ++t)
-    for (std::size_t b = 0; b < layout::kBarkBands; ++b) d[t * dimension + layout::kBark + b] = 1e-4f;
-  for (double beat = 2; beat < double(frames); beat += period_frames)
-    for (std::size_t b = 0; b < layout::kBarkBands; ++b) d[std::size_t(std::lround(beat)) * dimension + layout::kBark + b] = 1.0f;
-  return d;
 }
 
 double median_clock_period(const std::vector<float>& descriptors, const dance::BeatClockSettings& settings) {
@@ -77,9 +67,10 @@ TEST_CASE("with a tempo prior the beat clock holds one metrical level when the t
   dance::BeatClockSettings prior;
   prior.tempo_prior_seconds = 0.55;
   const double base = 0.32 * kFps;
-  CHECK(median_clock_period(clicks(750, base), {}) == doctest::Approx(0.32).epsilon(0.03));
-  const double slow = median_clock_period(clicks(750, base), prior), faster = median_clock_period(clicks(750, base / 1.1), prior),
-               slower = median_clock_period(clicks(750, base / 0.9), prior);
+  CHECK(median_clock_period(click_descriptors(750, base, 2.0), {}) == doctest::Approx(0.32).epsilon(0.03));
+  const double slow = median_clock_period(click_descriptors(750, base, 2.0), prior),
+               faster = median_clock_period(click_descriptors(750, base / 1.1, 2.0), prior),
+               slower = median_clock_period(click_descriptors(750, base / 0.9, 2.0), prior);
   CHECK(slow == doctest::Approx(0.64).epsilon(0.03));
   CHECK(slow / faster == doctest::Approx(1.1).epsilon(0.03));
   CHECK(slow / slower == doctest::Approx(0.9).epsilon(0.03));
