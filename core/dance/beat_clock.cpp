@@ -131,7 +131,7 @@ void BeatClock::step(const float* descriptors, float* out) {
   phase_ = phase - std::floor(phase);
 
   out[0] = float(onset);
-  out[1] = float(period_frames_ / fps_);
+  out[kPeriodOutput] = float(period_frames_ / fps_);
   out[2] = float(std::sin(kTwoPi * phase_));
   out[3] = float(std::cos(kTwoPi * phase_));
 }

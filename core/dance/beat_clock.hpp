@@ -37,6 +37,7 @@ struct BeatClockSettings {
 class BeatClock {
  public:
   static constexpr std::size_t kOutputs = 4;
+  static constexpr std::size_t kPeriodOutput = 1;  // where beat_period is among the outputs
   static std::vector<std::string> names();  // onset_strength, beat_period, beat_phase.sin, beat_phase.cos
 
   // fps: descriptor frames per second. descriptor_dimension: values per extractor frame (the

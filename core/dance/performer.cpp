@@ -124,7 +124,8 @@ const float* Performer::step(const float* descriptors) {
   if (warp_) {
     rate = warp_->advance(beat_clock_->period_seconds());
     // The model knows the period in model time (tempo_warp.hpp), as warped_take gave it.
-    raw_context_[Eigen::Index(descriptor_dimension_ + 1)] = float(double(raw_context_[Eigen::Index(descriptor_dimension_ + 1)]) * rate);
+    float& period = raw_context_[Eigen::Index(descriptor_dimension_ + BeatClock::kPeriodOutput)];
+    period = float(double(period) * rate);
   }
   context_normaliser_.apply(raw, context_.data(), kPerformerLimit);
   context_[context_normaliser_.dimension()] = 1.0f;

@@ -252,7 +252,9 @@ void run_eval(const EvalOptions& options) {
       row.conditions["real motion"] = measure(real);
       curve("real motion: kinematic envelope", metrics::kinematic_envelope(real.view()), fps);
     }
-    curve("model: kinematic envelope", metrics::kinematic_envelope(model.view()), fps);
+    // Also the reference of the tempo-change test below.
+    const std::vector<double> model_envelope = metrics::kinematic_envelope(model.view());
+    curve("model: kinematic envelope", model_envelope, fps);
     // The real motion of another take with motion, set against this song.
     for (std::size_t k = 1; k < songs.size(); ++k) {
       const Song& donor = songs[(i + k) % songs.size()];
@@ -280,9 +282,8 @@ void run_eval(const EvalOptions& options) {
       change.music_period_s = stretched.music.period.period_s;
       change.motion_period_s = metrics::measure_clip(dance.view(), stretched.music, feet, reference).motion_period.period_s;
       change.clock_period_s = dance.clock_period_s;
-      const metrics::TempoRatio ratio = metrics::tempo_ratio(metrics::kinematic_envelope(model.view()),
-                                                             metrics::kinematic_envelope(dance.view()), fps, metrics::kMinPeriodS,
-                                                             metrics::kMaxPeriodS);
+      const metrics::TempoRatio ratio =
+          metrics::tempo_ratio(model_envelope, metrics::kinematic_envelope(dance.view()), fps, metrics::kMinPeriodS, metrics::kMaxPeriodS);
       change.motion_ratio = ratio.ratio;
       change.motion_ratio_fit = ratio.correlation;
       row.tempo_changes.push_back(change);

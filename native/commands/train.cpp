@@ -80,7 +80,7 @@ void run_train(const TrainCommandOptions& options) {
     // The clock runs over each take from its first frame, as the Performer runs it over a song.
     for (auto* list : {&takes.train, &takes.validation})
       for (dance::DanceTake& take : *list) {
-        const std::size_t period_column = take.descriptor_dimension + 1;  // BeatClock::names(): onset, period, sin, cos
+        const std::size_t period_column = take.descriptor_dimension + dance::BeatClock::kPeriodOutput;
         take.descriptors = dance::with_beat_clock(take.descriptors, take.descriptor_dimension, descriptors.fps, options.clock);
         take.descriptor_dimension += dance::BeatClock::kOutputs;
         if (options.tempo_warp_reference_s > 0) take = dance::warped_take(take, period_column, descriptors.fps, warp);

@@ -260,7 +260,7 @@ TEST_CASE("floor keeping turns a dancer who walks straight on back in at the edg
 TEST_CASE("a warped take is the take in model time: more frames for a fast beat, velocities per model second") {
   dance::DanceTake t = take("a", 120, 1.0);
   t.descriptors = dance::with_beat_clock(t.descriptors, t.descriptor_dimension, 25.0);
-  const std::size_t period_column = t.descriptor_dimension + 1;
+  const std::size_t period_column = t.descriptor_dimension + dance::BeatClock::kPeriodOutput;
   t.descriptor_dimension += dance::BeatClock::kOutputs;
   for (int f = 0; f < 120; ++f) t.descriptors[std::size_t(f) * t.descriptor_dimension + period_column] = 0.44f;  // a beat 1.25x the reference's
   dance::TempoWarpSettings settings;  // reference 0.55 s
