@@ -6,6 +6,7 @@
 #include "audio/descriptor_config.hpp"
 #include "commands.hpp"
 #include "dance/beat_clock.hpp"
+#include "dance/context_pca.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/model_timing.hpp"
 #include "dance/warped_take.hpp"
@@ -52,6 +53,7 @@ struct TrainCommandOptions {
   bool no_cache = false;
   int validation_iterations = 10;
   float init_scale = 0.01f;
+  int context_pca = -1;  // principal components the descriptors are reduced to (-1: all descriptors)
 };
 
 std::string bar(int done, int total) {
@@ -97,6 +99,18 @@ void run_train(const TrainCommandOptions& options) {
   FcrbmDims dims = options.dims;
   dims.visible = int(set.motion_block.representation.dimension());
   dims.context = int(DescriptorConfig::size() + (options.beat_clock ? dance::BeatClock::kOutputs : 0)) + 1;  // and the constant unit
+  // The sequences the FCRBM trains on: the training set's, or with the descriptors reduced to
+  // their principal components (the model is unfolded onto the full context when it is saved).
+  std::vector<TrainingSequence> train_sequences = set.train, validation_sequences = set.validation;
+  dance::ContextProjection projection;
+  if (options.context_pca >= 0) {
+    projection = dance::fit_context_pca(set.train, int(DescriptorConfig::size()), options.context_pca);
+    train_sequences = dance::project_contexts(set.train, projection);
+    validation_sequences = dance::project_contexts(set.validation, projection);
+    dims.context = int(projection.q.rows());
+    std::fprintf(stderr, "train: context PCA, %d of %zu descriptors' components carry %.1f%% of their variance; context %d units\n",
+                 options.context_pca, DescriptorConfig::size(), 100 * projection.explained_fraction, dims.context);
+  }
   TrainingOptions training = options.training;
   training.context_noise_dims = dims.context - 1;  // never the constant unit
   std::fprintf(stderr, "train: %zu training takes (%zu frames), %zu validation takes (%zu frames); D=%d K=%d H=%d F=%d N=%d\n",
@@ -117,6 +131,9 @@ void run_train(const TrainCommandOptions& options) {
                               {"tempo_augmentation", options.tempo_factors},
                               {"speed_augmentation", options.speed_factors},
                               {"groovenet_version", version()}};
+  if (options.context_pca >= 0) {
+    file.metadata.provenance["context_pca"] = {{"components", options.context_pca}, {"explained_fraction", projection.explained_fraction}};
+  }
   dance::store_descriptor_config(descriptors, file, options.beat_clock);
   if (options.beat_clock) dance::store_beat_clock_settings(options.clock, file);
   if (options.tempo_warp_reference_s > 0) dance::store_tempo_warp(warp, file);
@@ -125,7 +142,7 @@ void run_train(const TrainCommandOptions& options) {
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
   if (options.init_autoregressive) {
     const AutoregressiveOptions& ar = options.autoregressive;
-    const AutoregressiveFit fit = initialise_autoregressive(file.model, set.train, dims.context - 1, ar);
+    const AutoregressiveFit fit = initialise_autoregressive(file.model, train_sequences, dims.context - 1, ar);
     std::fprintf(stderr, "train: autoregressive start, rank %d (context %d), one-step MSE on the training frames %.4f\n", fit.rank,
                  fit.context_rank, fit.one_step_mse);
     file.metadata.provenance["autoregressive_init"] = {{"past_ridge", ar.past_ridge},   {"context_ridge", ar.context_ridge},
@@ -134,7 +151,7 @@ void run_train(const TrainCommandOptions& options) {
   }
 
   nlohmann::json curve = nlohmann::json::array();
-  CdTrainer trainer(file.model, set.train, training);
+  CdTrainer trainer(file.model, train_sequences, training);
   if (fs::exists(checkpoint)) {
     ModelFile saved = load_model_file(checkpoint);
     if (!(saved.model.dims == dims) || !saved.training) {
@@ -150,8 +167,9 @@ void run_train(const TrainCommandOptions& options) {
   while (trainer.epoch() < epochs) {
     const auto epoch_started = std::chrono::steady_clock::now();
     const EpochReport report = trainer.run_epoch();
-    const ValidationReport train_check = evaluate(file.model, {set.train.front()}, options.validation_iterations);
-    const ValidationReport validation = set.validation.empty() ? ValidationReport{} : evaluate(file.model, set.validation, options.validation_iterations);
+    const ValidationReport train_check = evaluate(file.model, {train_sequences.front()}, options.validation_iterations);
+    const ValidationReport validation =
+        validation_sequences.empty() ? ValidationReport{} : evaluate(file.model, validation_sequences, options.validation_iterations);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - epoch_started).count();
     curve.push_back({{"epoch", report.epoch},
                      {"reconstruction_mse", report.reconstruction_mse},
@@ -174,6 +192,7 @@ void run_train(const TrainCommandOptions& options) {
   file.metadata.provenance["training"] = training_options_to_json(training);
   file.metadata.provenance["init_scale"] = options.init_scale;
   file.metadata.provenance["dims"] = {{"hidden", dims.hidden}, {"factors", dims.factors}, {"order", dims.order}, {"visible", dims.visible}, {"context", dims.context}};
+  if (options.context_pca >= 0) file.model = dance::unfold_context_weights(file.model, projection);
   save_model_file(options.output, file);
 
   std::vector<ChartSeries> series(4);
@@ -259,6 +278,10 @@ void register_train(CLI::App& app) {
   command->add_option("--tempo-warp", options->tempo_warp_reference_s,
                       "train and dance in model time where a beat lasts this many seconds (dance/tempo_warp.hpp; 0: off)")
       ->check(CLI::Range(0.0, 3.0))
+      ->capture_default_str();
+  command->add_option("--context-pca", options->context_pca,
+                      "reduce the descriptors to this many whitened principal components (dance/context_pca.hpp; -1: all)")
+      ->check(CLI::Range(-1, int(DescriptorConfig::size())))
       ->capture_default_str();
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
   command->callback([options] { run_train(*options); });
