@@ -2,6 +2,7 @@
 
 #include "util/error.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -78,17 +79,46 @@ std::vector<TrainingSequence> project_contexts(const std::vector<TrainingSequenc
   return out;
 }
 
-Fcrbm unfold_context_weights(const Fcrbm& reduced, const ContextProjection& projection) {
-  if (reduced.dims.context != projection.q.rows()) {
-    throw Error("context PCA: the model has " + std::to_string(reduced.dims.context) + " context units, the projection makes " + std::to_string(projection.q.rows()));
+namespace {
+void check_context_rows(Eigen::Index rows, Eigen::Index expected, const std::string& what) {
+  if (rows != expected) {
+    throw Error("context PCA: " + what + " has " + std::to_string(rows) + " context units, the projection " + std::to_string(expected));
   }
-  if (reduced.dims.label_mode()) throw Error("context PCA: a label-mode model has no descriptor context");
-  Fcrbm full = reduced;
+}
+
+template <class Map>
+FcrbmParams map_context_weights(const FcrbmParams& in, Map&& map) {
+  FcrbmParams out = in;
+  out.Wy = map(in.Wy);
+  out.Ay = map(in.Ay);
+  out.By = map(in.By);
+  return out;
+}
+}  // namespace
+
+FcrbmParams unfold_context_weights(const FcrbmParams& reduced, const ContextProjection& projection) {
+  if (reduced.L.rows() > 0) throw Error("context PCA: a label-mode model has no descriptor context");
+  check_context_rows(reduced.Wy.rows(), projection.q.rows(), "the model");
+  return map_context_weights(reduced, [&](const Eigen::MatrixXf& w) -> Eigen::MatrixXf { return projection.q.transpose() * w; });
+}
+
+FcrbmParams fold_context_weights(const FcrbmParams& full, const ContextProjection& projection) {
+  if (full.L.rows() > 0) throw Error("context PCA: a label-mode model has no descriptor context");
+  check_context_rows(full.Wy.rows(), projection.q.cols(), "the full model");
+  // Q has full row rank (whitened orthogonal directions and an identity block), so Q Q' is
+  // invertible; solved in double, as the whitening makes its scales differ widely.
+  const Eigen::MatrixXd q = projection.q.cast<double>();
+  const Eigen::LLT<Eigen::MatrixXd> gram(q * q.transpose());
+  return map_context_weights(full, [&](const Eigen::MatrixXf& w) -> Eigen::MatrixXf {
+    return gram.solve(q * w.cast<double>()).cast<float>();
+  });
+}
+
+Fcrbm unfold_context(const Fcrbm& reduced, const ContextProjection& projection) {
+  Fcrbm full;
+  full.params = unfold_context_weights(reduced.params, projection);
+  full.dims = reduced.dims;
   full.dims.context = int(projection.q.cols());
-  const Eigen::MatrixXf qt = projection.q.transpose();
-  full.params.Wy = qt * reduced.params.Wy;
-  full.params.Ay = qt * reduced.params.Ay;
-  full.params.By = qt * reduced.params.By;
   return full;
 }
 

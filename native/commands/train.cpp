@@ -150,15 +150,26 @@ void run_train(const TrainCommandOptions& options) {
                                                        {"context_rank", fit.context_rank}, {"train_one_step_mse", fit.one_step_mse}};
   }
 
+  FcrbmDims file_dims = dims;  // what model files hold: the full context
+  if (options.context_pca >= 0) file_dims.context = int(projection.q.cols());
   nlohmann::json curve = nlohmann::json::array();
   CdTrainer trainer(file.model, train_sequences, training);
   if (fs::exists(checkpoint)) {
     ModelFile saved = load_model_file(checkpoint);
-    if (!(saved.model.dims == dims) || !saved.training) {
+    const nlohmann::json& provenance = saved.metadata.provenance;
+    const bool same_pca = provenance.contains("context_pca") == (options.context_pca >= 0) &&
+                          (options.context_pca < 0 || provenance["context_pca"]["components"] == options.context_pca);
+    if (!(saved.model.dims == file_dims) || !saved.training || !same_pca) {
       throw Error(checkpoint + ": a checkpoint of a different model or options; delete it to start again");
     }
-    file.model.params = saved.model.params;
-    trainer.restore(saved.training->epochs_done, saved.training->increments);
+    // Checkpoints hold the model on the full context, as every model file does.
+    if (options.context_pca >= 0) {
+      file.model.params = dance::fold_context_weights(saved.model.params, projection);
+      trainer.restore(saved.training->epochs_done, dance::fold_context_weights(saved.training->increments, projection));
+    } else {
+      file.model.params = saved.model.params;
+      trainer.restore(saved.training->epochs_done, saved.training->increments);
+    }
     if (saved.metadata.provenance.contains("curve")) curve = saved.metadata.provenance["curve"];
     std::fprintf(stderr, "train: resuming %s after epoch %d\n", checkpoint.c_str(), saved.training->epochs_done);
   }
@@ -183,6 +194,10 @@ void run_train(const TrainCommandOptions& options) {
 
     ModelFile state = file;
     state.training = TrainingState{trainer.epoch(), trainer.options(), trainer.increments()};
+    if (options.context_pca >= 0) {
+      state.model = dance::unfold_context(file.model, projection);
+      state.training->increments = dance::unfold_context_weights(trainer.increments(), projection);
+    }
     state.metadata.provenance["curve"] = curve;
     save_model_file(checkpoint, state);
   }
@@ -191,8 +206,8 @@ void run_train(const TrainCommandOptions& options) {
   file.metadata.provenance["epochs"] = epochs;
   file.metadata.provenance["training"] = training_options_to_json(training);
   file.metadata.provenance["init_scale"] = options.init_scale;
-  file.metadata.provenance["dims"] = {{"hidden", dims.hidden}, {"factors", dims.factors}, {"order", dims.order}, {"visible", dims.visible}, {"context", dims.context}};
-  if (options.context_pca >= 0) file.model = dance::unfold_context_weights(file.model, projection);
+  file.metadata.provenance["dims"] = {{"hidden", dims.hidden}, {"factors", dims.factors}, {"order", dims.order}, {"visible", dims.visible}, {"context", file_dims.context}};
+  if (options.context_pca >= 0) file.model = dance::unfold_context(file.model, projection);
   save_model_file(options.output, file);
 
   std::vector<ChartSeries> series(4);

@@ -67,7 +67,7 @@ TEST_CASE("context PCA: an unfolded model dances on the full context as the redu
   const dance::ContextProjection projection = dance::fit_context_pca(sequences, 6, 2);
   const FcrbmDims dims{3, 16, 12, 10, 10, 4, int(projection.q.rows()), 0};
   Fcrbm reduced = Fcrbm::initialised(dims, 9, 0.3f);
-  const Fcrbm full = dance::unfold_context_weights(reduced, projection);
+  const Fcrbm full = dance::unfold_context(reduced, projection);
   CHECK(full.dims.context == 8);
   CHECK_NOTHROW(full.validate());
 
@@ -85,6 +85,13 @@ TEST_CASE("context PCA: an unfolded model dances on the full context as the redu
     largest = std::max(largest, (pa - pb).cwiseAbs().maxCoeff());
   }
   CHECK(largest < 1e-4f);
+
+  // A checkpoint is saved unfolded and resumes folded: the round trip gives the reduced weights.
+  const FcrbmParams back = dance::fold_context_weights(full.params, projection);
+  CHECK(back.Wy.isApprox(reduced.params.Wy, 1e-4f));
+  CHECK(back.Ay.isApprox(reduced.params.Ay, 1e-4f));
+  CHECK(back.By.isApprox(reduced.params.By, 1e-4f));
+  CHECK(back.Wv == reduced.params.Wv);
 }
 
 TEST_CASE("context PCA: bad requests are refused with the reason") {
@@ -95,5 +102,6 @@ TEST_CASE("context PCA: bad requests are refused with the reason") {
   CHECK_THROWS_WITH_AS(dance::fit_context_pca(sequences, 6, 2), "context PCA: sequence 1: the last context row is not the constant 1", Error);
   const dance::ContextProjection projection = dance::fit_context_pca(rank_two_sequences(), 6, 2);
   const Fcrbm wrong = Fcrbm::initialised(FcrbmDims{3, 4, 4, 4, 4, 2, 5, 0}, 1);
-  CHECK_THROWS_WITH_AS(dance::unfold_context_weights(wrong, projection), "context PCA: the model has 5 context units, the projection makes 4", Error);
+  CHECK_THROWS_WITH_AS(dance::unfold_context(wrong, projection), "context PCA: the model has 5 context units, the projection 4", Error);
+  CHECK_THROWS_WITH_AS(dance::fold_context_weights(wrong.params, projection), "context PCA: the full model has 5 context units, the projection 8", Error);
 }
