@@ -48,6 +48,7 @@ struct EvaluationReport {
   double fps = 0, seconds = 0, long_seconds = 0, stretch = 0;
   int gibbs = 0;
   float smoothing = 0;
+  double foot_cleanup_m = 0;  // contact height of the foot-contact clean-up, metres (0: off)
   std::vector<SongReport> songs;
   std::vector<DistributionRow> distributions;
   double real_diversity = 0, real_foot_skating = 0, real_jerk = 0, real_median_energy = 0;

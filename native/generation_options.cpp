@@ -10,6 +10,8 @@ void add_generation_options(CLI::App& command, GenerationOptions& options) {
   command.add_option("--init-noise", options.init_noise, "noise on the previous frame that starts each frame's Gibbs chain")
       ->capture_default_str();
   command.add_option("--smoothing", options.smoothing, "output smoothing in [0, 1) (default: the model's)");
+  command.add_option("--foot-cleanup", options.foot_cleanup_m,
+                     "foot-contact clean-up: contact height in metres, 0: off (default: the model's; dance/foot_contact.hpp)");
 }
 
 std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const std::string& source, const GenerationOptions& options) {
@@ -19,6 +21,7 @@ std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const st
   dancer.init_noise = options.init_noise;
   auto performer = std::make_unique<dance::Performer>(file, source, dancer);
   if (options.smoothing >= 0) performer->set_output_smoothing(options.smoothing);
+  if (options.foot_cleanup_m >= 0) performer->set_foot_cleanup(options.foot_cleanup_m);
   return performer;
 }
 

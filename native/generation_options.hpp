@@ -17,6 +17,7 @@ struct GenerationOptions {
   std::uint32_t seed = 1;
   float init_noise = DancerOptions{}.init_noise;
   float smoothing = -1;  // < 0: the model's own
+  double foot_cleanup_m = -1;  // < 0: the model's own
 };
 
 void add_generation_options(CLI::App& command, GenerationOptions& options);

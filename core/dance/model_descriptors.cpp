@@ -68,4 +68,22 @@ float output_smoothing_for(const ModelFile& file) {
 
 void store_output_smoothing(float smoothing, ModelFile& file) { file.metadata.provenance["output_smoothing"] = smoothing; }
 
+namespace {
+constexpr const char* kFootCleanup = "foot_cleanup_height_m";
+}
+
+double foot_cleanup_for(const ModelFile& file) {
+  const auto& provenance = file.metadata.provenance;
+  if (!provenance.is_object() || !provenance.contains(kFootCleanup)) return 0.0;
+  const auto& value = provenance[kFootCleanup];
+  if (!value.is_number() || !(value.get<double>() >= 0 && value.get<double>() < 1)) {
+    throw Error(std::string("model: provenance.") + kFootCleanup + " must be a number of metres in [0, 1)");
+  }
+  return value.get<double>();
+}
+
+void store_foot_cleanup(double contact_height_m, ModelFile& file) {
+  if (contact_height_m > 0) file.metadata.provenance[kFootCleanup] = contact_height_m;
+}
+
 }  // namespace groovenet::dance

@@ -36,4 +36,9 @@ void store_context_running_seconds(double seconds, ModelFile& file);
 float output_smoothing_for(const ModelFile& file);
 void store_output_smoothing(float smoothing, ModelFile& file);
 
+// The contact height of the foot-contact clean-up a model is meant to be shown with
+// (foot_contact.hpp), metres; 0 when it has none.
+double foot_cleanup_for(const ModelFile& file);
+void store_foot_cleanup(double contact_height_m, ModelFile& file);
+
 }  // namespace groovenet::dance

@@ -76,6 +76,7 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   smoothed_.resize(dims.visible);
   set_output_smoothing(output_smoothing_for(file));
   set_floor_radius(kFloorRadiusMetres);
+  set_foot_cleanup(foot_cleanup_for(file));
   channels_.resize(Eigen::Index(skeleton().channel_count()));
   positions_.resize(3, Eigen::Index(joint_count()));
   positions_out_.resize(Eigen::Index(3 * joint_count()));
@@ -90,6 +91,7 @@ void Performer::reset() {
   context_normaliser_.reset();
   if (beat_clock_) beat_clock_->reset();
   smoothed_valid_ = false;
+  foot_cleanup_.reset();
   if (warp_) {
     warp_->reset();
     warp_phase_ = 0;
@@ -103,6 +105,11 @@ void Performer::reset() {
 void Performer::set_floor_radius(double metres) {
   if (!(metres >= 0)) throw Error("performer: the floor radius must be >= 0 metres");
   decoder_.set_floor_keeping(metres * block_.units_per_metre, kFloorRampMetres * block_.units_per_metre);
+}
+
+void Performer::set_foot_cleanup(double contact_height_m) {
+  if (!(contact_height_m >= 0)) throw Error("performer: the foot-contact height must be >= 0 metres");
+  foot_cleanup_.configure(block_.foot_joints, contact_height_m * block_.units_per_metre);
 }
 
 void Performer::set_output_smoothing(float s) {
@@ -187,6 +194,16 @@ const float* Performer::show() {
   }
   decoder_.decode(smoothed_.data(), channels_.data());
   motion::forward_kinematics(skeleton(), channels_.data(), positions_);
+  if (foot_cleanup_.enabled()) {
+    const Eigen::Vector2d shift = foot_cleanup_.shift_for(positions_);
+    positions_.row(0).array() += shift.x();
+    positions_.row(2).array() += shift.y();
+    decoder_.translate_root(shift.x(), shift.y());
+    const std::size_t root = std::size_t(block_.representation.root_joint());
+    motion::set_local_translation(skeleton(), root,
+                                  motion::local_translation(skeleton(), root, channels_.data()) + Eigen::Vector3d(shift.x(), 0, shift.y()),
+                                  channels_.data());
+  }
   const double scale = 1.0 / block_.units_per_metre;
   for (Eigen::Index j = 0; j < positions_.cols(); ++j)
     for (int axis = 0; axis < 3; ++axis) positions_out_[3 * j + axis] = float(positions_(axis, j) * scale);

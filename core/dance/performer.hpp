@@ -6,6 +6,7 @@
 // run this same object. Everything is allocated in the constructor; step() allocates nothing.
 #include "dance/beat_clock.hpp"
 #include "dance/context_normaliser.hpp"
+#include "dance/foot_contact.hpp"
 #include "dance/motion_block.hpp"
 #include "dance/tempo_warp.hpp"
 #include "model/dancer.hpp"
@@ -67,6 +68,11 @@ class Performer {
   void set_output_smoothing(float s);
   // Floor keeping radius in metres (0: off; kFloorRadiusMetres by default).
   void set_floor_radius(double metres);
+  // Foot-contact clean-up (foot_contact.hpp) with this contact height in metres; 0 is off. The
+  // model file may carry a height (foot_cleanup_for); the constructor applies it. The shift moves
+  // what is shown and where the root integrates on from; the model's own frames are unchanged.
+  void set_foot_cleanup(double contact_height_m);
+  double foot_cleanup() const { return foot_cleanup_.contact_height() / block_.units_per_metre; }
   float output_smoothing() const { return smoothing_; }
 
   // One frame from descriptor_dimension() raw descriptor values. Returns joint positions in
@@ -108,6 +114,7 @@ class Performer {
   Eigen::VectorXd model_previous_, model_current_;  // the warped model's last two frames, denormalised
   std::vector<Eigen::Index> velocity_dims_;          // per-second root velocities: scaled by the rate
   bool smoothed_valid_ = false;
+  FootContactCleanup foot_cleanup_;
   Eigen::Matrix3Xd positions_;
   Eigen::VectorXf positions_out_;
 };

@@ -48,6 +48,7 @@ struct TrainCommandOptions {
   AutoregressiveOptions autoregressive;
   double running_context_seconds = 0;
   float output_smoothing = 0;
+  double foot_cleanup_m = 0;
   std::vector<double> tempo_factors, speed_factors;
   std::string cache = default_cache_folder();
   bool no_cache = false;
@@ -139,6 +140,7 @@ void run_train(const TrainCommandOptions& options) {
   if (options.tempo_warp_reference_s > 0) dance::store_tempo_warp(warp, file);
   dance::store_context_running_seconds(options.running_context_seconds, file);
   dance::store_output_smoothing(options.output_smoothing, file);
+  dance::store_foot_cleanup(options.foot_cleanup_m, file);
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
   if (options.init_autoregressive) {
     const AutoregressiveOptions& ar = options.autoregressive;
@@ -270,6 +272,10 @@ void register_train(CLI::App& app) {
                       "also train on every training take with its song this much faster, e.g. 0.9 1.1 (pitch kept; motion resampled)")
       ->check(CLI::Range(0.5, 2.0));
   command->add_option("--output-smoothing", options->output_smoothing, "output smoothing the model is shown with, in [0, 1)")
+      ->check(CLI::Range(0.0, 0.99))
+      ->capture_default_str();
+  command->add_option("--foot-cleanup", options->foot_cleanup_m,
+                      "foot-contact clean-up the model is shown with: contact height in metres (dance/foot_contact.hpp; 0: off)")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
   command->add_option("--augment-speed", options->speed_factors,

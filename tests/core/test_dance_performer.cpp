@@ -13,6 +13,7 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace groovenet;
@@ -197,6 +198,47 @@ TEST_CASE("performer: output smoothing low-passes what is shown and leaves the m
     smooth_last = s;
   }
   CHECK(smooth_change < 0.9 * plain_change);
+}
+
+TEST_CASE("performer: the foot-contact clean-up holds a foot on the floor, and what is shown stays the kinematics of the channels") {
+  const int order = 4;
+  dance::TrainingSetOptions options;
+  options.foot_joints = {2};  // the walker's arm end stands in for a foot
+  const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0), take("b", 90, 2.0)}, {}, order, options);
+  ModelFile file = model_for(set, order);
+  dance::Performer plain(file, "plain.gnm");
+  dance::store_foot_cleanup(0.5, file);  // contact within 50 cm of the lowest the end has been
+  dance::Performer cleaned(file, "cleaned.gnm");
+  CHECK(plain.foot_cleanup() == 0.0);
+  CHECK(cleaned.foot_cleanup() == doctest::Approx(0.5));
+  const dance::DanceTake music = take("m", 80, 1.0);
+  // The end's horizontal travel while in contact, weighted as the clean-up (and the metric) weighs it.
+  auto held_travel = [](const std::vector<Eigen::Vector3d>& end) {
+    double floor = end.front().y(), travel = 0;
+    for (const Eigen::Vector3d& p : end) floor = std::min(floor, p.y());
+    for (std::size_t t = 1; t < end.size(); ++t) {
+      const double h = end[t].y() - floor;
+      if (h < 0.5) travel += std::clamp(2.0 - std::pow(2.0, h / 0.5), 0.0, 1.0) * std::hypot(end[t].x() - end[t - 1].x(), end[t].z() - end[t - 1].z());
+    }
+    return travel;
+  };
+  std::vector<Eigen::Vector3d> plain_end, cleaned_end;
+  Eigen::Matrix3Xd expected(3, 3);
+  for (int t = 0; t < 80; ++t) {
+    const float* descriptors = music.descriptors.data() + std::size_t(t) * music.descriptor_dimension;
+    const float* p = plain.step(descriptors);
+    const float* c = cleaned.step(descriptors);
+    for (int i = 0; i < int(set.motion_block.representation.dimension()); ++i) CHECK(plain.visible()[i] == cleaned.visible()[i]);
+    motion::forward_kinematics(cleaned.skeleton(), cleaned.channels(), expected);
+    for (int j = 0; j < 3; ++j)
+      for (int axis = 0; axis < 3; ++axis) CHECK(c[3 * j + axis] == doctest::Approx(expected(axis, j) / 100.0).epsilon(1e-5));
+    CHECK(c[7] == doctest::Approx(p[7]).epsilon(1e-6));  // heights are never changed
+    plain_end.emplace_back(p[6], p[7], p[8]);
+    cleaned_end.emplace_back(c[6], c[7], c[8]);
+  }
+  CHECK(held_travel(plain_end) > 0.01);
+  CHECK(held_travel(cleaned_end) < 0.5 * held_travel(plain_end));
+  CHECK_THROWS_WITH_AS(cleaned.set_foot_cleanup(-1), "performer: the foot-contact height must be >= 0 metres", groovenet::Error);
 }
 
 TEST_CASE("performer: a beat-clock model takes the extractor's frames and computes the clock's context itself") {
