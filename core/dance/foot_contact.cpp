@@ -8,6 +8,13 @@
 
 namespace groovenet::dance {
 
+Eigen::Vector2d FloorMove::apply(const Eigen::Vector2d& xz) const {
+  const double c = std::cos(turn), s = std::sin(turn);
+  const Eigen::Vector2d d = xz - pivot;
+  // About +y: x' = x cos + z sin, z' = -x sin + z cos.
+  return pivot + offset + Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+}
+
 void FootContactCleanup::configure(const std::vector<int>& foot_joints, double contact_height) {
   if (!(contact_height >= 0)) throw Error("foot-contact clean-up: the contact height must be >= 0, got " + std::to_string(contact_height));
   if (contact_height > 0 && foot_joints.empty()) throw Error("foot-contact clean-up: the skeleton names no foot joints");
@@ -15,35 +22,51 @@ void FootContactCleanup::configure(const std::vector<int>& foot_joints, double c
     if (foot < 0) throw Error("foot-contact clean-up: foot joint " + std::to_string(foot) + " is not a joint");
   feet_ = foot_joints;
   shown_.assign(feet_.size(), Eigen::Vector2d::Zero());
+  weights_.assign(feet_.size(), 0.0);
   contact_height_ = contact_height;
   reset();
 }
 
 void FootContactCleanup::reset() { started_ = false; }
 
-Eigen::Vector2d FootContactCleanup::shift_for(const Eigen::Matrix3Xd& positions) {
-  if (!enabled()) return Eigen::Vector2d::Zero();
+FloorMove FootContactCleanup::move_for(const Eigen::Matrix3Xd& positions) {
+  FloorMove move;
+  if (!enabled()) return move;
   double lowest = positions(1, feet_.front());
   for (int foot : feet_) lowest = std::min(lowest, positions(1, foot));
   floor_ = started_ ? std::min(floor_, lowest) : lowest;
 
-  Eigen::Vector2d pull = Eigen::Vector2d::Zero();
-  double weight_sum = 0;
+  auto here = [&](std::size_t f) { return Eigen::Vector2d(positions(0, feet_[f]), positions(2, feet_[f])); };
+  double total = 0;
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero(), target = Eigen::Vector2d::Zero();
   if (started_) {
     for (std::size_t f = 0; f < feet_.size(); ++f) {
       const double height = positions(1, feet_[f]) - floor_;
-      if (height >= contact_height_) continue;
-      const double weight = std::clamp(2.0 - std::pow(2.0, height / contact_height_), 0.0, 1.0);
-      const Eigen::Vector2d here(positions(0, feet_[f]), positions(2, feet_[f]));
-      pull += weight * (shown_[f] - here);
-      weight_sum += weight;
+      weights_[f] = std::clamp(2.0 - height / contact_height_, 0.0, 1.0);
+      total += weights_[f];
+      centre += weights_[f] * here(f);
+      target += weights_[f] * shown_[f];
     }
   }
-  // A foot half on the floor is held half; two feet down share the hold.
-  const Eigen::Vector2d shift = weight_sum > 0 ? Eigen::Vector2d(pull / std::max(1.0, weight_sum)) : Eigen::Vector2d::Zero();
-  for (std::size_t f = 0; f < feet_.size(); ++f) shown_[f] = Eigen::Vector2d(positions(0, feet_[f]), positions(2, feet_[f])) + shift;
+  if (total > 0) {
+    centre /= total;
+    target /= total;
+    // The turn that best maps the held joints about their centre onto where they were shown
+    // (2-D Procrustes): maximise sum w b . R a, a = here - centre, b = shown - target.
+    double dot = 0, cross = 0;
+    for (std::size_t f = 0; f < feet_.size(); ++f) {
+      const Eigen::Vector2d a = here(f) - centre, b = shown_[f] - target;
+      dot += weights_[f] * a.dot(b);
+      cross += weights_[f] * (b.x() * a.y() - b.y() * a.x());
+    }
+    const double hold = std::min(1.0, total);  // a foot only touching the floor is held in part
+    move.turn = hold * (dot == 0 && cross == 0 ? 0.0 : std::atan2(cross, dot));
+    move.pivot = centre;
+    move.offset = hold * (target - centre);
+  }
+  for (std::size_t f = 0; f < feet_.size(); ++f) shown_[f] = move.apply(here(f));
   started_ = true;
-  return shift;
+  return move;
 }
 
 }  // namespace groovenet::dance

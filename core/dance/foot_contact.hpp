@@ -1,17 +1,28 @@
 #pragma once
-// Foot-contact clean-up after generation (GrooveNet's foot sliding, issue 8's list): while a foot
-// is on the floor it should not slide, so each shown frame the whole body is shifted
-// horizontally by what keeps the feet in contact where they were on the previous frame. A foot's
-// contact weight follows the rule of the foot-skating metric (references.md): 1 on the floor,
-// falling to 0 at `contact_height` above it, w = clamp(2 - 2^(h / H), 0, 1). With one foot down
-// the body pivots on it; with two, on their weighted mean; in the air nothing changes. The floor
-// is the lowest foot height shown since reset, as the metric takes the clip's lowest. Causal, one
-// frame at a time, so the Performer and the page run it; allocates only in configure().
+// Foot-contact clean-up after generation (GrooveNet's foot sliding, issue 8's list): a foot on the
+// floor should not slide, so each shown frame the whole body is moved on the floor, turned about
+// the vertical and shifted, by the rigid motion that best puts the feet in contact back where
+// they were shown on the previous frame (weighted least squares, in closed form). A foot joint is
+// held fully while it is within `contact_height` of the floor (the foot-skating metric's
+// threshold, references.md) and released linearly over the next contact height. With one foot
+// down the body stays on it; with two, on both as well as a rigid motion can; in the air nothing
+// changes. A total contact weight under 1 holds in proportion. The floor is the lowest foot
+// height shown since reset, as the metric takes the clip's lowest. Causal, one frame at a time,
+// so the Performer and the page run it; allocates only in configure().
 #include <Eigen/Core>
 
 #include <vector>
 
 namespace groovenet::dance {
+
+// A rigid motion of the floor plane: (x, z) -> R(turn) ((x, z) - pivot) + pivot + offset, where
+// R(turn) turns about +y as motion::yaw_rotation(turn) does.
+struct FloorMove {
+  double turn = 0;
+  Eigen::Vector2d pivot = Eigen::Vector2d::Zero(), offset = Eigen::Vector2d::Zero();
+  Eigen::Vector2d apply(const Eigen::Vector2d& xz) const;
+  bool is_identity() const { return turn == 0 && offset.isZero(); }
+};
 
 class FootContactCleanup {
  public:
@@ -22,13 +33,14 @@ class FootContactCleanup {
   double contact_height() const { return contact_height_; }
   void reset();
 
-  // This frame's joint positions (3 x joints, y up) as decoded; returns the horizontal shift
-  // (x, z) to add to every joint, and remembers the feet where they will be shown.
-  Eigen::Vector2d shift_for(const Eigen::Matrix3Xd& positions);
+  // This frame's joint positions (3 x joints, y up) as decoded; returns the move to apply to
+  // every joint (and the root's heading), and remembers the feet where they will be shown.
+  FloorMove move_for(const Eigen::Matrix3Xd& positions);
 
  private:
   std::vector<int> feet_;
-  std::vector<Eigen::Vector2d> shown_;  // each foot's (x, z) as last shown
+  std::vector<Eigen::Vector2d> shown_;  // each foot joint's (x, z) as last shown
+  std::vector<double> weights_;
   double contact_height_ = 0;
   double floor_ = 0;
   bool started_ = false;

@@ -185,6 +185,24 @@ void Performer::denormalise(const float* pose, Eigen::VectorXd& features) const 
   for (Eigen::Index i = 0; i < features.size(); ++i) features[i] = double(pose[i]) * motion_std_[i] + motion_mean_[i];
 }
 
+void Performer::apply_floor_move(const FloorMove& move) {
+  if (move.is_identity()) return;
+  for (Eigen::Index j = 0; j < positions_.cols(); ++j) {
+    const Eigen::Vector2d xz = move.apply(Eigen::Vector2d(positions_(0, j), positions_(2, j)));
+    positions_(0, j) = xz.x();
+    positions_(2, j) = xz.y();
+  }
+  // The root is the top of the skeleton: its local translation and rotation are global.
+  const motion::Skeleton& figure = skeleton();
+  const std::size_t root = std::size_t(block_.representation.root_joint());
+  const Eigen::Vector3d at = motion::local_translation(figure, root, channels_.data());
+  const Eigen::Vector2d xz = move.apply(Eigen::Vector2d(at.x(), at.z()));
+  motion::set_local_translation(figure, root, Eigen::Vector3d(xz.x(), at.y(), xz.y()), channels_.data());
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(move.turn, Eigen::Vector3d::UnitY()));
+  motion::set_local_rotation(figure, root, turn * motion::local_rotation(figure, root, channels_.data()), channels_.data());
+  decoder_.place_root(move.turn, xz.x(), xz.y());
+}
+
 const float* Performer::show() {
   if (!smoothed_valid_ || smoothing_ == 0.0f) {
     smoothed_ = features_;
@@ -194,16 +212,7 @@ const float* Performer::show() {
   }
   decoder_.decode(smoothed_.data(), channels_.data());
   motion::forward_kinematics(skeleton(), channels_.data(), positions_);
-  if (foot_cleanup_.enabled()) {
-    const Eigen::Vector2d shift = foot_cleanup_.shift_for(positions_);
-    positions_.row(0).array() += shift.x();
-    positions_.row(2).array() += shift.y();
-    decoder_.translate_root(shift.x(), shift.y());
-    const std::size_t root = std::size_t(block_.representation.root_joint());
-    motion::set_local_translation(skeleton(), root,
-                                  motion::local_translation(skeleton(), root, channels_.data()) + Eigen::Vector3d(shift.x(), 0, shift.y()),
-                                  channels_.data());
-  }
+  if (foot_cleanup_.enabled()) apply_floor_move(foot_cleanup_.move_for(positions_));
   const double scale = 1.0 / block_.units_per_metre;
   for (Eigen::Index j = 0; j < positions_.cols(); ++j)
     for (int axis = 0; axis < 3; ++axis) positions_out_[3 * j + axis] = float(positions_(axis, j) * scale);

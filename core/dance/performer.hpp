@@ -94,7 +94,8 @@ class Performer {
   // the rate asks (0 to 2) and the interpolation between the last two.
   void advance(double rate, bool step_label_mode, int label);
   void denormalise(const float* pose, Eigen::VectorXd& features) const;
-  const float* show();  // features_ -> smoothing, decoding, kinematics
+  const float* show();  // features_ -> smoothing, decoding, kinematics, foot-contact clean-up
+  void apply_floor_move(const FloorMove& move);  // to the positions, the root's channels and the decoder
 
   double fps_;
   int labels_;

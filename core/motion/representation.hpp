@@ -106,11 +106,12 @@ class PoseDecoder {
   // root moves the feet far less than pulling the root back would. 0 (the default) is off.
   void set_floor_keeping(double radius, double ramp, double max_turn = 1.0);
   const RootState& root() const { return state_; }
-  // Moves the root on the floor by (dx, dz) skeleton units from the next frame on (the foot-contact
-  // clean-up shifts the shown body; the decoder integrates on from where it is shown).
-  void translate_root(double dx, double dz) {
-    state_.x += dx;
-    state_.z += dz;
+  // Turns the root's heading by `turn` and puts it at (x, z) on the floor, from the next frame on
+  // (the foot-contact clean-up moves the shown body; the decoder integrates on from there).
+  void place_root(double turn, double x, double z) {
+    state_.yaw += turn;
+    state_.x = x;
+    state_.z = z;
   }
 
  private:

@@ -203,7 +203,7 @@ TEST_CASE("performer: output smoothing low-passes what is shown and leaves the m
 TEST_CASE("performer: the foot-contact clean-up holds a foot on the floor, and what is shown stays the kinematics of the channels") {
   const int order = 4;
   dance::TrainingSetOptions options;
-  options.foot_joints = {2};  // the walker's arm end stands in for a foot
+  options.foot_joints = {1, 2};  // the walker's arm and its end stand in for a foot: two joints, so it can be turned
   const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0), take("b", 90, 2.0)}, {}, order, options);
   ModelFile file = model_for(set, order);
   dance::Performer plain(file, "plain.gnm");
@@ -212,13 +212,13 @@ TEST_CASE("performer: the foot-contact clean-up holds a foot on the floor, and w
   CHECK(plain.foot_cleanup() == 0.0);
   CHECK(cleaned.foot_cleanup() == doctest::Approx(0.5));
   const dance::DanceTake music = take("m", 80, 1.0);
-  // The end's horizontal travel while in contact, weighted as the clean-up (and the metric) weighs it.
+  // The end's horizontal travel while in contact, weighted as the clean-up weighs it.
   auto held_travel = [](const std::vector<Eigen::Vector3d>& end) {
     double floor = end.front().y(), travel = 0;
     for (const Eigen::Vector3d& p : end) floor = std::min(floor, p.y());
     for (std::size_t t = 1; t < end.size(); ++t) {
       const double h = end[t].y() - floor;
-      if (h < 0.5) travel += std::clamp(2.0 - std::pow(2.0, h / 0.5), 0.0, 1.0) * std::hypot(end[t].x() - end[t - 1].x(), end[t].z() - end[t - 1].z());
+      travel += std::clamp(2.0 - h / 0.5, 0.0, 1.0) * std::hypot(end[t].x() - end[t - 1].x(), end[t].z() - end[t - 1].z());
     }
     return travel;
   };

@@ -1,5 +1,6 @@
 // Foot-contact clean-up: a foot sliding on the floor is held where it was, a foot in the air is
-// left alone, two feet down share the hold, and a partly lifted foot is held in proportion.
+// left alone, two planted feet that the body turns on are turned back, and a foot only touching
+// the floor is held in proportion.
 #include "allocation_counter.hpp"
 #include "dance/foot_contact.hpp"
 #include "util/error.hpp"
@@ -8,6 +9,7 @@
 
 #include <cmath>
 
+using groovenet::dance::FloorMove;
 using groovenet::dance::FootContactCleanup;
 
 namespace {
@@ -19,57 +21,84 @@ Eigen::Matrix3Xd pose(double x, double left_height, double right_height, double 
   p.col(2) << x + 10 + right_offset, right_height, 0;
   return p;
 }
+
+Eigen::Vector2d floor_point(const Eigen::Matrix3Xd& p, int joint) { return {p(0, joint), p(2, joint)}; }
 }  // namespace
 
 TEST_CASE("foot contact: a foot on the floor is held while the body slides; a foot in the air is not") {
   FootContactCleanup cleanup;
   cleanup.configure({1, 2}, 2.5);
   // The right foot is 30 cm up; the left is on the floor while the whole body slides 1 cm a frame.
-  CHECK(cleanup.shift_for(pose(0, 0, 30)).isZero());
-  double shown_left = -10;
+  CHECK(cleanup.move_for(pose(0, 0, 30)).is_identity());
   for (int t = 1; t < 20; ++t) {
-    const Eigen::Vector2d shift = cleanup.shift_for(pose(t, 0, 30));
-    shown_left = (t - 10) + shift.x();
-    CHECK(shown_left == doctest::Approx(-10.0));
-    CHECK(shift.y() == doctest::Approx(0.0));
+    const Eigen::Matrix3Xd p = pose(t, 0, 30);
+    const FloorMove move = cleanup.move_for(p);
+    CHECK(move.turn == 0.0);
+    const Eigen::Vector2d left = move.apply(floor_point(p, 1));
+    CHECK(left.x() == doctest::Approx(-10.0));
+    CHECK(left.y() == doctest::Approx(0.0));
+    CHECK(move.apply(floor_point(p, 0)).x() == doctest::Approx(0.0));  // the body is shifted with it
   }
-  // Both feet lifted above the contact height (the floor stays at 0): nothing is shifted.
-  for (int t = 20; t < 25; ++t) CHECK(cleanup.shift_for(pose(t, 10, 30)).isZero());
+  // Both feet well above the floor (held weight 0 from 2 contact heights up): nothing moves.
+  for (int t = 20; t < 25; ++t) CHECK(cleanup.move_for(pose(t, 10, 30)).is_identity());
 }
 
-TEST_CASE("foot contact: two feet down share the hold; a half-lifted foot is held in proportion") {
+TEST_CASE("foot contact: two planted feet hold the body against sliding apart and against turning") {
   FootContactCleanup cleanup;
   cleanup.configure({1, 2}, 2.0);
-  cleanup.shift_for(pose(0, 0, 0));
-  // Both on the floor; the right foot alone slides 2 cm: the body moves back by the mean, 1 cm.
-  CHECK(cleanup.shift_for(pose(0, 0, 0, 2)).x() == doctest::Approx(-1.0));
+  cleanup.move_for(pose(0, 0, 0));
+  // The right foot alone slides 2 cm: the best rigid hold moves the body back by the mean, 1 cm.
+  const FloorMove apart = cleanup.move_for(pose(0, 0, 0, 2));
+  CHECK(apart.turn == doctest::Approx(0.0));
+  CHECK(apart.apply(Eigen::Vector2d(5, 0)).x() == doctest::Approx(4.0));
 
+  // The body turns 0.1 rad about its root with both feet down: the clean-up turns it back.
+  FootContactCleanup turning;
+  turning.configure({1, 2}, 2.0);
+  turning.move_for(pose(0, 0, 0));
+  Eigen::Matrix3Xd turned = pose(0, 0, 0);
+  const double c = std::cos(0.1), s = std::sin(0.1);
+  for (int j = 0; j < 3; ++j) {
+    const double x = turned(0, j), z = turned(2, j);
+    turned(0, j) = c * x + s * z;
+    turned(2, j) = -s * x + c * z;
+  }
+  const FloorMove back = turning.move_for(turned);
+  CHECK(back.turn == doctest::Approx(-0.1));
+  for (int j = 1; j < 3; ++j) {
+    CHECK(back.apply(floor_point(turned, j)).x() == doctest::Approx(pose(0, 0, 0)(0, j)));
+    CHECK(back.apply(floor_point(turned, j)).y() == doctest::Approx(0.0).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("foot contact: a foot only touching the floor is held in proportion") {
   FootContactCleanup lifted;
   lifted.configure({1, 2}, 2.0);
-  lifted.shift_for(pose(0, 0, 40));  // sets the floor at 0
-  // The left foot at h = 1 cm of 2: weight 2 - 2^0.5 = 0.586, held by that share of its 3 cm slide.
-  lifted.shift_for(pose(0, 1, 40));
-  CHECK(lifted.shift_for(pose(3, 1, 40)).x() == doctest::Approx(-3.0 * (2.0 - std::sqrt(2.0))));
+  lifted.move_for(pose(0, 0, 40));  // sets the floor at 0
+  // At 3 cm, half-way through the release band [2, 4] cm: weight 0.5, held by half its 3 cm slide.
+  lifted.move_for(pose(0, 3, 40));
+  const FloorMove half = lifted.move_for(pose(3, 3, 40));
+  CHECK(half.apply(Eigen::Vector2d(0, 0)).x() == doctest::Approx(-1.5));
 }
 
 TEST_CASE("foot contact: off, reset and bad settings") {
   FootContactCleanup off;
   off.configure({1, 2}, 0);
   CHECK_FALSE(off.enabled());
-  off.shift_for(pose(0, 0, 30));
-  CHECK(off.shift_for(pose(5, 0, 30)).isZero());
+  off.move_for(pose(0, 0, 30));
+  CHECK(off.move_for(pose(5, 0, 30)).is_identity());
 
   FootContactCleanup cleanup;
   cleanup.configure({1}, 2.5);
-  cleanup.shift_for(pose(0, 0, 30));
+  cleanup.move_for(pose(0, 0, 30));
   cleanup.reset();
-  CHECK(cleanup.shift_for(pose(50, 0, 30)).isZero());  // after a reset nothing is held from before
+  CHECK(cleanup.move_for(pose(50, 0, 30)).is_identity());  // after a reset nothing is held from before
   {
     const Eigen::Matrix3Xd next = pose(51, 0, 30);
     const std::size_t before = groovenet::testing::allocation_count();
-    const Eigen::Vector2d shift = cleanup.shift_for(next);
+    const FloorMove move = cleanup.move_for(next);
     CHECK(groovenet::testing::allocation_count() == before);
-    CHECK(shift.x() == doctest::Approx(-1.0));
+    CHECK(move.offset.x() == doctest::Approx(-1.0));
   }
   CHECK_THROWS_WITH_AS(cleanup.configure({}, 2.5), "foot-contact clean-up: the skeleton names no foot joints", groovenet::Error);
   CHECK_THROWS_WITH_AS(cleanup.configure({1}, -1), "foot-contact clean-up: the contact height must be >= 0, got -1.000000", groovenet::Error);
