@@ -194,7 +194,10 @@ json clip_json(const metrics::ClipMetrics& m) {
 
 std::string header(const EvaluationReport& report) {
   return "Model `" + report.model + "`, " + fixed(report.fps, 0) + " fps, " + std::to_string(report.gibbs) + " Gibbs iterations per frame, output smoothing " + fixed(report.smoothing, 2) +
-         (report.foot_cleanup_m > 0 ? ", foot-contact clean-up below " + fixed(100 * report.foot_cleanup_m, 1) + " cm" : std::string()) + "; clips of up to " +
+         (report.foot_cleanup.contact_height > 0
+              ? ", foot-contact clean-up below " + fixed(100 * report.foot_cleanup.contact_height, 1) + " cm" +
+                    (report.foot_cleanup.hold_turns ? " holding turns" : "")
+              : std::string()) + "; clips of up to " +
          fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + fixed(100 * report.stretch, 0) + "%.\n\n";
 }
 }  // namespace

@@ -1,6 +1,7 @@
 #pragma once
 // The figures `groovenet eval` measures, and how they are written: report.md (tables a person
 // reads), report.json (every figure, for scripts) and report.html (the tables and the plots).
+#include "dance/foot_contact.hpp"
 #include "line_chart_svg.hpp"
 #include "metrics/dance_evaluation.hpp"
 
@@ -48,7 +49,7 @@ struct EvaluationReport {
   double fps = 0, seconds = 0, long_seconds = 0, stretch = 0;
   int gibbs = 0;
   float smoothing = 0;
-  double foot_cleanup_m = 0;  // contact height of the foot-contact clean-up, metres (0: off)
+  dance::FootCleanupSettings foot_cleanup;  // contact height in metres (0: off)
   std::vector<SongReport> songs;
   std::vector<DistributionRow> distributions;
   double real_diversity = 0, real_foot_skating = 0, real_jerk = 0, real_median_energy = 0;

@@ -1,5 +1,7 @@
 #include "generation_options.hpp"
 
+#include "util/error.hpp"
+
 namespace groovenet::cli {
 
 void add_generation_options(CLI::App& command, GenerationOptions& options) {
@@ -12,6 +14,7 @@ void add_generation_options(CLI::App& command, GenerationOptions& options) {
   command.add_option("--smoothing", options.smoothing, "output smoothing in [0, 1) (default: the model's)");
   command.add_option("--foot-cleanup", options.foot_cleanup_m,
                      "foot-contact clean-up: contact height in metres, 0: off (default: the model's; dance/foot_contact.hpp)");
+  command.add_flag("--foot-cleanup-turns", options.foot_cleanup_turns, "with --foot-cleanup: also hold the heading while feet are down");
 }
 
 std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const std::string& source, const GenerationOptions& options) {
@@ -21,7 +24,8 @@ std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const st
   dancer.init_noise = options.init_noise;
   auto performer = std::make_unique<dance::Performer>(file, source, dancer);
   if (options.smoothing >= 0) performer->set_output_smoothing(options.smoothing);
-  if (options.foot_cleanup_m >= 0) performer->set_foot_cleanup(options.foot_cleanup_m);
+  if (options.foot_cleanup_turns && options.foot_cleanup_m < 0) throw Error("--foot-cleanup-turns needs --foot-cleanup");
+  if (options.foot_cleanup_m >= 0) performer->set_foot_cleanup({options.foot_cleanup_m, options.foot_cleanup_turns});
   return performer;
 }
 

@@ -18,6 +18,7 @@ struct GenerationOptions {
   float init_noise = DancerOptions{}.init_noise;
   float smoothing = -1;  // < 0: the model's own
   double foot_cleanup_m = -1;  // < 0: the model's own
+  bool foot_cleanup_turns = false;
 };
 
 void add_generation_options(CLI::App& command, GenerationOptions& options);

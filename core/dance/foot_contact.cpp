@@ -15,7 +15,8 @@ Eigen::Vector2d FloorMove::apply(const Eigen::Vector2d& xz) const {
   return pivot + offset + Eigen::Vector2d(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
 }
 
-void FootContactCleanup::configure(const std::vector<int>& foot_joints, double contact_height) {
+void FootContactCleanup::configure(const std::vector<int>& foot_joints, const FootCleanupSettings& settings) {
+  const double contact_height = settings.contact_height;
   if (!(contact_height >= 0)) throw Error("foot-contact clean-up: the contact height must be >= 0, got " + std::to_string(contact_height));
   if (contact_height > 0 && foot_joints.empty()) throw Error("foot-contact clean-up: the skeleton names no foot joints");
   for (int foot : foot_joints)
@@ -24,6 +25,7 @@ void FootContactCleanup::configure(const std::vector<int>& foot_joints, double c
   shown_.assign(feet_.size(), Eigen::Vector2d::Zero());
   weights_.assign(feet_.size(), 0.0);
   contact_height_ = contact_height;
+  hold_turns_ = settings.hold_turns;
   reset();
 }
 
@@ -51,16 +53,18 @@ FloorMove FootContactCleanup::move_for(const Eigen::Matrix3Xd& positions) {
   if (total > 0) {
     centre /= total;
     target /= total;
-    // The turn that best maps the held joints about their centre onto where they were shown
-    // (2-D Procrustes): maximise sum w b . R a, a = here - centre, b = shown - target.
-    double dot = 0, cross = 0;
-    for (std::size_t f = 0; f < feet_.size(); ++f) {
-      const Eigen::Vector2d a = here(f) - centre, b = shown_[f] - target;
-      dot += weights_[f] * a.dot(b);
-      cross += weights_[f] * (b.x() * a.y() - b.y() * a.x());
-    }
     const double hold = std::min(1.0, total);  // a foot only touching the floor is held in part
-    move.turn = hold * (dot == 0 && cross == 0 ? 0.0 : std::atan2(cross, dot));
+    if (hold_turns_) {
+      // The turn that best maps the held joints about their centre onto where they were shown
+      // (2-D Procrustes): maximise sum w b . R a, a = here - centre, b = shown - target.
+      double dot = 0, cross = 0;
+      for (std::size_t f = 0; f < feet_.size(); ++f) {
+        const Eigen::Vector2d a = here(f) - centre, b = shown_[f] - target;
+        dot += weights_[f] * a.dot(b);
+        cross += weights_[f] * (b.x() * a.y() - b.y() * a.x());
+      }
+      if (dot != 0 || cross != 0) move.turn = hold * std::atan2(cross, dot);
+    }
     move.pivot = centre;
     move.offset = hold * (target - centre);
   }

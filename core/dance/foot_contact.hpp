@@ -1,8 +1,11 @@
 #pragma once
 // Foot-contact clean-up after generation (GrooveNet's foot sliding, issue 8's list): a foot on the
-// floor should not slide, so each shown frame the whole body is moved on the floor, turned about
-// the vertical and shifted, by the rigid motion that best puts the feet in contact back where
-// they were shown on the previous frame (weighted least squares, in closed form). A foot joint is
+// floor should not slide, so each shown frame the whole body is shifted on the floor, and with
+// `hold_turns` also turned about the vertical, by the rigid motion that best puts the feet in
+// contact back where they were shown on the previous frame (weighted least squares, in closed
+// form). Turning is optional because it also undoes the turns a dancer makes on planted feet:
+// measured on the models of issue 8 it removes most of the sliding that is left after the shift,
+// but it also breaks the dance's beat (models/tang-beat-clock.md, "What was tried"). A foot joint is
 // held fully while it is within `contact_height` of the floor (the foot-skating metric's
 // threshold, references.md) and released linearly over the next contact height. With one foot
 // down the body stays on it; with two, on both as well as a rigid motion can; in the air nothing
@@ -24,13 +27,19 @@ struct FloorMove {
   bool is_identity() const { return turn == 0 && offset.isZero(); }
 };
 
+struct FootCleanupSettings {
+  double contact_height = 0;  // 0: off
+  bool hold_turns = false;
+};
+
 class FootContactCleanup {
  public:
   // `contact_height` in the positions' units; 0 turns the clean-up off. Throws groovenet::Error
   // for a negative height, or a height with no feet.
-  void configure(const std::vector<int>& foot_joints, double contact_height);
+  void configure(const std::vector<int>& foot_joints, const FootCleanupSettings& settings);
   bool enabled() const { return contact_height_ > 0; }
   double contact_height() const { return contact_height_; }
+  bool holds_turns() const { return hold_turns_; }
   void reset();
 
   // This frame's joint positions (3 x joints, y up) as decoded; returns the move to apply to
@@ -42,6 +51,7 @@ class FootContactCleanup {
   std::vector<Eigen::Vector2d> shown_;  // each foot joint's (x, z) as last shown
   std::vector<double> weights_;
   double contact_height_ = 0;
+  bool hold_turns_ = false;
   double floor_ = 0;
   bool started_ = false;
 };

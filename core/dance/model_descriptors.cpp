@@ -70,20 +70,29 @@ void store_output_smoothing(float smoothing, ModelFile& file) { file.metadata.pr
 
 namespace {
 constexpr const char* kFootCleanup = "foot_cleanup_height_m";
-}
+constexpr const char* kFootCleanupTurns = "foot_cleanup_turns";
+}  // namespace
 
-double foot_cleanup_for(const ModelFile& file) {
+FootCleanupSettings foot_cleanup_for(const ModelFile& file) {
+  FootCleanupSettings settings;
   const auto& provenance = file.metadata.provenance;
-  if (!provenance.is_object() || !provenance.contains(kFootCleanup)) return 0.0;
-  const auto& value = provenance[kFootCleanup];
-  if (!value.is_number() || !(value.get<double>() >= 0 && value.get<double>() < 1)) {
+  if (!provenance.is_object() || !provenance.contains(kFootCleanup)) return settings;
+  const auto& height = provenance[kFootCleanup];
+  if (!height.is_number() || !(height.get<double>() >= 0 && height.get<double>() < 1)) {
     throw Error(std::string("model: provenance.") + kFootCleanup + " must be a number of metres in [0, 1)");
   }
-  return value.get<double>();
+  settings.contact_height = height.get<double>();
+  if (provenance.contains(kFootCleanupTurns)) {
+    if (!provenance[kFootCleanupTurns].is_boolean()) throw Error(std::string("model: provenance.") + kFootCleanupTurns + " must be true or false");
+    settings.hold_turns = provenance[kFootCleanupTurns].get<bool>();
+  }
+  return settings;
 }
 
-void store_foot_cleanup(double contact_height_m, ModelFile& file) {
-  if (contact_height_m > 0) file.metadata.provenance[kFootCleanup] = contact_height_m;
+void store_foot_cleanup(const FootCleanupSettings& settings_m, ModelFile& file) {
+  if (!(settings_m.contact_height > 0)) return;
+  file.metadata.provenance[kFootCleanup] = settings_m.contact_height;
+  file.metadata.provenance[kFootCleanupTurns] = settings_m.hold_turns;
 }
 
 }  // namespace groovenet::dance

@@ -3,6 +3,7 @@
 // rate, window and low-pass, and a check that the model's descriptor layout is the one this
 // build computes. Training, `generate` and the page all build their extractor from this.
 #include "audio/descriptor_config.hpp"
+#include "dance/foot_contact.hpp"
 #include "model/model_file.hpp"
 
 #include <string>
@@ -36,9 +37,9 @@ void store_context_running_seconds(double seconds, ModelFile& file);
 float output_smoothing_for(const ModelFile& file);
 void store_output_smoothing(float smoothing, ModelFile& file);
 
-// The contact height of the foot-contact clean-up a model is meant to be shown with
-// (foot_contact.hpp), metres; 0 when it has none.
-double foot_cleanup_for(const ModelFile& file);
-void store_foot_cleanup(double contact_height_m, ModelFile& file);
+// The foot-contact clean-up a model is meant to be shown with (foot_contact.hpp), its contact
+// height in metres; height 0 when it has none.
+FootCleanupSettings foot_cleanup_for(const ModelFile& file);
+void store_foot_cleanup(const FootCleanupSettings& settings_m, ModelFile& file);
 
 }  // namespace groovenet::dance

@@ -107,9 +107,9 @@ void Performer::set_floor_radius(double metres) {
   decoder_.set_floor_keeping(metres * block_.units_per_metre, kFloorRampMetres * block_.units_per_metre);
 }
 
-void Performer::set_foot_cleanup(double contact_height_m) {
-  if (!(contact_height_m >= 0)) throw Error("performer: the foot-contact height must be >= 0 metres");
-  foot_cleanup_.configure(block_.foot_joints, contact_height_m * block_.units_per_metre);
+void Performer::set_foot_cleanup(const FootCleanupSettings& settings_m) {
+  if (!(settings_m.contact_height >= 0)) throw Error("performer: the foot-contact height must be >= 0 metres");
+  foot_cleanup_.configure(block_.foot_joints, {settings_m.contact_height * block_.units_per_metre, settings_m.hold_turns});
 }
 
 void Performer::set_output_smoothing(float s) {

@@ -68,11 +68,14 @@ class Performer {
   void set_output_smoothing(float s);
   // Floor keeping radius in metres (0: off; kFloorRadiusMetres by default).
   void set_floor_radius(double metres);
-  // Foot-contact clean-up (foot_contact.hpp) with this contact height in metres; 0 is off. The
-  // model file may carry a height (foot_cleanup_for); the constructor applies it. The shift moves
-  // what is shown and where the root integrates on from; the model's own frames are unchanged.
-  void set_foot_cleanup(double contact_height_m);
-  double foot_cleanup() const { return foot_cleanup_.contact_height() / block_.units_per_metre; }
+  // Foot-contact clean-up (foot_contact.hpp), its contact height in metres; height 0 is off. The
+  // model file may carry settings (foot_cleanup_for); the constructor applies them. The move
+  // changes what is shown and where the root integrates on from; the model's own frames are
+  // unchanged.
+  void set_foot_cleanup(const FootCleanupSettings& settings_m);
+  FootCleanupSettings foot_cleanup() const {
+    return {foot_cleanup_.contact_height() / block_.units_per_metre, foot_cleanup_.holds_turns()};
+  }
   float output_smoothing() const { return smoothing_; }
 
   // One frame from descriptor_dimension() raw descriptor values. Returns joint positions in

@@ -201,7 +201,7 @@ void run_eval(const EvalOptions& options) {
   report.fps = fps;
   report.gibbs = options.generation.gibbs;
   report.smoothing = performer.output_smoothing();
-  report.foot_cleanup_m = performer.foot_cleanup();
+  report.foot_cleanup = performer.foot_cleanup();
   report.seconds = options.seconds;
   report.long_seconds = options.long_seconds;
   report.stretch = options.stretch;

@@ -48,7 +48,7 @@ struct TrainCommandOptions {
   AutoregressiveOptions autoregressive;
   double running_context_seconds = 0;
   float output_smoothing = 0;
-  double foot_cleanup_m = 0;
+  dance::FootCleanupSettings foot_cleanup_m;
   std::vector<double> tempo_factors, speed_factors;
   std::string cache = default_cache_folder();
   bool no_cache = false;
@@ -274,10 +274,11 @@ void register_train(CLI::App& app) {
   command->add_option("--output-smoothing", options->output_smoothing, "output smoothing the model is shown with, in [0, 1)")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
-  command->add_option("--foot-cleanup", options->foot_cleanup_m,
+  command->add_option("--foot-cleanup", options->foot_cleanup_m.contact_height,
                       "foot-contact clean-up the model is shown with: contact height in metres (dance/foot_contact.hpp; 0: off)")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
+  command->add_flag("--foot-cleanup-turns", options->foot_cleanup_m.hold_turns, "with --foot-cleanup: also hold the heading while feet are down");
   command->add_option("--augment-speed", options->speed_factors,
                       "also train on every training take with its song this much faster like a record (tempo and pitch; fast)")
       ->check(CLI::Range(0.5, 2.0))

@@ -27,7 +27,7 @@ Eigen::Vector2d floor_point(const Eigen::Matrix3Xd& p, int joint) { return {p(0,
 
 TEST_CASE("foot contact: a foot on the floor is held while the body slides; a foot in the air is not") {
   FootContactCleanup cleanup;
-  cleanup.configure({1, 2}, 2.5);
+  cleanup.configure({1, 2}, {2.5, false});
   // The right foot is 30 cm up; the left is on the floor while the whole body slides 1 cm a frame.
   CHECK(cleanup.move_for(pose(0, 0, 30)).is_identity());
   for (int t = 1; t < 20; ++t) {
@@ -45,7 +45,7 @@ TEST_CASE("foot contact: a foot on the floor is held while the body slides; a fo
 
 TEST_CASE("foot contact: two planted feet hold the body against sliding apart and against turning") {
   FootContactCleanup cleanup;
-  cleanup.configure({1, 2}, 2.0);
+  cleanup.configure({1, 2}, {2.0, true});
   cleanup.move_for(pose(0, 0, 0));
   // The right foot alone slides 2 cm: the best rigid hold moves the body back by the mean, 1 cm.
   const FloorMove apart = cleanup.move_for(pose(0, 0, 0, 2));
@@ -53,8 +53,10 @@ TEST_CASE("foot contact: two planted feet hold the body against sliding apart an
   CHECK(apart.apply(Eigen::Vector2d(5, 0)).x() == doctest::Approx(4.0));
 
   // The body turns 0.1 rad about its root with both feet down: the clean-up turns it back.
-  FootContactCleanup turning;
-  turning.configure({1, 2}, 2.0);
+  FootContactCleanup turning, shifting;
+  turning.configure({1, 2}, {2.0, true});
+  shifting.configure({1, 2}, {2.0, false});
+  shifting.move_for(pose(0, 0, 0));
   turning.move_for(pose(0, 0, 0));
   Eigen::Matrix3Xd turned = pose(0, 0, 0);
   const double c = std::cos(0.1), s = std::sin(0.1);
@@ -64,6 +66,10 @@ TEST_CASE("foot contact: two planted feet hold the body against sliding apart an
     turned(2, j) = -s * x + c * z;
   }
   const FloorMove back = turning.move_for(turned);
+  // Without hold_turns the turn is left to the dancer: only the centre of the feet is held.
+  const FloorMove shift = shifting.move_for(turned);
+  CHECK(shift.turn == 0.0);
+  CHECK(shift.apply(Eigen::Vector2d(0, 0)).isApprox(Eigen::Vector2d(0, 0)));
   CHECK(back.turn == doctest::Approx(-0.1));
   for (int j = 1; j < 3; ++j) {
     CHECK(back.apply(floor_point(turned, j)).x() == doctest::Approx(pose(0, 0, 0)(0, j)));
@@ -73,7 +79,7 @@ TEST_CASE("foot contact: two planted feet hold the body against sliding apart an
 
 TEST_CASE("foot contact: a foot only touching the floor is held in proportion") {
   FootContactCleanup lifted;
-  lifted.configure({1, 2}, 2.0);
+  lifted.configure({1, 2}, {2.0, false});
   lifted.move_for(pose(0, 0, 40));  // sets the floor at 0
   // At 3 cm, half-way through the release band [2, 4] cm: weight 0.5, held by half its 3 cm slide.
   lifted.move_for(pose(0, 3, 40));
@@ -83,13 +89,13 @@ TEST_CASE("foot contact: a foot only touching the floor is held in proportion") 
 
 TEST_CASE("foot contact: off, reset and bad settings") {
   FootContactCleanup off;
-  off.configure({1, 2}, 0);
+  off.configure({1, 2}, {0, false});
   CHECK_FALSE(off.enabled());
   off.move_for(pose(0, 0, 30));
   CHECK(off.move_for(pose(5, 0, 30)).is_identity());
 
   FootContactCleanup cleanup;
-  cleanup.configure({1}, 2.5);
+  cleanup.configure({1}, {2.5, true});
   cleanup.move_for(pose(0, 0, 30));
   cleanup.reset();
   CHECK(cleanup.move_for(pose(50, 0, 30)).is_identity());  // after a reset nothing is held from before
@@ -100,6 +106,6 @@ TEST_CASE("foot contact: off, reset and bad settings") {
     CHECK(groovenet::testing::allocation_count() == before);
     CHECK(move.offset.x() == doctest::Approx(-1.0));
   }
-  CHECK_THROWS_WITH_AS(cleanup.configure({}, 2.5), "foot-contact clean-up: the skeleton names no foot joints", groovenet::Error);
-  CHECK_THROWS_WITH_AS(cleanup.configure({1}, -1), "foot-contact clean-up: the contact height must be >= 0, got -1.000000", groovenet::Error);
+  CHECK_THROWS_WITH_AS(cleanup.configure({}, {2.5, false}), "foot-contact clean-up: the skeleton names no foot joints", groovenet::Error);
+  CHECK_THROWS_WITH_AS(cleanup.configure({1}, {-1, false}), "foot-contact clean-up: the contact height must be >= 0, got -1.000000", groovenet::Error);
 }
