@@ -34,7 +34,7 @@ std::vector<TrainingSequence> rank_two_sequences() {
 }
 }  // namespace
 
-TEST_CASE("context PCA: two components carry a rank-2 context, whitened and centred; the clock and constant pass") {
+TEST_CASE("context PCA: two components carry a rank-2 context, whitened and centred, the clock and constant pass") {
   const auto sequences = rank_two_sequences();
   const dance::ContextProjection one = dance::fit_context_pca(sequences, 6, 1);
   const dance::ContextProjection two = dance::fit_context_pca(sequences, 6, 2);

@@ -25,7 +25,7 @@ Eigen::Matrix3Xd pose(double x, double left_height, double right_height, double 
 Eigen::Vector2d floor_point(const Eigen::Matrix3Xd& p, int joint) { return {p(0, joint), p(2, joint)}; }
 }  // namespace
 
-TEST_CASE("foot contact: a foot on the floor is held while the body slides; a foot in the air is not") {
+TEST_CASE("foot contact: a foot on the floor is held while the body slides, a foot in the air is not") {
   FootContactCleanup cleanup;
   cleanup.configure({1, 2}, {2.5, false});
   // The right foot is 30 cm up; the left is on the floor while the whole body slides 1 cm a frame.
