@@ -224,7 +224,8 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
   fs::create_directories(folder);
   write_file_atomically((fs::path(folder) / "report.md").string(), evaluation_summary_markdown(report));
 
-  json j = {{"model", report.model}, {"fps", report.fps}, {"gibbs", report.gibbs}, {"output_smoothing", report.smoothing}, {"seconds", report.seconds},
+  json j = {{"model", report.model}, {"fps", report.fps}, {"gibbs", report.gibbs}, {"output_smoothing", report.smoothing},
+            {"foot_cleanup", {{"contact_height_m", report.foot_cleanup.contact_height}, {"hold_turns", report.foot_cleanup.hold_turns}}}, {"seconds", report.seconds},
             {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"real_foot_skating_m_per_s", report.real_foot_skating},
             {"real_jerk_m_per_s3", report.real_jerk}, {"real_median_energy_m_per_s", report.real_median_energy},
             {"real_diversity", report.real_diversity},
