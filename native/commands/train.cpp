@@ -48,7 +48,7 @@ struct TrainCommandOptions {
   AutoregressiveOptions autoregressive;
   double running_context_seconds = 0;
   float output_smoothing = 0;
-  dance::FootCleanupSettings foot_cleanup_m;
+  dance::FootCleanupSettings foot_cleanup;  // contact height in metres
   std::vector<double> tempo_factors, speed_factors;
   std::string cache = default_cache_folder();
   bool no_cache = false;
@@ -102,16 +102,18 @@ void run_train(const TrainCommandOptions& options) {
   dims.context = int(DescriptorConfig::size() + (options.beat_clock ? dance::BeatClock::kOutputs : 0)) + 1;  // and the constant unit
   // The sequences the FCRBM trains on: the training set's, or with the descriptors reduced to
   // their principal components (the model is unfolded onto the full context when it is saved).
-  std::vector<TrainingSequence> train_sequences = set.train, validation_sequences = set.validation;
   dance::ContextProjection projection;
+  std::vector<TrainingSequence> projected_train, projected_validation;
   if (options.context_pca >= 0) {
     projection = dance::fit_context_pca(set.train, int(DescriptorConfig::size()), options.context_pca);
-    train_sequences = dance::project_contexts(set.train, projection);
-    validation_sequences = dance::project_contexts(set.validation, projection);
+    projected_train = dance::project_contexts(set.train, projection);
+    projected_validation = dance::project_contexts(set.validation, projection);
     dims.context = int(projection.q.rows());
     std::fprintf(stderr, "train: context PCA, %d of %zu descriptors' components carry %.1f%% of their variance; context %d units\n",
                  options.context_pca, DescriptorConfig::size(), 100 * projection.explained_fraction, dims.context);
   }
+  const std::vector<TrainingSequence>& train_sequences = options.context_pca >= 0 ? projected_train : set.train;
+  const std::vector<TrainingSequence>& validation_sequences = options.context_pca >= 0 ? projected_validation : set.validation;
   TrainingOptions training = options.training;
   training.context_noise_dims = dims.context - 1;  // never the constant unit
   std::fprintf(stderr, "train: %zu training takes (%zu frames), %zu validation takes (%zu frames); D=%d K=%d H=%d F=%d N=%d\n",
@@ -140,7 +142,7 @@ void run_train(const TrainCommandOptions& options) {
   if (options.tempo_warp_reference_s > 0) dance::store_tempo_warp(warp, file);
   dance::store_context_running_seconds(options.running_context_seconds, file);
   dance::store_output_smoothing(options.output_smoothing, file);
-  dance::store_foot_cleanup(options.foot_cleanup_m, file);
+  dance::store_foot_cleanup(options.foot_cleanup, file);
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
   if (options.init_autoregressive) {
     const AutoregressiveOptions& ar = options.autoregressive;
@@ -274,11 +276,11 @@ void register_train(CLI::App& app) {
   command->add_option("--output-smoothing", options->output_smoothing, "output smoothing the model is shown with, in [0, 1)")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
-  command->add_option("--foot-cleanup", options->foot_cleanup_m.contact_height,
+  command->add_option("--foot-cleanup", options->foot_cleanup.contact_height,
                       "foot-contact clean-up the model is shown with: contact height in metres (dance/foot_contact.hpp; 0: off)")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
-  command->add_flag("--foot-cleanup-turns", options->foot_cleanup_m.hold_turns, "with --foot-cleanup: also hold the heading while feet are down");
+  command->add_flag("--foot-cleanup-turns", options->foot_cleanup.hold_turns, "with --foot-cleanup: also hold the heading while feet are down");
   command->add_option("--augment-speed", options->speed_factors,
                       "also train on every training take with its song this much faster like a record (tempo and pitch; fast)")
       ->check(CLI::Range(0.5, 2.0))
