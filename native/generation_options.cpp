@@ -13,7 +13,8 @@ void add_generation_options(CLI::App& command, GenerationOptions& options) {
       ->capture_default_str();
   command.add_option("--smoothing", options.smoothing, "output smoothing in [0, 1) (default: the model's)");
   command.add_option("--foot-cleanup", options.foot_cleanup_m,
-                     "foot-contact clean-up: contact height in metres, 0: off (default: the model's; dance/foot_contact.hpp)");
+                     "foot-contact clean-up: contact height in metres, 0: off (default: the model's; dance/foot_contact.hpp)")
+      ->check(CLI::Range(0.0, 0.99));
   command.add_flag("--foot-cleanup-turns", options.foot_cleanup_turns, "with --foot-cleanup: also hold the heading while feet are down");
 }
 
