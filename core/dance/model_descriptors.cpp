@@ -43,14 +43,25 @@ void store_descriptor_config(const DescriptorConfig& config, ModelFile& file, bo
 
 namespace {
 constexpr const char* kRunningSeconds = "context_running_seconds";
+constexpr const char* kFootCleanup = "foot_cleanup_height_m";
+constexpr const char* kFootCleanupTurns = "foot_cleanup_turns";
+
+// The number stored in the provenance under `key`, or 0 when there is none. Throws
+// "model: provenance.<key> must be <rule>" when it is not a number or `valid` refuses it.
+template <class Valid>
+double optional_provenance_number(const ModelFile& file, const char* key, Valid valid, const char* rule) {
+  const auto& provenance = file.metadata.provenance;
+  if (!provenance.is_object() || !provenance.contains(key)) return 0.0;
+  const auto& value = provenance[key];
+  if (!value.is_number() || !valid(value.get<double>())) throw Error(std::string("model: provenance.") + key + " must be " + rule);
+  return value.get<double>();
 }
 
+bool in_unit_interval(double x) { return x >= 0 && x < 1; }
+}  // namespace
+
 double context_running_seconds(const ModelFile& file) {
-  const auto& provenance = file.metadata.provenance;
-  if (!provenance.is_object() || !provenance.contains(kRunningSeconds)) return 0.0;
-  const auto& value = provenance[kRunningSeconds];
-  if (!value.is_number() || !(value.get<double>() >= 0)) throw Error(std::string("model: provenance.") + kRunningSeconds + " must be a number >= 0");
-  return value.get<double>();
+  return optional_provenance_number(file, kRunningSeconds, [](double x) { return x >= 0; }, "a number >= 0");
 }
 
 void store_context_running_seconds(double seconds, ModelFile& file) {
@@ -58,31 +69,16 @@ void store_context_running_seconds(double seconds, ModelFile& file) {
 }
 
 float output_smoothing_for(const ModelFile& file) {
-  const auto& provenance = file.metadata.provenance;
-  if (!provenance.is_object() || !provenance.contains("output_smoothing")) return 0.0f;
-  const auto& value = provenance["output_smoothing"];
-  if (!value.is_number() || !(value.get<double>() >= 0 && value.get<double>() < 1))
-    throw Error("model: provenance.output_smoothing must be a number in [0, 1)");
-  return value.get<float>();
+  return float(optional_provenance_number(file, "output_smoothing", in_unit_interval, "a number in [0, 1)"));
 }
 
 void store_output_smoothing(float smoothing, ModelFile& file) { file.metadata.provenance["output_smoothing"] = smoothing; }
 
-namespace {
-constexpr const char* kFootCleanup = "foot_cleanup_height_m";
-constexpr const char* kFootCleanupTurns = "foot_cleanup_turns";
-}  // namespace
-
 FootCleanupSettings foot_cleanup_for(const ModelFile& file) {
   FootCleanupSettings settings;
+  settings.contact_height = optional_provenance_number(file, kFootCleanup, in_unit_interval, "a number of metres in [0, 1)");
   const auto& provenance = file.metadata.provenance;
-  if (!provenance.is_object() || !provenance.contains(kFootCleanup)) return settings;
-  const auto& height = provenance[kFootCleanup];
-  if (!height.is_number() || !(height.get<double>() >= 0 && height.get<double>() < 1)) {
-    throw Error(std::string("model: provenance.") + kFootCleanup + " must be a number of metres in [0, 1)");
-  }
-  settings.contact_height = height.get<double>();
-  if (provenance.contains(kFootCleanupTurns)) {
+  if (provenance.is_object() && provenance.contains(kFootCleanup) && provenance.contains(kFootCleanupTurns)) {
     if (!provenance[kFootCleanupTurns].is_boolean()) throw Error(std::string("model: provenance.") + kFootCleanupTurns + " must be true or false");
     settings.hold_turns = provenance[kFootCleanupTurns].get<bool>();
   }
