@@ -15,7 +15,9 @@ void add_generation_options(CLI::App& command, GenerationOptions& options) {
   command.add_option("--foot-cleanup", options.foot_cleanup_m,
                      "foot-contact clean-up: contact height in metres, 0: off (default: the model's; dance/foot_contact.hpp)")
       ->check(CLI::Range(0.0, 0.99));
-  command.add_flag("--foot-cleanup-turns", options.foot_cleanup_turns, "with --foot-cleanup: also hold the heading while feet are down");
+  command.add_option("--foot-cleanup-turns", options.foot_cleanup_turns,
+                     "which turns the clean-up holds: none, two-feet (only while both feet are down) or always (default: the model's)")
+      ->check(CLI::IsMember({"none", "two-feet", "always"}));
 }
 
 std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const std::string& source, const GenerationOptions& options) {
@@ -25,8 +27,14 @@ std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const st
   dancer.init_noise = options.init_noise;
   auto performer = std::make_unique<dance::Performer>(file, source, dancer);
   if (options.smoothing >= 0) performer->set_output_smoothing(options.smoothing);
-  if (options.foot_cleanup_turns && options.foot_cleanup_m < 0) throw Error("--foot-cleanup-turns needs --foot-cleanup");
-  if (options.foot_cleanup_m >= 0) performer->set_foot_cleanup({options.foot_cleanup_m, options.foot_cleanup_turns});
+  // Either setting alone keeps the model's other one.
+  dance::FootCleanupSettings cleanup = performer->foot_cleanup();
+  if (options.foot_cleanup_m >= 0) cleanup.contact_height = options.foot_cleanup_m;
+  if (!options.foot_cleanup_turns.empty()) {
+    if (!(cleanup.contact_height > 0)) throw Error("--foot-cleanup-turns: the model has no foot-contact clean-up; give --foot-cleanup too");
+    cleanup.turns = dance::turn_hold_from_name(options.foot_cleanup_turns);
+  }
+  if (options.foot_cleanup_m >= 0 || !options.foot_cleanup_turns.empty()) performer->set_foot_cleanup(cleanup);
   return performer;
 }
 

@@ -18,7 +18,7 @@ struct GenerationOptions {
   float init_noise = DancerOptions{}.init_noise;
   float smoothing = -1;  // < 0: the model's own
   double foot_cleanup_m = -1;  // < 0: the model's own
-  bool foot_cleanup_turns = false;
+  std::string foot_cleanup_turns;  // empty: the model's own (dance::turn_hold_name otherwise)
 };
 
 void add_generation_options(CLI::App& command, GenerationOptions& options);

@@ -79,8 +79,19 @@ FootCleanupSettings foot_cleanup_for(const ModelFile& file) {
   settings.contact_height = optional_provenance_number(file, kFootCleanup, in_unit_interval, "a number of metres in [0, 1)");
   const auto& provenance = file.metadata.provenance;
   if (provenance.is_object() && provenance.contains(kFootCleanup) && provenance.contains(kFootCleanupTurns)) {
-    if (!provenance[kFootCleanupTurns].is_boolean()) throw Error(std::string("model: provenance.") + kFootCleanupTurns + " must be true or false");
-    settings.hold_turns = provenance[kFootCleanupTurns].get<bool>();
+    // Models written before TurnHold::two_feet stored true (every turn held) or false.
+    const auto& turns = provenance[kFootCleanupTurns];
+    if (turns.is_boolean()) {
+      settings.turns = turns.get<bool>() ? TurnHold::always : TurnHold::none;
+    } else {
+      const std::string bad = std::string("model: provenance.") + kFootCleanupTurns + " must be none, two-feet or always";
+      if (!turns.is_string()) throw Error(bad);
+      try {
+        settings.turns = turn_hold_from_name(turns.get<std::string>());
+      } catch (const Error&) {
+        throw Error(bad + ", got '" + turns.get<std::string>() + "'");
+      }
+    }
   }
   return settings;
 }
@@ -88,7 +99,7 @@ FootCleanupSettings foot_cleanup_for(const ModelFile& file) {
 void store_foot_cleanup(const FootCleanupSettings& settings_m, ModelFile& file) {
   if (!(settings_m.contact_height > 0)) return;
   file.metadata.provenance[kFootCleanup] = settings_m.contact_height;
-  file.metadata.provenance[kFootCleanupTurns] = settings_m.hold_turns;
+  file.metadata.provenance[kFootCleanupTurns] = turn_hold_name(settings_m.turns);
 }
 
 }  // namespace groovenet::dance

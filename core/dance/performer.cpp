@@ -109,7 +109,10 @@ void Performer::set_floor_radius(double metres) {
 
 void Performer::set_foot_cleanup(const FootCleanupSettings& settings_m) {
   if (!(settings_m.contact_height >= 0)) throw Error("performer: the foot-contact height must be >= 0 metres");
-  foot_cleanup_.configure(block_.foot_joints, {settings_m.contact_height * block_.units_per_metre, settings_m.hold_turns});
+  std::vector<int> parents;
+  for (const motion::Joint& joint : block_.representation.skeleton().joints()) parents.push_back(joint.parent);
+  foot_cleanup_.configure(block_.foot_joints, {settings_m.contact_height * block_.units_per_metre, settings_m.turns},
+                          feet_of(block_.foot_joints, parents));
 }
 
 void Performer::set_output_smoothing(float s) {

@@ -74,7 +74,7 @@ class Performer {
   // unchanged.
   void set_foot_cleanup(const FootCleanupSettings& settings_m);
   FootCleanupSettings foot_cleanup() const {
-    return {foot_cleanup_.contact_height() / block_.units_per_metre, foot_cleanup_.holds_turns()};
+    return {foot_cleanup_.contact_height() / block_.units_per_metre, foot_cleanup_.turns()};
   }
   float output_smoothing() const { return smoothing_; }
 

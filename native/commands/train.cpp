@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <thread>
@@ -73,10 +74,14 @@ void run_train(const TrainCommandOptions& options) {
     if (done == total) std::fputc('\n', stderr);
     std::fflush(stderr);
   };
+  // Options that contradict each other are refused before minutes of loading.
+  if (options.tempo_warp_reference_s > 0 && !options.beat_clock) throw Error("train: --tempo-warp needs --beat-clock");
+  if (options.foot_cleanup.turns != dance::TurnHold::none && !(options.foot_cleanup.contact_height > 0))
+    throw Error("train: --foot-cleanup-turns needs --foot-cleanup");
+  if (options.per_song_context && options.running_context_seconds > 0) throw Error("train: --per-song-context and --running-context exclude each other");
   LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress, options.no_cache ? "" : options.cache,
                                       options.speed_factors.empty() ? options.tempo_factors : options.speed_factors,
                                       options.speed_factors.empty());
-  if (options.tempo_warp_reference_s > 0 && !options.beat_clock) throw Error("train: --tempo-warp needs --beat-clock");
   dance::TempoWarpSettings warp;
   warp.reference_period_s = options.tempo_warp_reference_s;
   if (options.beat_clock) {
@@ -93,7 +98,6 @@ void run_train(const TrainCommandOptions& options) {
   set_options.per_song_context = options.per_song_context;
   set_options.running_context_seconds = options.running_context_seconds;
   set_options.fps = descriptors.fps;
-  if (options.per_song_context && options.running_context_seconds > 0) throw Error("train: --per-song-context and --running-context exclude each other");
   set_options.foot_joints = takes.foot_joints;
   const dance::TrainingSet set = dance::build_training_set(takes.train, takes.validation, options.dims.order, set_options);
 
@@ -280,7 +284,13 @@ void register_train(CLI::App& app) {
                       "foot-contact clean-up the model is shown with: contact height in metres (dance/foot_contact.hpp; 0: off)")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
-  command->add_flag("--foot-cleanup-turns", options->foot_cleanup.hold_turns, "with --foot-cleanup: also hold the heading while feet are down");
+  command
+      ->add_option("--foot-cleanup-turns", options->foot_cleanup.turns,
+                   "with --foot-cleanup: which turns it holds: none, two-feet (only while both feet are down) or always")
+      ->transform(CLI::CheckedTransformer(
+          std::map<std::string, dance::TurnHold>{
+              {"none", dance::TurnHold::none}, {"two-feet", dance::TurnHold::two_feet}, {"always", dance::TurnHold::always}},
+          CLI::ignore_case));
   command->add_option("--augment-speed", options->speed_factors,
                       "also train on every training take with its song this much faster like a record (tempo and pitch; fast)")
       ->check(CLI::Range(0.5, 2.0))

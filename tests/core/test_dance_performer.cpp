@@ -207,11 +207,11 @@ TEST_CASE("performer: the foot-contact clean-up holds a foot on the floor, and w
   const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0), take("b", 90, 2.0)}, {}, order, options);
   ModelFile file = model_for(set, order);
   dance::Performer plain(file, "plain.gnm");
-  dance::store_foot_cleanup({0.5, true}, file);  // contact within 50 cm of the lowest the end has been; turns held
+  dance::store_foot_cleanup({0.5, dance::TurnHold::always}, file);  // contact within 50 cm of the lowest the end has been; turns held
   dance::Performer cleaned(file, "cleaned.gnm");
   CHECK(plain.foot_cleanup().contact_height == 0.0);
   CHECK(cleaned.foot_cleanup().contact_height == doctest::Approx(0.5));
-  CHECK(cleaned.foot_cleanup().hold_turns);
+  CHECK(cleaned.foot_cleanup().turns == dance::TurnHold::always);
   const dance::DanceTake music = take("m", 80, 1.0);
   // The end's horizontal travel while in contact, weighted as the clean-up weighs it.
   auto held_travel = [](const std::vector<Eigen::Vector3d>& end) {
@@ -239,12 +239,23 @@ TEST_CASE("performer: the foot-contact clean-up holds a foot on the floor, and w
   }
   CHECK(held_travel(plain_end) > 0.01);
   CHECK(held_travel(cleaned_end) < 0.5 * held_travel(plain_end));
+  // A model written before the two-feet setting stored true or false.
+  file.metadata.provenance["foot_cleanup_turns"] = true;
+  CHECK(dance::Performer(file, "old.gnm").foot_cleanup().turns == dance::TurnHold::always);
+  file.metadata.provenance["foot_cleanup_turns"] = false;
+  CHECK(dance::Performer(file, "old.gnm").foot_cleanup().turns == dance::TurnHold::none);
+  file.metadata.provenance["foot_cleanup_turns"] = "two-feet";
+  CHECK(dance::Performer(file, "new.gnm").foot_cleanup().turns == dance::TurnHold::two_feet);
   file.metadata.provenance["foot_cleanup_turns"] = "yes";
-  CHECK_THROWS_WITH_AS(dance::Performer(file, "bad.gnm"), "model: provenance.foot_cleanup_turns must be true or false", groovenet::Error);
+  CHECK_THROWS_WITH_AS(dance::Performer(file, "bad.gnm"), "model: provenance.foot_cleanup_turns must be none, two-feet or always, got 'yes'",
+                       groovenet::Error);
+  file.metadata.provenance["foot_cleanup_turns"] = 1;
+  CHECK_THROWS_WITH_AS(dance::Performer(file, "bad.gnm"), "model: provenance.foot_cleanup_turns must be none, two-feet or always",
+                       groovenet::Error);
   file.metadata.provenance["foot_cleanup_height_m"] = 2.5;  // centimetres written as metres
   CHECK_THROWS_WITH_AS(dance::Performer(file, "bad.gnm"), "model: provenance.foot_cleanup_height_m must be a number of metres in [0, 1)",
                        groovenet::Error);
-  CHECK_THROWS_WITH_AS(cleaned.set_foot_cleanup({-1, false}), "performer: the foot-contact height must be >= 0 metres", groovenet::Error);
+  CHECK_THROWS_WITH_AS(cleaned.set_foot_cleanup({-1, dance::TurnHold::none}), "performer: the foot-contact height must be >= 0 metres", groovenet::Error);
 }
 
 TEST_CASE("performer: a beat-clock model takes the extractor's frames and computes the clock's context itself") {
