@@ -10,10 +10,13 @@
 // every ordered change once); every window of the generated dance is classified. Reported: the
 // confusion matrix and accuracy of the windows that lie wholly inside one held label, the
 // switch latency (from a change to the end of the first window classified as the new label that
-// stays so for --confirm seconds), and chance (1 / labels).
+// stays so for --confirm seconds), and chance (1 / labels). Beside them, each part's motion
+// energy (median joint speed) in the real take and in the generated dance while its label is
+// held, which tells a model that freezes from one that dances the wrong pattern.
 #include "commands.hpp"
 #include "dance/performer.hpp"
 #include "metrics/kinetic_features.hpp"
+#include "metrics/motion_quality.hpp"
 #include "metrics/patterns.hpp"
 #include "model_io.hpp"
 #include "pattern_take.hpp"
@@ -140,6 +143,15 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
     real_distance += (classifier.centroids().rowwise() - real_features.row(i)).rowwise().norm().minCoeff();
   real_distance /= double(real_features.rows());
 
+  // Motion energy per frame (metrics::motion_energy: frame t to t + 1), gathered per label.
+  const std::vector<double> real_energy = metrics::motion_energy(real.view());
+  std::vector<std::vector<double>> real_energy_of(static_cast<std::size_t>(labels)),
+      generated_energy_of(static_cast<std::size_t>(labels));
+  for (int k = 0; k < labels; ++k) {
+    const PatternSegment& s = spec.segments[std::size_t(k)];
+    for (std::size_t t = s.first; t + 1 < s.first + s.frames && t < real_energy.size(); ++t) real_energy_of[std::size_t(k)].push_back(real_energy[t]);
+  }
+
   // The model dances the schedules.
   std::vector<int> forward(static_cast<std::size_t>(labels)), reverse;
   std::iota(forward.begin(), forward.end(), 0);
@@ -161,6 +173,9 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
     }
     for (float x : clip.xyz) finite = finite && std::isfinite(x);
     if (!finite) throw Error(options.model + ": the generated dance has non-finite joint positions (order " + run.order_name + ")");
+    const std::vector<double> energy = metrics::motion_energy(clip.view());
+    for (std::size_t t = 0; t + 1 < schedule.size(); ++t)
+      if (schedule[t + 1] == schedule[t]) generated_energy_of[std::size_t(schedule[t])].push_back(energy[t]);
     const std::vector<metrics::FrameWindow> windows = metrics::sliding_windows(0, schedule.size(), window, hop);
     const Eigen::MatrixXd features = normaliser.apply(metrics::window_pattern_features(clip.view(), windows));
     const std::vector<int> predicted = classifier.classify_rows(features);
@@ -213,6 +228,14 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
   std::printf("  switch latency over all orders: %d changes, %zu confirmed, %d never; median %.2f s, mean %.2f s (window %.1f s, confirm %.1f s)\n",
               all_changes, all_latency.size(), all_never, median(all_latency), mean_latency, options.window_s, options.confirm_s);
   std::printf("  distance to the nearest centroid (z-scored features): real windows %.2f\n", real_distance);
+  std::vector<double> real_energy_median, generated_energy_median;
+  std::printf("  motion energy, median joint speed (m/s), real part / generated while its label is held:");
+  for (int k = 0; k < labels; ++k) {
+    real_energy_median.push_back(median(real_energy_of[std::size_t(k)]));
+    generated_energy_median.push_back(median(generated_energy_of[std::size_t(k)]));
+    std::printf("%s %d: %.3f / %.3f", k ? "," : "", k + 1, real_energy_median.back(), generated_energy_median.back());
+  }
+  std::printf("\n");
 
   if (!options.json_output.empty()) {
     const json report = {{"model", options.model},
@@ -234,6 +257,8 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
                          {"median_latency_seconds", median(all_latency)},
                          {"mean_latency_seconds", mean_latency},
                          {"real_mean_distance_to_nearest_centroid", real_distance},
+                         {"real_median_energy_m_per_s", real_energy_median},
+                         {"generated_median_energy_m_per_s", generated_energy_median},
                          {"runs", runs_json}};
     write_file_atomically(options.json_output, report.dump(1) + "\n");
   }
