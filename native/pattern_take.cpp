@@ -1,6 +1,7 @@
 #include "pattern_take.hpp"
 
 #include "audio/descriptor_config.hpp"
+#include "dance/pattern_clock.hpp"
 #include "motion/kinematics.hpp"
 #include "util/error.hpp"
 
@@ -42,9 +43,11 @@ PatternSpec pattern_spec_from_model(const ModelFile& file, const std::string& so
   } catch (const json::exception& e) {
     throw Error(source + ": malformed provenance 'patterns': " + e.what());
   }
-  if (int(spec.segments.size()) != file.model.dims.labels) {
+  const std::optional<dance::PatternClock> clock = dance::pattern_clock_for(file, source);
+  const int patterns = file.model.dims.labels / (clock ? clock->bins : 1);
+  if (int(spec.segments.size()) != patterns) {
     throw Error(source + ": provenance 'patterns' has " + std::to_string(spec.segments.size()) + " parts, the model " +
-                std::to_string(file.model.dims.labels) + " labels");
+                std::to_string(patterns) + " patterns");
   }
   if (!(spec.fps > 0)) throw Error(source + ": provenance 'patterns' has a frame rate that is not positive");
   for (const PatternSegment& s : spec.segments)

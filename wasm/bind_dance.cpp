@@ -43,7 +43,7 @@ class PagePerformer {
       config_.lowpass_hz = file.metadata.provenance.value("lowpass_hz", config_.lowpass_hz);
     }
     // One name per pattern label: the model's own, else "pattern 1" ... "pattern n".
-    for (int i = 0; i < file.model.dims.labels; ++i)
+    for (int i = 0; i < performer_->label_count(); ++i)
       label_names_.push_back(file.metadata.label_names.empty() ? "pattern " + std::to_string(i + 1) : file.metadata.label_names[std::size_t(i)]);
     input_.assign(performer_->descriptor_dimension(), 0.0f);
     channels_ = performer_->skeleton().channel_count();

@@ -59,6 +59,14 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   context_.resize(dims.label_mode() ? 0 : Eigen::Index(dims.context));
   raw_context_.resize(context_normaliser_.dimension());
   descriptor_dimension_ = std::size_t(context_normaliser_.dimension());
+  if (const std::optional<PatternClock> clock = pattern_clock_for(file, source)) {
+    pattern_phase_.emplace(*clock, fps_);
+    labels_ /= clock->bins;  // the page and eval-patterns choose the pattern; the phase picks its label
+  }
+  if (!file.metadata.label_names.empty() && int(file.metadata.label_names.size()) != labels_) {
+    throw Error(source + ": label_names names " + std::to_string(file.metadata.label_names.size()) + " patterns, the model has " +
+                std::to_string(labels_));
+  }
   if (!dims.label_mode() && uses_beat_clock(file)) {
     descriptor_dimension_ -= BeatClock::kOutputs;
     beat_clock_ = std::make_unique<BeatClock>(fps_, descriptor_dimension_, beat_clock_settings_for(file));
@@ -90,6 +98,7 @@ void Performer::reset() {
   decoder_.reset(motion::RootState{});
   context_normaliser_.reset();
   if (beat_clock_) beat_clock_->reset();
+  if (pattern_phase_) pattern_phase_->reset();
   smoothed_valid_ = false;
   foot_cleanup_.reset();
   if (warp_) {
@@ -155,7 +164,7 @@ const float* Performer::step_label(int label) {
   if (label < 0 || label >= labels_) {
     throw Error("performer: label " + std::to_string(label) + " is not one of the model's " + std::to_string(labels_));
   }
-  advance(1.0, true, label);
+  advance(1.0, true, pattern_phase_ ? pattern_phase_->step(label) : label);
   return show();
 }
 

@@ -8,6 +8,7 @@
 #include "dance/context_normaliser.hpp"
 #include "dance/foot_contact.hpp"
 #include "dance/motion_block.hpp"
+#include "dance/pattern_clock.hpp"
 #include "dance/tempo_warp.hpp"
 #include "model/dancer.hpp"
 #include "model/model_file.hpp"
@@ -113,6 +114,7 @@ class Performer {
   Eigen::VectorXd features_, smoothed_, channels_;
   float smoothing_ = 0.0f;
   std::optional<TempoWarp> warp_;
+  std::optional<PatternPhase> pattern_phase_;  // a pattern model's beat (pattern_clock.hpp)
   double warp_phase_ = 0, rate_ = 1;
   bool warp_started_ = false;
   Eigen::VectorXd model_previous_, model_current_;  // the warped model's last two frames, denormalised

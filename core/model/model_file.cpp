@@ -113,7 +113,9 @@ void check_metadata(const ModelFile& file, const std::string& where) {
   if (!m.descriptor_layout.empty() && int(m.descriptor_layout.size()) != d.context)
     throw Error(where + ": descriptor_layout names " + std::to_string(m.descriptor_layout.size()) +
                 " descriptors, the model has " + std::to_string(d.context) + " context units");
-  if (!m.label_names.empty() && int(m.label_names.size()) != d.labels)
+  // One name per label, or per pattern of a pattern model whose labels are patterns times the
+  // phase bins of its beat (dance/pattern_clock.hpp checks the bins).
+  if (!m.label_names.empty() && (d.labels <= 0 || d.labels % int(m.label_names.size()) != 0))
     throw Error(where + ": label_names names " + std::to_string(m.label_names.size()) + " labels, the model has " +
                 std::to_string(d.labels));
   if (!(m.fps > 0) || !std::isfinite(m.fps)) throw Error(where + ": fps must be positive");

@@ -11,8 +11,12 @@
 // trains as its own sequence (batches never straddle two parts), so a label always sees the
 // history of its own pattern. The model's header names the parts (label_names) and records
 // where they lie in the take (provenance "patterns"), for the page and for `eval-patterns`.
+// With --phase-bins, each part's label is split by the beat phase of the take's own song
+// (dance/pattern_clock.hpp), so that a held pattern has a beat to dance to.
 #include "commands.hpp"
 #include "model/autoregressive_init.hpp"
+#include "dance/beat_clock.hpp"
+#include "dance/pattern_clock.hpp"
 #include "dance/training_set.hpp"
 #include "metrics/kinetic_features.hpp"
 #include "metrics/patterns.hpp"
@@ -24,6 +28,7 @@
 #include "util/error.hpp"
 #include "util/version.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -42,6 +47,7 @@ struct TrainPatternsOptions {
   float init_scale = 0.03f;
   float label_init_scale = 1.0f;
   bool init_autoregressive = false;
+  int phase_bins = 0;  // 0: no pattern clock (dance/pattern_clock.hpp)
   double past_ridge = 1e-3;
   std::string cache = default_cache_folder();
   bool no_cache = false;
@@ -111,9 +117,30 @@ void run_train_patterns(const TrainPatternsOptions& options) {
                double(frames) / fps, whole > 0 ? cost / whole : 0.0);
   for (const PatternSegment& s : spec.segments) std::fprintf(stderr, "  %s: frames %zu..%zu\n", s.name.c_str(), s.first, s.first + s.frames);
 
-  // The training sequences: one per part, labelled.
+  // The beat of the take's song, for a pattern clock: the beat clock's phase at every frame, as
+  // the music model's training computes it, and its median period for the free-running phase.
+  std::vector<int> bins(frames, 0);
+  dance::PatternClock pattern_clock{options.phase_bins, 0};
+  if (options.phase_bins > 0) {
+    if (take.descriptor_dimension == 0 || take.descriptors.size() / take.descriptor_dimension < frames)
+      throw Error(take.name + ": the take has no descriptors for every frame, so no beat for --phase-bins");
+    const std::vector<float> clocked = dance::with_beat_clock(take.descriptors, take.descriptor_dimension, fps);
+    const std::size_t width = take.descriptor_dimension + dance::BeatClock::kOutputs, at = take.descriptor_dimension;
+    std::vector<double> periods;
+    for (std::size_t t = 0; t < frames; ++t) {
+      const float* row = clocked.data() + t * width + at;
+      periods.push_back(row[dance::BeatClock::kPeriodOutput]);
+      bins[t] = dance::phase_bin(std::atan2(double(row[2]), double(row[3])) / 6.283185307179586, options.phase_bins);
+    }
+    std::nth_element(periods.begin(), periods.begin() + std::ptrdiff_t(periods.size() / 2), periods.end());
+    pattern_clock.period_s = periods[periods.size() / 2];
+    std::fprintf(stderr, "train-patterns: pattern clock, %d phase bins of a %.3f s beat (the median of the song's beat clock)\n",
+                 options.phase_bins, pattern_clock.period_s);
+  }
+
+  // The training sequences: one per part, labelled (by part, and by phase bin with a clock).
   FcrbmDims dims = options.dims;
-  dims.labels = options.segments;
+  dims.labels = options.segments * std::max(1, options.phase_bins);
   const dance::TrainingSet set = dance::build_training_set(loaded.train, {}, dims.order, set_options);
   dims.visible = int(set.motion_block.representation.dimension());
   std::vector<TrainingSequence> sequences;
@@ -123,7 +150,7 @@ void run_train_patterns(const TrainPatternsOptions& options) {
     const std::size_t end = std::min<std::size_t>(s.first + s.frames, std::size_t(whole_take.motion.cols()));
     TrainingSequence sequence;
     sequence.motion = whole_take.motion.middleCols(Eigen::Index(s.first), Eigen::Index(end - s.first));
-    sequence.labels.assign(end - s.first, k);
+    for (std::size_t t = s.first; t < end; ++t) sequence.labels.push_back(k * std::max(1, options.phase_bins) + bins[t]);
     sequences.push_back(std::move(sequence));
   }
   validate_sequences(sequences, dims, take.name);
@@ -137,6 +164,7 @@ void run_train_patterns(const TrainPatternsOptions& options) {
                               {"training_takes", {take.name}},
                               {"patterns", pattern_spec_to_json(spec)},
                               {"groovenet_version", version()}};
+  if (options.phase_bins > 0) dance::store_pattern_clock(pattern_clock, file);
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
   // Every gate of the FCRBM is linear in the label's features: with Taylor's small initial L
   // the gates start near zero and the three-way products barely learn (a saddle at zero). The
@@ -202,6 +230,10 @@ void register_train_patterns(CLI::App& app) {
   command->add_option("--lr", options->training.lr_factors, "learning rate of the visible-hidden factors")->capture_default_str();
   command->add_flag("--init-autoregressive", options->init_autoregressive,
                     "start from one ridge-regression linear predictor per part (model/autoregressive_init.hpp)");
+  command->add_option("--phase-bins", options->phase_bins,
+                      "split each part's label into this many beat-phase bins of the take's song (dance/pattern_clock.hpp; 0: off)")
+      ->check(CLI::Range(0, 64))
+      ->capture_default_str();
   command->add_option("--past-ridge", options->past_ridge, "ridge on the past weights of those regressions, per frame")->capture_default_str();
   command->add_option("--lr-labels", options->training.lr_labels, "learning rate of the label matrix")->capture_default_str();
   command->add_option("--momentum", options->training.momentum, "momentum after the first --momentum-delay epochs")->capture_default_str();

@@ -377,3 +377,47 @@ TEST_CASE("performer: a tempo-warped model dances 10% faster to the same clicks 
   dance::store_tempo_warp(dance::TempoWarpSettings{}, no_clock);
   CHECK_THROWS_WITH(dance::Performer(no_clock, "bad.gnm"), doctest::Contains("bad.gnm: a tempo-warped model needs the beat clock"));
 }
+
+TEST_CASE("performer: a pattern model with a pattern clock is chosen by pattern, and its beat picks the label") {
+  const int order = 4, patterns = 2, bins = 4;
+  const dance::TrainingSet set = dance::build_training_set({take("a", 60, 1.0)}, {}, order);
+  ModelFile plain;
+  plain.model = Fcrbm::initialised({int(set.motion_block.representation.dimension()), 16, 12, 12, 12, order, 5, patterns * bins}, 3, 0.05f);
+  plain.model.params.L.setRandom();  // every label its own features, so a wrong label shows
+  plain.metadata.fps = 25;
+  plain.metadata.motion = set.motion;
+  plain.metadata.skeleton = dance::motion_block_to_json(set.motion_block);
+  ModelFile clocked = plain;
+  dance::store_pattern_clock({bins, 0.32}, clocked);  // 8 frames a beat at 25 fps: 2 frames a bin
+  clocked.metadata.label_names = {"first", "second"};
+  dance::Performer by_label(plain, "plain.gnm"), by_pattern(clocked, "clocked.gnm");
+  CHECK(by_label.label_count() == patterns * bins);
+  CHECK(by_pattern.label_count() == patterns);
+  // Pattern 1 for a beat and a half, then pattern 0: the clocked model must dance exactly the
+  // labels pattern * bins + the beat's bin.
+  const double per_frame = 1.0 / (0.32 * 25);
+  double phase = 0;
+  int differing = 0;
+  for (int t = 0; t < 24; ++t) {
+    const int pattern = t < 12 ? 1 : 0;
+    const int label = pattern * bins + dance::phase_bin(phase, bins);
+    phase += per_frame;
+    by_label.step_label(label);
+    by_pattern.step_label(pattern);
+    for (int i = 0; i < int(set.motion_block.representation.dimension()); ++i) differing += by_label.visible()[i] != by_pattern.visible()[i];
+  }
+  CHECK(differing == 0);
+  // A different bin is a different label: pattern 1 held from the start differs from label 4 held.
+  by_label.reset();
+  by_pattern.reset();
+  double apart = 0;
+  for (int t = 0; t < 8; ++t) {
+    by_label.step_label(4);
+    by_pattern.step_label(1);
+    for (int i = 0; i < int(set.motion_block.representation.dimension()); ++i) apart += std::abs(by_label.visible()[i] - by_pattern.visible()[i]);
+  }
+  CHECK(apart > 1e-3);
+  CHECK_THROWS_WITH_AS(by_pattern.step_label(2), "performer: label 2 is not one of the model's 2", Error);
+  clocked.metadata.label_names = {"one", "two", "three", "four"};
+  CHECK_THROWS_WITH_AS(dance::Performer(clocked, "bad.gnm"), "bad.gnm: label_names names 4 patterns, the model has 2", Error);
+}
