@@ -20,6 +20,13 @@ constexpr double kCompression = 1e5;
 double wrap_half(double x) { return x - std::floor(x + 0.5); }  // into [-0.5, 0.5)
 }  // namespace
 
+double fold_into_octave(double period, double floor) {
+  if (!(floor > 0) || !(period > 0)) return period;
+  while (period < floor) period *= 2;
+  while (period >= 2 * floor) period /= 2;
+  return period;
+}
+
 std::vector<std::string> BeatClock::names() { return {"onset_strength", "beat_period", "beat_phase.sin", "beat_phase.cos"}; }
 
 BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSettings settings) : fps_(fps), settings_(settings) {
@@ -35,6 +42,10 @@ BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSett
   if (!(settings.default_period_seconds * fps >= double(min_lag_))) throw Error("beat clock: the default period is too short");
   if (!(settings.tempo_prior_seconds >= 0) || !(settings.tempo_prior_octaves > 0))
     throw Error("beat clock: the tempo prior's period must be >= 0 and its width positive");
+  if (settings.octave_floor_seconds != 0 &&
+      !(settings.octave_floor_seconds >= metrics::kMinPeriodS && settings.octave_floor_seconds <= metrics::kMaxPeriodS / 2))
+    throw Error("beat clock: the octave floor must be 0 or in [" + std::to_string(metrics::kMinPeriodS) + ", " +
+                std::to_string(metrics::kMaxPeriodS / 2) + "] s, got " + std::to_string(settings.octave_floor_seconds));
   previous_log_bark_.assign(descriptor_index::kBarkBands, 0.0);
   ring_.assign(window, 0.0);
   detrend_.assign(std::max<std::size_t>(1, std::size_t(std::lround(settings.detrend_seconds * fps))), 0.0);
@@ -122,7 +133,7 @@ void BeatClock::step(const float* descriptors, float* out) {
             ? metrics::preferred_peak(correlation_.data(), min_lag_, max_lag_, fps_, settings_.tempo_prior_seconds,
                                       settings_.tempo_prior_octaves)
             : metrics::dominant_peak(correlation_.data(), min_lag_, max_lag_, fps_);
-    if (peak.period_s > 0) period_frames_ = peak.period_s * fps_;
+    if (peak.period_s > 0) period_frames_ = fold_into_octave(peak.period_s, settings_.octave_floor_seconds) * fps_;
   }
 
   // The loop: one period per period, pulled towards the comb's phase once there is a beat to see.

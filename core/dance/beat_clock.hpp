@@ -32,7 +32,16 @@ struct BeatClockSettings {
   // slower; a tempo-warped model (tempo_warp.hpp) needs that. Stored in the model.
   double tempo_prior_seconds = 0.0;
   double tempo_prior_octaves = 0.5;
+  // 0: off. Otherwise the chosen period is folded by powers of two into one octave,
+  // [octave_floor_seconds, 2 * octave_floor_seconds): a clock that picks the beat on one song and
+  // half or twice it on the same song played 10% faster then still gives one period, so the model
+  // sees the tempo change rather than an octave jump. Must lie in [kMinPeriodS, kMaxPeriodS / 2].
+  // Stored in the model.
+  double octave_floor_seconds = 0.0;
 };
+
+// A period folded by powers of two into [floor, 2 floor); unchanged when floor is 0.
+double fold_into_octave(double period, double floor);
 
 class BeatClock {
  public:

@@ -1,5 +1,6 @@
 #include "dance/model_timing.hpp"
 
+#include "metrics/dance_evaluation.hpp"
 #include "util/error.hpp"
 
 #include <nlohmann/json.hpp>
@@ -31,15 +32,20 @@ BeatClockSettings beat_clock_settings_for(const ModelFile& file) {
   if (const nlohmann::json* clock = entry(file, kClock)) {
     settings.tempo_prior_seconds = number(*clock, kClock, "tempo_prior_seconds", settings.tempo_prior_seconds);
     settings.tempo_prior_octaves = number(*clock, kClock, "tempo_prior_octaves", settings.tempo_prior_octaves);
+    settings.octave_floor_seconds = number(*clock, kClock, "octave_floor_seconds", settings.octave_floor_seconds);
     if (!(settings.tempo_prior_seconds >= 0) || !(settings.tempo_prior_octaves > 0))
       throw Error("model: provenance.beat_clock has a negative tempo prior or a width that is not positive");
+    if (settings.octave_floor_seconds != 0 && !(settings.octave_floor_seconds >= metrics::kMinPeriodS &&
+                                                settings.octave_floor_seconds <= metrics::kMaxPeriodS / 2))
+      throw Error("model: provenance.beat_clock.octave_floor_seconds must be 0 or in [0.25, 1.5]");
   }
   return settings;
 }
 
 void store_beat_clock_settings(const BeatClockSettings& settings, ModelFile& file) {
   file.metadata.provenance[kClock] = {{"tempo_prior_seconds", settings.tempo_prior_seconds},
-                                      {"tempo_prior_octaves", settings.tempo_prior_octaves}};
+                                      {"tempo_prior_octaves", settings.tempo_prior_octaves},
+                                      {"octave_floor_seconds", settings.octave_floor_seconds}};
 }
 
 std::optional<TempoWarpSettings> tempo_warp_for(const ModelFile& file) {

@@ -309,6 +309,10 @@ void register_train(CLI::App& app) {
                       "beat clock period by a tempo prior centred here, seconds (0: the evaluation's near-tie rule)")
       ->check(CLI::Range(0.0, 3.0))
       ->capture_default_str();
+  command->add_option("--clock-octave", options->clock.octave_floor_seconds,
+                      "fold the beat clock's period into [S, 2 S) seconds, so that it holds its octave (0: off)")
+      ->check(CLI::Range(0.0, 1.5))
+      ->capture_default_str();
   command->add_option("--tempo-warp", options->tempo_warp_reference_s,
                       "train and dance in model time where a beat lasts this many seconds (dance/tempo_warp.hpp; 0: off)")
       ->check(CLI::Range(0.0, 3.0))

@@ -61,6 +61,32 @@ TEST_CASE("the beat clock follows a tempo change") {
   CHECK(clock.phase() == 0.0);
 }
 
+TEST_CASE("with an octave floor the beat clock keeps one octave: a beat and its double give one period") {
+  CHECK(groovenet::dance::fold_into_octave(0.3, 0.4) == doctest::Approx(0.6));
+  CHECK(groovenet::dance::fold_into_octave(2.4, 0.4) == doctest::Approx(0.6));
+  CHECK(groovenet::dance::fold_into_octave(0.4, 0.4) == doctest::Approx(0.4));
+  CHECK(groovenet::dance::fold_into_octave(0.8, 0.4) == doctest::Approx(0.4));
+  CHECK(groovenet::dance::fold_into_octave(0.7, 0.0) == 0.7);  // off
+  const std::size_t dimension = DescriptorConfig::size();
+  groovenet::dance::BeatClockSettings folded;
+  folded.octave_floor_seconds = 0.55;  // [0.55, 1.1) s
+  for (double period_s : {0.32, 0.64}) {
+    CAPTURE(period_s);
+    const std::vector<float> descriptors = click_descriptors(500, period_s * kFps, 0.0);
+    BeatClock plain(kFps, dimension), octave(kFps, dimension, folded);
+    float out[BeatClock::kOutputs];
+    for (std::size_t t = 0; t < 500; ++t) {
+      plain.step(descriptors.data() + t * dimension, out);
+      octave.step(descriptors.data() + t * dimension, out);
+    }
+    CHECK(plain.period_seconds() == doctest::Approx(period_s).epsilon(0.03));
+    CHECK(octave.period_seconds() == doctest::Approx(0.64).epsilon(0.03));
+    CHECK(out[BeatClock::kPeriodOutput] == doctest::Approx(octave.period_seconds()));
+  }
+  folded.octave_floor_seconds = 0.1;
+  CHECK_THROWS_WITH(BeatClock(kFps, dimension, folded), doctest::Contains("the octave floor must be 0 or in [0.25"));
+}
+
 TEST_CASE("the beat clock is causal, survives non-finite bands and allocates nothing per frame") {
   const std::size_t dimension = DescriptorConfig::size();
   std::vector<float> descriptors = click_descriptors(300, 14.0, 2.0);

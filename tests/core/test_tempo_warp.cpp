@@ -126,10 +126,17 @@ TEST_CASE("a tempo-warped model's settings round-trip through its header, and ba
   dance::store_tempo_warp(warp, file);
   dance::BeatClockSettings clock;
   clock.tempo_prior_seconds = 0.55;
+  clock.octave_floor_seconds = 0.4;
   dance::store_beat_clock_settings(clock, file);
   REQUIRE(dance::tempo_warp_for(file).has_value());
   CHECK(dance::tempo_warp_for(file)->reference_period_s == 0.6);
   CHECK(dance::beat_clock_settings_for(file).tempo_prior_seconds == 0.55);
+  CHECK(dance::beat_clock_settings_for(file).octave_floor_seconds == 0.4);
+  file.metadata.provenance["beat_clock"].erase("octave_floor_seconds");  // a model from before the octave floor
+  CHECK(dance::beat_clock_settings_for(file).octave_floor_seconds == 0.0);
+  file.metadata.provenance["beat_clock"]["octave_floor_seconds"] = 2.0;  // [2, 4) s leaves the clock's range
+  CHECK_THROWS_WITH(dance::beat_clock_settings_for(file), "model: provenance.beat_clock.octave_floor_seconds must be 0 or in [0.25, 1.5]");
+  file.metadata.provenance["beat_clock"]["octave_floor_seconds"] = 0.4;
   file.metadata.provenance["tempo_warp"]["max_rate"] = 5.0;
   CHECK_THROWS_WITH(dance::tempo_warp_for(file), doctest::Contains("provenance.tempo_warp"));
   file.metadata.provenance["beat_clock"]["tempo_prior_seconds"] = "fast";
