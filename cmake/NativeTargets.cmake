@@ -36,9 +36,12 @@ doctest_discover_tests(groovenet_core_tests TEST_PREFIX "native:" ADD_LABELS 1
 file(GLOB GROOVENET_NATIVE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/native/*.cpp)
 add_executable(groovenet_native_tests ${GROOVENET_NATIVE_TEST_SOURCES}
   ${CMAKE_SOURCE_DIR}/native/descriptor_chart.cpp ${CMAKE_SOURCE_DIR}/native/png_plot.cpp
-  ${CMAKE_SOURCE_DIR}/native/svg_plot.cpp ${CMAKE_SOURCE_DIR}/native/text_files.cpp)
+  ${CMAKE_SOURCE_DIR}/native/svg_plot.cpp ${CMAKE_SOURCE_DIR}/native/text_files.cpp
+  ${CMAKE_SOURCE_DIR}/native/generation_options.cpp ${CMAKE_SOURCE_DIR}/native/model_io.cpp)
 target_include_directories(groovenet_native_tests PRIVATE ${CMAKE_SOURCE_DIR}/native)
-target_link_libraries(groovenet_native_tests PRIVATE groovenet_core groovenet::doctest_headers PkgConfig::CAIRO)
+target_link_libraries(groovenet_native_tests PRIVATE groovenet_core groovenet::doctest_headers PkgConfig::CAIRO CLI11::CLI11)
+# The generation-option tests read the shipped model.
+target_compile_definitions(groovenet_native_tests PRIVATE GROOVENET_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 set(native_test_properties LABELS native)
 if(GROOVENET_SANITIZE)
   # fontconfig (cairo's text) keeps its caches until exit on purpose; LeakSanitizer would count them.
