@@ -4,6 +4,18 @@
 
 namespace groovenet::cli {
 
+std::map<std::string, dance::TurnHold> turn_holds_by_name() {
+  std::map<std::string, dance::TurnHold> holds;
+  for (dance::TurnHold hold : dance::kTurnHolds) holds[dance::turn_hold_name(hold)] = hold;
+  return holds;
+}
+
+std::vector<std::string> turn_hold_names() {
+  std::vector<std::string> names;
+  for (dance::TurnHold hold : dance::kTurnHolds) names.push_back(dance::turn_hold_name(hold));
+  return names;
+}
+
 void add_generation_options(CLI::App& command, GenerationOptions& options) {
   command.add_option("--gibbs", options.gibbs, "Gibbs iterations per frame (0: the final mean-field pass only)")
       ->check(CLI::NonNegativeNumber)
@@ -17,7 +29,7 @@ void add_generation_options(CLI::App& command, GenerationOptions& options) {
       ->check(CLI::Range(0.0, 0.99));
   command.add_option("--foot-cleanup-turns", options.foot_cleanup_turns,
                      "which turns the clean-up holds: none, two-feet (only while both feet are down) or always (default: the model's)")
-      ->check(CLI::IsMember({"none", "two-feet", "always"}));
+      ->check(CLI::IsMember(turn_hold_names()));
 }
 
 std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const std::string& source, const GenerationOptions& options) {

@@ -7,8 +7,10 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace groovenet::cli {
 
@@ -20,6 +22,11 @@ struct GenerationOptions {
   double foot_cleanup_m = -1;  // < 0: the model's own
   std::string foot_cleanup_turns;  // empty: the model's own (dance::turn_hold_name otherwise)
 };
+
+// The clean-up's turn settings by their names (dance::turn_hold_name), for the options that take
+// one: generate's and eval's here, train's --foot-cleanup-turns.
+std::map<std::string, dance::TurnHold> turn_holds_by_name();
+std::vector<std::string> turn_hold_names();
 
 void add_generation_options(CLI::App& command, GenerationOptions& options);
 

@@ -27,6 +27,10 @@ double fold_into_octave(double period, double floor) {
   return period;
 }
 
+bool valid_octave_floor(double seconds) {
+  return seconds == 0 || (seconds >= metrics::kMinPeriodS && seconds <= metrics::kMaxPeriodS / 2);
+}
+
 std::vector<std::string> BeatClock::names() { return {"onset_strength", "beat_period", "beat_phase.sin", "beat_phase.cos"}; }
 
 BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSettings settings) : fps_(fps), settings_(settings) {
@@ -42,8 +46,7 @@ BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSett
   if (!(settings.default_period_seconds * fps >= double(min_lag_))) throw Error("beat clock: the default period is too short");
   if (!(settings.tempo_prior_seconds >= 0) || !(settings.tempo_prior_octaves > 0))
     throw Error("beat clock: the tempo prior's period must be >= 0 and its width positive");
-  if (settings.octave_floor_seconds != 0 &&
-      !(settings.octave_floor_seconds >= metrics::kMinPeriodS && settings.octave_floor_seconds <= metrics::kMaxPeriodS / 2))
+  if (!valid_octave_floor(settings.octave_floor_seconds))
     throw Error("beat clock: the octave floor must be 0 or in [" + std::to_string(metrics::kMinPeriodS) + ", " +
                 std::to_string(metrics::kMaxPeriodS / 2) + "] s, got " + std::to_string(settings.octave_floor_seconds));
   previous_log_bark_.assign(descriptor_index::kBarkBands, 0.0);

@@ -42,6 +42,9 @@ struct BeatClockSettings {
 
 // A period folded by powers of two into [floor, 2 floor); unchanged when floor is 0.
 double fold_into_octave(double period, double floor);
+// Whether an octave floor is 0 (off) or in [kMinPeriodS, kMaxPeriodS / 2], so that its octave
+// lies within the periods the clock measures.
+bool valid_octave_floor(double seconds);
 
 class BeatClock {
  public:

@@ -25,7 +25,7 @@ const char* turn_hold_name(TurnHold hold) {
 }
 
 TurnHold turn_hold_from_name(const std::string& name) {
-  for (TurnHold hold : {TurnHold::none, TurnHold::two_feet, TurnHold::always})
+  for (TurnHold hold : kTurnHolds)
     if (name == turn_hold_name(hold)) return hold;
   throw Error("foot-contact clean-up: turns must be none, two-feet or always, got '" + name + "'");
 }

@@ -35,6 +35,7 @@ enum class TurnHold {
   two_feet,  // turn back in proportion to the second most planted foot's weight
   always,    // turn back whenever a foot is held
 };
+inline constexpr TurnHold kTurnHolds[] = {TurnHold::none, TurnHold::two_feet, TurnHold::always};
 const char* turn_hold_name(TurnHold hold);  // "none", "two-feet", "always"
 // Throws groovenet::Error naming the accepted names.
 TurnHold turn_hold_from_name(const std::string& name);

@@ -1,6 +1,5 @@
 #include "dance/model_timing.hpp"
 
-#include "metrics/dance_evaluation.hpp"
 #include "util/error.hpp"
 
 #include <nlohmann/json.hpp>
@@ -35,8 +34,7 @@ BeatClockSettings beat_clock_settings_for(const ModelFile& file) {
     settings.octave_floor_seconds = number(*clock, kClock, "octave_floor_seconds", settings.octave_floor_seconds);
     if (!(settings.tempo_prior_seconds >= 0) || !(settings.tempo_prior_octaves > 0))
       throw Error("model: provenance.beat_clock has a negative tempo prior or a width that is not positive");
-    if (settings.octave_floor_seconds != 0 && !(settings.octave_floor_seconds >= metrics::kMinPeriodS &&
-                                                settings.octave_floor_seconds <= metrics::kMaxPeriodS / 2))
+    if (!valid_octave_floor(settings.octave_floor_seconds))
       throw Error("model: provenance.beat_clock.octave_floor_seconds must be 0 or in [0.25, 1.5]");
   }
   return settings;

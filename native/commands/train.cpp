@@ -11,6 +11,7 @@
 #include "dance/model_timing.hpp"
 #include "dance/warped_take.hpp"
 #include "dance/training_set.hpp"
+#include "generation_options.hpp"
 #include "line_chart_svg.hpp"
 #include "model/autoregressive_init.hpp"
 #include "model/cd_trainer.hpp"
@@ -25,7 +26,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <string>
 #include <thread>
@@ -287,10 +287,7 @@ void register_train(CLI::App& app) {
   command
       ->add_option("--foot-cleanup-turns", options->foot_cleanup.turns,
                    "with --foot-cleanup: which turns it holds: none, two-feet (only while both feet are down) or always")
-      ->transform(CLI::CheckedTransformer(
-          std::map<std::string, dance::TurnHold>{
-              {"none", dance::TurnHold::none}, {"two-feet", dance::TurnHold::two_feet}, {"always", dance::TurnHold::always}},
-          CLI::ignore_case));
+      ->transform(CLI::CheckedTransformer(turn_holds_by_name(), CLI::ignore_case));
   command->add_option("--augment-speed", options->speed_factors,
                       "also train on every training take with its song this much faster like a record (tempo and pitch; fast)")
       ->check(CLI::Range(0.5, 2.0))

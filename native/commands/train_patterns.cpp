@@ -124,13 +124,13 @@ void run_train_patterns(const TrainPatternsOptions& options) {
   if (options.phase_bins > 0) {
     if (take.descriptor_dimension == 0 || take.descriptors.size() / take.descriptor_dimension < frames)
       throw Error(take.name + ": the take has no descriptors for every frame, so no beat for --phase-bins");
-    const std::vector<float> clocked = dance::with_beat_clock(take.descriptors, take.descriptor_dimension, fps);
-    const std::size_t width = take.descriptor_dimension + dance::BeatClock::kOutputs, at = take.descriptor_dimension;
+    dance::BeatClock clock(fps, take.descriptor_dimension);
+    float out[dance::BeatClock::kOutputs];
     std::vector<double> periods;
     for (std::size_t t = 0; t < frames; ++t) {
-      const float* row = clocked.data() + t * width + at;
-      periods.push_back(row[dance::BeatClock::kPeriodOutput]);
-      bins[t] = dance::phase_bin(std::atan2(double(row[2]), double(row[3])) / 6.283185307179586, options.phase_bins);
+      clock.step(take.descriptors.data() + t * take.descriptor_dimension, out);
+      periods.push_back(clock.period_seconds());
+      bins[t] = dance::phase_bin(clock.phase(), options.phase_bins);
     }
     std::nth_element(periods.begin(), periods.begin() + std::ptrdiff_t(periods.size() / 2), periods.end());
     pattern_clock.period_s = periods[periods.size() / 2];
