@@ -28,6 +28,7 @@ CdTrainer::CdTrainer(Fcrbm& model, std::vector<TrainingSequence> sequences, Trai
   validate_sequences(sequences_, model_.dims, "training");
   if (options_.cd_steps < 1) throw Error("training: cd_steps must be at least 1");
   if (options_.shards < 1 || options_.threads < 1) throw Error("training: shards and threads must be at least 1");
+  validate(options_.self_feeding);
   batches_ = make_batches(sequences_, model_.dims, options_.batch_size);
   if (batches_.empty()) throw Error("training: no sequence is longer than the model order " + std::to_string(model_.dims.order));
   increments_ = FcrbmParams::zeros(model_.dims);
@@ -55,7 +56,7 @@ void CdTrainer::run_shard(Shard& shard, const BatchRange& batch, int begin, int 
   if (begin >= end) return;
   Rng rng(seed);
   gather_batch(sequences_[batch.sequence], p, dims, batch.first + begin, end - begin, shard.v, shard.past,
-               shard.context, shard.labels);
+               shard.context, shard.labels, histories_.empty() ? nullptr : &histories_[std::size_t(batch.sequence)]);
   for (Eigen::Index j = 0; j < shard.past.cols(); ++j)
     for (Eigen::Index i = 0; i < shard.past.rows(); ++i) shard.past(i, j) += options_.past_noise * rng.normal();
   if (options_.context_noise > 0.0f) {
@@ -87,6 +88,21 @@ void CdTrainer::run_shard(Shard& shard, const BatchRange& batch, int begin, int 
   shard.squared_error = double((shard.v - shard.v_neg).squaredNorm());
 }
 
+void CdTrainer::build_histories(int epoch) {
+  // Each sequence's generation has its own seed, so the threads share nothing and the result does
+  // not depend on how many there are.
+  histories_.resize(sequences_.size());
+  auto build = [&](std::size_t first) {
+    for (std::size_t i = first; i < sequences_.size(); i += std::size_t(options_.threads))
+      histories_[i] = self_fed_history(model_, sequences_[i], options_.self_feeding,
+                                       derive_seed(options_.seed, std::uint64_t(epoch), 0xFFFFFFFEull, i));
+  };
+  std::vector<std::thread> workers;
+  for (int t = 1; t < options_.threads; ++t) workers.emplace_back(build, std::size_t(t));
+  build(0);
+  for (std::thread& worker : workers) worker.join();
+}
+
 EpochReport CdTrainer::run_epoch() {
   const FcrbmDims& dims = model_.dims;
   const int epoch = epoch_;  // 0-based index of the epoch being run
@@ -95,6 +111,7 @@ EpochReport CdTrainer::run_epoch() {
   Rng shuffle(derive_seed(options_.seed, std::uint64_t(epoch), 0xFFFFFFFFull));
   for (std::size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[shuffle.below(std::uint32_t(i))]);
 
+  if (options_.self_feeding.enabled()) build_histories(epoch);
   const float momentum = epoch < options_.momentum_delay_epochs ? 0.0f : options_.momentum;
   double squared_error = 0.0;
   long frames = 0;

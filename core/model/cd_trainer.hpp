@@ -10,6 +10,7 @@
 // thread count. Resuming after epoch e needs the parameters, the momentum increments and e: no
 // generator state is carried between epochs.
 #include "model/fcrbm.hpp"
+#include "model/self_fed_history.hpp"
 #include "model/training_data.hpp"
 
 #include <cstdint>
@@ -38,6 +39,9 @@ struct TrainingOptions {
   // multiplies Taylor's step by ten; on the real data a few batches then blow the three-way
   // factors up within an epoch. The cap bounds the step without changing its direction.
   float max_update_ratio = 0.0f;
+  // Auto-conditioning (self_fed_history.hpp): each epoch the pasts come partly from the model's
+  // own generation, made with the parameters at the epoch's start. Off by default.
+  SelfFeeding self_feeding;
   std::uint64_t seed = 1;
   int shards = 2;   // fixed split of each batch: part of the seed's meaning
   int threads = 1;  // how many of the shards run at once (1 = no threads, as in WASM)
@@ -72,11 +76,13 @@ class CdTrainer {
  private:
   struct Shard;
   void run_shard(Shard& shard, const BatchRange& batch, int begin, int end, std::uint32_t seed);
+  void build_histories(int epoch);
 
   Fcrbm& model_;
   std::vector<TrainingSequence> sequences_;
   TrainingOptions options_;
   std::vector<BatchRange> batches_;
+  std::vector<Eigen::MatrixXf> histories_;  // per sequence, where the pasts come from this epoch
   FcrbmParams increments_;
   std::vector<Shard*> shards_;
   int epoch_ = 0;

@@ -40,6 +40,8 @@ class Dancer {
 
   // Sets the history from `order` frames, column-major D x N, oldest first; reseeds the Rng.
   void seed_history(const float* frames, int frame_count);
+  // Restarts the random draws from `seed` (seed_history restarts them from options().seed).
+  void reseed(std::uint32_t seed) { rng_.seed(seed); }
   // Real-valued context: K values. Returns the new pose (D values), valid until the next step.
   const float* step(const float* context);
   // Label mode.

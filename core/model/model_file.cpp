@@ -128,7 +128,8 @@ json training_options_to_json(const TrainingOptions& o) {
           {"lr_labels", o.lr_labels}, {"weight_decay", o.weight_decay}, {"momentum", o.momentum},
           {"momentum_delay_epochs", o.momentum_delay_epochs}, {"past_noise", o.past_noise},
           {"context_noise", o.context_noise}, {"context_noise_dims", o.context_noise_dims},
-          {"max_update_ratio", o.max_update_ratio},
+          {"max_update_ratio", o.max_update_ratio}, {"self_fed", o.self_feeding.self_fed},
+          {"true_fed", o.self_feeding.true_fed}, {"self_fed_gibbs", o.self_feeding.gibbs_iterations},
           {"seed", std::to_string(o.seed)}, {"shards", o.shards}, {"threads", o.threads}};
 }
 
@@ -152,6 +153,9 @@ TrainingOptions training_options_from_json(const json& j, const std::string& whe
   if (j.contains("context_noise")) o.context_noise = float(r.number(j, p, "context_noise"));
   if (j.contains("context_noise_dims")) o.context_noise_dims = r.integer(j, p, "context_noise_dims");
   if (j.contains("max_update_ratio")) o.max_update_ratio = float(r.number(j, p, "max_update_ratio"));
+  if (j.contains("self_fed")) o.self_feeding.self_fed = r.integer(j, p, "self_fed");
+  if (j.contains("true_fed")) o.self_feeding.true_fed = r.integer(j, p, "true_fed");
+  if (j.contains("self_fed_gibbs")) o.self_feeding.gibbs_iterations = r.integer(j, p, "self_fed_gibbs");
   const json& seed = r.field(j, p + "seed", "seed");
   if (!seed.is_string()) r.fail("header field '" + p + "seed' must be a decimal string");
   try {

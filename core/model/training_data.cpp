@@ -43,12 +43,16 @@ std::vector<BatchRange> make_batches(const std::vector<TrainingSequence>& sequen
 }
 
 void gather_batch(const TrainingSequence& s, const FcrbmParams& params, const FcrbmDims& dims, int first, int count,
-                  Eigen::MatrixXf& v, Eigen::MatrixXf& past, Eigen::MatrixXf& context, std::vector<int>& labels) {
+                  Eigen::MatrixXf& v, Eigen::MatrixXf& past, Eigen::MatrixXf& context, std::vector<int>& labels,
+                  const Eigen::MatrixXf* history) {
   const int d = dims.visible, n = dims.order;
+  const Eigen::MatrixXf& source = history ? *history : s.motion;
+  if (source.rows() != s.motion.rows() || source.cols() != s.motion.cols())
+    throw Error("training: the history source is not the shape of its sequence's motion");
   v = s.motion.middleCols(first, count);
   past.resize(dims.past(), count);
   for (int j = 0; j < count; ++j)
-    for (int k = 0; k < n; ++k) past.block(k * d, j, d, 1) = s.motion.col(first + j - n + k);
+    for (int k = 0; k < n; ++k) past.block(k * d, j, d, 1) = source.col(first + j - n + k);
   if (dims.label_mode()) {
     labels.assign(s.labels.begin() + first, s.labels.begin() + first + count);
     context.resize(dims.context, count);

@@ -32,9 +32,10 @@ std::vector<BatchRange> make_batches(const std::vector<TrainingSequence>& sequen
 
 // Gathers targets V (D x B), pasts P (ND x B) and contexts Y (K x B, label features in label
 // mode) of frames [first + begin, first + end) of a batch. Outputs are resized (training-time
-// code, not the real-time path).
+// code, not the real-time path). The pasts come from `history` (D x T) when given, else from the
+// sequence's own motion.
 void gather_batch(const TrainingSequence& sequence, const FcrbmParams& params, const FcrbmDims& dims, int first,
                   int count, Eigen::MatrixXf& v, Eigen::MatrixXf& past, Eigen::MatrixXf& context,
-                  std::vector<int>& labels);
+                  std::vector<int>& labels, const Eigen::MatrixXf* history = nullptr);
 
 }  // namespace groovenet

@@ -17,6 +17,7 @@
 #include "model/cd_trainer.hpp"
 #include "model/model_file.hpp"
 #include "model_io.hpp"
+#include "self_feeding_options.hpp"
 #include "tang_take_cache.hpp"
 #include "tang_takes.hpp"
 #include "text_files.hpp"
@@ -265,6 +266,7 @@ void register_train(CLI::App& app) {
   command->add_option("--context-noise", options->training.context_noise, "std of the noise on the descriptors (not the constant unit)")
       ->capture_default_str();
   command->add_option("--seed", options->training.seed, "random seed")->capture_default_str();
+  add_self_feeding_options(*command, options->training.self_feeding);
   command->add_option("--threads", options->training.threads, "training threads")->capture_default_str();
   command->add_option("--init-scale", options->init_scale,
                       "std of the initial weights (Taylor: 0.01; three-way products of such small factors learn slowly)")

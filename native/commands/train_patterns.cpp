@@ -23,6 +23,7 @@
 #include "model/cd_trainer.hpp"
 #include "model/model_file.hpp"
 #include "model_io.hpp"
+#include "self_feeding_options.hpp"
 #include "pattern_take.hpp"
 #include "tang_take_cache.hpp"
 #include "util/error.hpp"
@@ -243,6 +244,7 @@ void register_train_patterns(CLI::App& app) {
   command->add_option("--init-scale", options->init_scale, "std of the initial weights")->capture_default_str();
   command->add_option("--label-init-scale", options->label_init_scale, "std of the initial label features (the last is 1)")->capture_default_str();
   command->add_option("--seed", options->training.seed, "random seed")->capture_default_str();
+  add_self_feeding_options(*command, options->training.self_feeding);
   command->add_option("--threads", options->training.threads, "training threads")->capture_default_str();
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit the take again, and store nothing");
