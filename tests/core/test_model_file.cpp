@@ -28,6 +28,8 @@ ModelFile sample_file(int labels = 0, bool training = false) {
     state.epochs_done = 7;
     state.options.seed = 18446744073709551557ull;  // beyond double precision: stored as a string
     state.options.cd_steps = 3;
+    state.options.self_feeding.self_fed = 4;
+    state.options.self_feeding.true_fed = 9;
     state.increments = Fcrbm::initialised(file.model.dims, 99, 0.001f).params;
     file.training = state;
   }
@@ -115,6 +117,8 @@ TEST_CASE("model file: a round trip keeps dims, tensors, metadata and the traini
       CHECK(back.training->epochs_done == 7);
       CHECK(back.training->options.seed == 18446744073709551557ull);
       CHECK(back.training->options.cd_steps == 3);
+      CHECK(back.training->options.self_feeding.self_fed == 4);
+      CHECK(back.training->options.self_feeding.true_fed == 9);
       CHECK(same(back.training->increments, file.training->increments));
     }
     CHECK(encode_model_file(back) == encode_model_file(file));
