@@ -289,7 +289,7 @@ void register_train(CLI::App& app) {
   command
       ->add_option("--foot-cleanup-turns", options->foot_cleanup.turns,
                    "with --foot-cleanup: which turns it holds: none, two-feet (only while both feet are down) or always")
-      ->transform(CLI::CheckedTransformer(turn_holds_by_name(), CLI::ignore_case));
+      ->transform(CLI::CheckedTransformer(turn_holds_by_name()));
   command->add_option("--augment-speed", options->speed_factors,
                       "also train on every training take with its song this much faster like a record (tempo and pitch; fast)")
       ->check(CLI::Range(0.5, 2.0))
