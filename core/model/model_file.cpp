@@ -130,6 +130,7 @@ json training_options_to_json(const TrainingOptions& o) {
           {"context_noise", o.context_noise}, {"context_noise_dims", o.context_noise_dims},
           {"max_update_ratio", o.max_update_ratio}, {"self_fed", o.self_feeding.self_fed},
           {"true_fed", o.self_feeding.true_fed}, {"self_fed_gibbs", o.self_feeding.gibbs_iterations},
+          {"self_fed_pose_limit", o.self_feeding.pose_limit},
           {"seed", std::to_string(o.seed)}, {"shards", o.shards}, {"threads", o.threads}};
 }
 
@@ -156,6 +157,7 @@ TrainingOptions training_options_from_json(const json& j, const std::string& whe
   if (j.contains("self_fed")) o.self_feeding.self_fed = r.integer(j, p, "self_fed");
   if (j.contains("true_fed")) o.self_feeding.true_fed = r.integer(j, p, "true_fed");
   if (j.contains("self_fed_gibbs")) o.self_feeding.gibbs_iterations = r.integer(j, p, "self_fed_gibbs");
+  if (j.contains("self_fed_pose_limit")) o.self_feeding.pose_limit = float(r.number(j, p, "self_fed_pose_limit"));
   const json& seed = r.field(j, p + "seed", "seed");
   if (!seed.is_string()) r.fail("header field '" + p + "seed' must be a decimal string");
   try {

@@ -10,6 +10,7 @@ namespace groovenet {
 void validate(const SelfFeeding& feeding) {
   if (feeding.self_fed < 0 || feeding.true_fed < 0 || feeding.gibbs_iterations < 0)
     throw Error("training: self-fed and true-fed spans and Gibbs iterations must be >= 0");
+  if (!(feeding.pose_limit >= 0)) throw Error("training: the self-fed pose limit must be >= 0");
   if (feeding.self_fed > 0 && feeding.true_fed == 0)
     throw Error("training: self-feeding needs at least one real frame between the generated spans (true_fed >= 1)");
 }
@@ -25,6 +26,7 @@ Eigen::MatrixXf self_fed_history(const Fcrbm& model, const TrainingSequence& seq
   const int offset = int(rng.below(std::uint32_t(cycle)));
   DancerOptions options;
   options.gibbs_iterations = feeding.gibbs_iterations;
+  options.pose_limit = feeding.pose_limit;
   options.seed = derive_seed(seed, 1);
   Dancer dancer(model, options);
   const bool labels = model.dims.label_mode();

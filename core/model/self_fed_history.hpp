@@ -27,10 +27,15 @@ struct SelfFeeding {
   int self_fed = 0;   // frames of each span the model generates (0 = off: the real past only)
   int true_fed = 5;   // real frames between those spans (acLSTM's 5 and 5)
   int gibbs_iterations = DancerOptions{}.gibbs_iterations;
+  // Generated values are clipped to this many standard deviations before they join the history,
+  // as the page's Performer clips them (dance::kPerformerLimit): training then sees the pasts the
+  // page makes, and a model that blows up early in training feeds CD bounded pasts, not 1e18.
+  float pose_limit = 5.0f;
   bool enabled() const { return self_fed > 0; }
 };
 
-// Throws groovenet::Error when a span length is negative, or true_fed is 0 while self_fed is not.
+// Throws groovenet::Error when a span length or the pose limit is negative, or true_fed is 0 while
+// self_fed is not.
 void validate(const SelfFeeding& feeding);
 
 // D x T: the history source for `sequence` (validated against `model` by the caller).

@@ -1,6 +1,7 @@
 // Auto-conditioning: the history source keeps the real frames in the true-fed spans and holds the
 // model's own generation in the self-fed spans; it is deterministic for a seed; and the trainer
 // that uses it stays deterministic whatever the thread count, and resumes exactly.
+#include "dance/performer.hpp"
 #include "model/cd_trainer.hpp"
 #include "model/self_fed_history.hpp"
 #include "model/synthetic_oscillators.hpp"
@@ -92,6 +93,22 @@ TEST_CASE("label-mode self-feeding generates from the sequence's labels") {
   for (Eigen::Index t = 3; t < history.cols(); ++t) generated += is_bias(history, t);
   CHECK(generated >= 35);  // about half of the 77 frames after the first 3
   CHECK(generated <= 42);
+}
+
+TEST_CASE("generated poses are clipped at the page's pose limit before they join the history") {
+  CHECK(SelfFeeding{}.pose_limit == dance::kPerformerLimit);
+  const auto data = synthetic::oscillator_sequences(false, 1, 2, 30);
+  Fcrbm wild = bias_only_model();
+  wild.params.a << 100.0f, -100.0f;
+  SelfFeeding feeding;
+  feeding.self_fed = 3;
+  const Eigen::MatrixXf history = self_fed_history(wild, data[0], feeding, 7);
+  int clipped = 0;
+  for (Eigen::Index t = 3; t < history.cols(); ++t) clipped += history(0, t) == 5.0f && history(1, t) == -5.0f;
+  CHECK(clipped >= 20);  // 3 of every 8 of the 57 frames
+  CHECK(history.cwiseAbs().maxCoeff() <= 5.0f);
+  feeding.pose_limit = -1.0f;
+  CHECK_THROWS_WITH_AS(self_fed_history(wild, data[0], feeding, 7), "training: the self-fed pose limit must be >= 0", Error);
 }
 
 TEST_CASE("the self-fed history is the same for a seed and differs for another") {
