@@ -15,6 +15,11 @@ void add_self_feeding_options(CLI::App& command, SelfFeeding& feeding) {
   command.add_option("--self-fed-gibbs", feeding.gibbs_iterations, "Gibbs iterations of that generation")
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
+  command
+      .add_option("--self-fed-pose-limit", feeding.pose_limit,
+                  "clip of the generated values, in standard deviations (the page clips at 5; 0: none)")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
 }
 
 }  // namespace groovenet::cli

@@ -27,10 +27,12 @@ struct SelfFeeding {
   int self_fed = 0;   // frames of each span the model generates (0 = off: the real past only)
   int true_fed = 5;   // real frames between those spans (acLSTM's 5 and 5)
   int gibbs_iterations = DancerOptions{}.gibbs_iterations;
-  // Generated values are clipped to this many standard deviations before they join the history,
-  // as the page's Performer clips them (dance::kPerformerLimit): training then sees the pasts the
-  // page makes, and a model that blows up early in training feeds CD bounded pasts, not 1e18.
-  float pose_limit = 5.0f;
+  // When > 0, generated values are clipped to this many standard deviations before they join the
+  // history, as the page's Performer clips them (dance::kPerformerLimit = 5). Off by default: on
+  // the pattern experiment the clip at 5 made 5 of 8 training seeds dance wildly (windows 10-29
+  // times as far from the real parts as real windows), against 1 of 8 unclipped
+  // (models/tang-patterns-R_7.md).
+  float pose_limit = 0.0f;
   bool enabled() const { return self_fed > 0; }
 };
 

@@ -95,13 +95,15 @@ TEST_CASE("label-mode self-feeding generates from the sequence's labels") {
   CHECK(generated <= 42);
 }
 
-TEST_CASE("generated poses are clipped at the page's pose limit before they join the history") {
-  CHECK(SelfFeeding{}.pose_limit == dance::kPerformerLimit);
+TEST_CASE("with a pose limit, generated poses are clipped before they join the history") {
   const auto data = synthetic::oscillator_sequences(false, 1, 2, 30);
   Fcrbm wild = bias_only_model();
   wild.params.a << 100.0f, -100.0f;
   SelfFeeding feeding;
   feeding.self_fed = 3;
+  CHECK(feeding.pose_limit == 0.0f);  // off by default
+  CHECK(self_fed_history(wild, data[0], feeding, 7).cwiseAbs().maxCoeff() == 100.0f);
+  feeding.pose_limit = dance::kPerformerLimit;
   const Eigen::MatrixXf history = self_fed_history(wild, data[0], feeding, 7);
   int clipped = 0;
   for (Eigen::Index t = 3; t < history.cols(); ++t) clipped += history(0, t) == 5.0f && history(1, t) == -5.0f;
