@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <numeric>
 #include <thread>
 #include <utility>
@@ -91,16 +92,25 @@ void CdTrainer::run_shard(Shard& shard, const BatchRange& batch, int begin, int 
 void CdTrainer::build_histories(int epoch) {
   // Each sequence's generation has its own seed, so the threads share nothing and the result does
   // not depend on how many there are.
+  // An error in a worker is carried to the calling thread (an exception escaping a std::thread
+  // would end the process).
   histories_.resize(sequences_.size());
+  std::vector<std::exception_ptr> errors(std::size_t(options_.threads));
   auto build = [&](std::size_t first) {
-    for (std::size_t i = first; i < sequences_.size(); i += std::size_t(options_.threads))
-      histories_[i] = self_fed_history(model_, sequences_[i], options_.self_feeding,
-                                       derive_seed(options_.seed, std::uint64_t(epoch), 0xFFFFFFFEull, i));
+    try {
+      for (std::size_t i = first; i < sequences_.size(); i += std::size_t(options_.threads))
+        histories_[i] = self_fed_history(model_, sequences_[i], options_.self_feeding,
+                                         derive_seed(options_.seed, std::uint64_t(epoch), 0xFFFFFFFEull, i));
+    } catch (...) {
+      errors[first] = std::current_exception();
+    }
   };
   std::vector<std::thread> workers;
   for (int t = 1; t < options_.threads; ++t) workers.emplace_back(build, std::size_t(t));
   build(0);
   for (std::thread& worker : workers) worker.join();
+  for (const std::exception_ptr& error : errors)
+    if (error) std::rethrow_exception(error);
 }
 
 EpochReport CdTrainer::run_epoch() {
