@@ -10,7 +10,7 @@
 // real frame as the target, the model learns to come back to the data from where it actually is.
 // Measured: on the pattern experiment it brought the seeds whose dance collapses into one part
 // from 5 of 8 to 1 of 8; on the music model it made the dance more diverse, not livelier; on the
-// synthetic oscillator it did not help (models/*.md).
+// synthetic oscillator (a scratch run) it did not help. The cards of models/ have the figures.
 //
 // The history source has the real frames in `true_fed` spans and, in the `self_fed` spans
 // between them, the frames a Dancer (the page's generation, same Gibbs settings) makes from the
