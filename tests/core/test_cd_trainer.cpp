@@ -2,6 +2,7 @@
 // thread count, and it resumes from (parameters, increments, epoch) with nothing lost.
 #include "model/cd_trainer.hpp"
 #include "model/synthetic_oscillators.hpp"
+#include "training_helpers.hpp"
 #include "util/error.hpp"
 
 #include <doctest/doctest.h>
@@ -12,36 +13,18 @@
 
 namespace {
 using namespace groovenet;
+using test::fast_training_options;
+using test::same_params;
 
 FcrbmDims small_dims() { return FcrbmDims{2, 16, 16, 16, 16, 3, 2, 0}; }
 
-TrainingOptions fast_options() {
-  TrainingOptions o;
-  o.cd_steps = 1;
-  o.batch_size = 50;
-  o.seed = 11;
-  o.lr_factors = o.lr_b_factors = o.lr_biases = 0.05f;
-  o.lr_a_factors = 0.05f;
-  o.momentum_delay_epochs = 1;
-  o.past_noise = 0.1f;
-  return o;
-}
-
-bool same_params(const FcrbmParams& x, const FcrbmParams& y) {
-  std::vector<const FcrbmParams::Matrix*> ys;
-  y.for_each([&](const char*, const FcrbmParams::Matrix& m, TensorGroup, bool) { ys.push_back(&m); });
-  bool same = true;
-  std::size_t i = 0;
-  x.for_each([&](const char*, const FcrbmParams::Matrix& m, TensorGroup, bool) { same = same && m == *ys[i++]; });
-  return same;
-}
 }  // namespace
 
 TEST_CASE("CD-1 lowers the reconstruction error and the one-step error on oscillators") {
   const auto data = synthetic::oscillator_sequences(false, 2, 6, 50);
   Fcrbm model = Fcrbm::initialised(small_dims(), 3, 0.1f);
   const double before = evaluate(model, data, 5).one_step_mse;
-  CdTrainer trainer(model, data, fast_options());
+  CdTrainer trainer(model, data, fast_training_options());
   const double first = trainer.run_epoch().reconstruction_mse;
   double last = first;
   for (int e = 0; e < 39; ++e) last = trainer.run_epoch().reconstruction_mse;
@@ -57,7 +40,7 @@ TEST_CASE("CD training is deterministic for a seed, the same with 1 or 2 threads
   const auto data = synthetic::oscillator_sequences(false, 2, 4, 40);
   auto train = [&](int threads, std::uint64_t seed) {
     Fcrbm model = Fcrbm::initialised(small_dims(), 3, 0.1f);
-    TrainingOptions o = fast_options();
+    TrainingOptions o = fast_training_options();
     o.threads = threads;
     o.seed = seed;
     CdTrainer trainer(model, data, o);
@@ -77,16 +60,16 @@ TEST_CASE("CD training is deterministic for a seed, the same with 1 or 2 threads
 TEST_CASE("CD training resumed from its increments and epoch count equals an uninterrupted run") {
   const auto data = synthetic::oscillator_sequences(false, 2, 4, 40);
   Fcrbm straight = Fcrbm::initialised(small_dims(), 3, 0.1f);
-  CdTrainer full(straight, data, fast_options());
+  CdTrainer full(straight, data, fast_training_options());
   for (int e = 0; e < 4; ++e) full.run_epoch();
 
   Fcrbm first_half = Fcrbm::initialised(small_dims(), 3, 0.1f);
-  CdTrainer before_kill(first_half, data, fast_options());
+  CdTrainer before_kill(first_half, data, fast_training_options());
   before_kill.run_epoch();
   before_kill.run_epoch();
   // A new process: a fresh model and trainer from the saved state.
   Fcrbm resumed{first_half.dims, first_half.params};
-  CdTrainer after(resumed, data, fast_options());
+  CdTrainer after(resumed, data, fast_training_options());
   after.restore(before_kill.epoch(), before_kill.increments());
   after.run_epoch();
   after.run_epoch();
@@ -97,7 +80,7 @@ TEST_CASE("CD training resumed from its increments and epoch count equals an uni
 TEST_CASE("validation: the free-energy gap is zero on the training data itself and positive on unseen dynamics") {
   const auto data = synthetic::oscillator_sequences(false, 2, 6, 50);
   Fcrbm model = Fcrbm::initialised(small_dims(), 3, 0.1f);
-  CdTrainer trainer(model, data, fast_options());
+  CdTrainer trainer(model, data, fast_training_options());
   for (int e = 0; e < 20; ++e) trainer.run_epoch();
   const ValidationReport same = validate(model, data, data);
   CHECK(same.free_energy_gap == doctest::Approx(0.0).scale(1.0).epsilon(1e-9));
@@ -117,6 +100,6 @@ TEST_CASE("training rejects data that does not fit the model, naming the sequenc
   auto data = synthetic::oscillator_sequences(false, 2, 2, 20);
   data[1].context.resize(3, data[1].context.cols());
   Fcrbm model = Fcrbm::initialised(small_dims(), 3);
-  CHECK_THROWS_WITH_AS(CdTrainer(model, data, fast_options()),
+  CHECK_THROWS_WITH_AS(CdTrainer(model, data, fast_training_options()),
                        "training sequence 1: context is 3 x 40, expected 2 x 40", Error);
 }

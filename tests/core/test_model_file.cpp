@@ -1,5 +1,6 @@
 // The model file: a round trip keeps every value, and every kind of damage gives a precise error.
 #include "model/model_file.hpp"
+#include "training_helpers.hpp"
 #include "util/error.hpp"
 
 #include <doctest/doctest.h>
@@ -34,18 +35,6 @@ ModelFile sample_file(int labels = 0, bool training = false) {
     file.training = state;
   }
   return file;
-}
-
-bool same(const FcrbmParams& x, const FcrbmParams& y) {
-  std::vector<const FcrbmParams::Matrix*> ys;
-  y.for_each([&](const char*, const FcrbmParams::Matrix& m, TensorGroup, bool) { ys.push_back(&m); });
-  bool equal = true;
-  std::size_t i = 0;
-  x.for_each([&](const char*, const FcrbmParams::Matrix& m, TensorGroup, bool) {
-    equal = equal && m.rows() == ys[i]->rows() && m.cols() == ys[i]->cols() && m == *ys[i];
-    ++i;
-  });
-  return equal && i == ys.size();
 }
 
 ModelFile decode(const Bytes& bytes) { return decode_model_file(bytes.data(), bytes.size(), "m.gnm"); }
@@ -104,7 +93,7 @@ TEST_CASE("model file: a round trip keeps dims, tensors, metadata and the traini
     const ModelFile file = sample_file(labels, labels > 0);
     const ModelFile back = decode(encode_model_file(file));
     CHECK(back.model.dims == file.model.dims);
-    CHECK(same(back.model.params, file.model.params));
+    CHECK(test::same_params(back.model.params, file.model.params));
     CHECK(back.metadata.fps == 25.0);
     CHECK(back.metadata.descriptor_layout == file.metadata.descriptor_layout);
     CHECK(back.metadata.motion.mean == file.metadata.motion.mean);
@@ -119,7 +108,7 @@ TEST_CASE("model file: a round trip keeps dims, tensors, metadata and the traini
       CHECK(back.training->options.cd_steps == 3);
       CHECK(back.training->options.self_feeding.self_fed == 4);
       CHECK(back.training->options.self_feeding.true_fed == 9);
-      CHECK(same(back.training->increments, file.training->increments));
+      CHECK(test::same_params(back.training->increments, file.training->increments));
     }
     CHECK(encode_model_file(back) == encode_model_file(file));
   }

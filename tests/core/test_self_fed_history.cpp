@@ -5,6 +5,7 @@
 #include "model/cd_trainer.hpp"
 #include "model/self_fed_history.hpp"
 #include "model/synthetic_oscillators.hpp"
+#include "training_helpers.hpp"
 #include "util/error.hpp"
 
 #include <doctest/doctest.h>
@@ -14,6 +15,7 @@
 
 namespace {
 using namespace groovenet;
+using test::same_params;
 
 FcrbmDims small_dims(int labels = 0) { return FcrbmDims{2, 16, 16, 16, 16, 3, 2, labels}; }
 
@@ -29,26 +31,11 @@ bool is_bias(const Eigen::MatrixXf& history, Eigen::Index t) {
 }
 
 TrainingOptions fast_options() {
-  TrainingOptions o;
-  o.cd_steps = 1;
-  o.batch_size = 50;
-  o.seed = 11;
-  o.lr_factors = o.lr_b_factors = o.lr_biases = o.lr_a_factors = 0.05f;
-  o.momentum_delay_epochs = 1;
-  o.past_noise = 0.1f;
+  TrainingOptions o = test::fast_training_options();
   o.self_feeding.self_fed = 4;
   o.self_feeding.true_fed = 3;
   o.self_feeding.gibbs_iterations = 5;
   return o;
-}
-
-bool same_params(const FcrbmParams& x, const FcrbmParams& y) {
-  std::vector<const FcrbmParams::Matrix*> ys;
-  y.for_each([&](const char*, const FcrbmParams::Matrix& m, TensorGroup, bool) { ys.push_back(&m); });
-  bool same = true;
-  std::size_t i = 0;
-  x.for_each([&](const char*, const FcrbmParams::Matrix& m, TensorGroup, bool) { same = same && m == *ys[i++]; });
-  return same;
 }
 }  // namespace
 
