@@ -30,7 +30,6 @@ Eigen::MatrixXf self_fed_history(const Fcrbm& model, const TrainingSequence& seq
   options.seed = derive_seed(seed, 1);
   Dancer dancer(model, options);
   const bool labels = model.dims.label_mode();
-  Eigen::VectorXf context;
   for (int t = order; t < frames; ++t) {
     const int position = (t - order + offset) % cycle;
     if (position < feeding.true_fed) continue;
@@ -40,13 +39,9 @@ Eigen::MatrixXf self_fed_history(const Fcrbm& model, const TrainingSequence& seq
       dancer.seed_history(history.col(t - order).data(), order);
       dancer.reseed(derive_seed(seed, 2, std::uint64_t(t)));
     }
-    const float* pose = nullptr;
-    if (labels) {
-      pose = dancer.step_label(sequence.labels[std::size_t(t)]);
-    } else {
-      context = sequence.context.col(t);
-      pose = dancer.step(context.data());
-    }
+    // A column of the column-major context is its K contiguous values.
+    const float* pose =
+        labels ? dancer.step_label(sequence.labels[std::size_t(t)]) : dancer.step(sequence.context.col(t).data());
     history.col(t) = Eigen::Map<const Eigen::VectorXf>(pose, model.dims.visible);
   }
   return history;
