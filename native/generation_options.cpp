@@ -24,6 +24,9 @@ void add_generation_options(CLI::App& command, GenerationOptions& options) {
   command.add_option("--init-noise", options.init_noise, "noise on the previous frame that starts each frame's Gibbs chain")
       ->capture_default_str();
   command.add_option("--smoothing", options.smoothing, "output smoothing in [0, 1) (default: the model's)");
+  command.add_option("--smoothing-order", options.smoothing_order,
+                     "one-pole sections of the output smoothing in cascade (default: the model's; dance/output_smoother.hpp)")
+      ->check(CLI::Range(1, dance::OutputSmoothing::kMaxOrder));
   command.add_option("--foot-cleanup", options.foot_cleanup_m,
                      "foot-contact clean-up: contact height in metres, 0: off (default: the model's; dance/foot_contact.hpp)")
       ->check(CLI::Range(0.0, 0.99));
@@ -38,7 +41,11 @@ std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const st
   dancer.seed = options.seed;
   dancer.init_noise = options.init_noise;
   auto performer = std::make_unique<dance::Performer>(file, source, dancer);
-  if (options.smoothing >= 0) performer->set_output_smoothing(options.smoothing);
+  // Either smoothing setting alone keeps the model's other one, as the clean-up's do.
+  dance::OutputSmoothing smoothing = performer->output_smoothing();
+  if (options.smoothing >= 0) smoothing.amount = options.smoothing;
+  if (options.smoothing_order > 0) smoothing.order = options.smoothing_order;
+  performer->set_output_smoothing(smoothing);
   // Either setting alone keeps the model's other one.
   dance::FootCleanupSettings cleanup = performer->foot_cleanup();
   if (options.foot_cleanup_m >= 0) cleanup.contact_height = options.foot_cleanup_m;

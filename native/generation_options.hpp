@@ -19,6 +19,7 @@ struct GenerationOptions {
   std::uint32_t seed = 1;
   float init_noise = DancerOptions{}.init_noise;
   float smoothing = -1;  // < 0: the model's own
+  int smoothing_order = 0;  // 0: the model's own
   double foot_cleanup_m = -1;  // < 0: the model's own
   std::string foot_cleanup_turns;  // empty: the model's own (dance::turn_hold_name otherwise)
 };

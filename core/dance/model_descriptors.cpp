@@ -45,6 +45,8 @@ namespace {
 constexpr const char* kRunningSeconds = "context_running_seconds";
 constexpr const char* kFootCleanup = "foot_cleanup_height_m";
 constexpr const char* kFootCleanupTurns = "foot_cleanup_turns";
+constexpr const char* kOutputSmoothing = "output_smoothing";
+constexpr const char* kOutputSmoothingOrder = "output_smoothing_order";
 
 // The number stored in the provenance under `key`, or 0 when there is none. Throws
 // "model: provenance.<key> must be <rule>" when it is not a number or `valid` refuses it.
@@ -68,11 +70,25 @@ void store_context_running_seconds(double seconds, ModelFile& file) {
   if (seconds > 0) file.metadata.provenance[kRunningSeconds] = seconds;
 }
 
-float output_smoothing_for(const ModelFile& file) {
-  return float(optional_provenance_number(file, "output_smoothing", in_unit_interval, "a number in [0, 1)"));
+OutputSmoothing output_smoothing_for(const ModelFile& file) {
+  OutputSmoothing smoothing;
+  smoothing.amount = float(optional_provenance_number(file, kOutputSmoothing, in_unit_interval, "a number in [0, 1)"));
+  const auto& provenance = file.metadata.provenance;
+  if (provenance.is_object() && provenance.contains(kOutputSmoothingOrder)) {
+    const auto& order = provenance[kOutputSmoothingOrder];
+    if (!order.is_number_integer() || order.get<long long>() < 1 || order.get<long long>() > OutputSmoothing::kMaxOrder)
+      throw Error(std::string("model: provenance.") + kOutputSmoothingOrder + " must be an integer from 1 to " +
+                  std::to_string(OutputSmoothing::kMaxOrder));
+    smoothing.order = order.get<int>();
+  }
+  return smoothing;
 }
 
-void store_output_smoothing(float smoothing, ModelFile& file) { file.metadata.provenance["output_smoothing"] = smoothing; }
+void store_output_smoothing(const OutputSmoothing& smoothing, ModelFile& file) {
+  validate_output_smoothing(smoothing, "model");
+  file.metadata.provenance[kOutputSmoothing] = smoothing.amount;
+  file.metadata.provenance[kOutputSmoothingOrder] = smoothing.order;
+}
 
 FootCleanupSettings foot_cleanup_for(const ModelFile& file) {
   FootCleanupSettings settings;

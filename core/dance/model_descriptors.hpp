@@ -4,6 +4,7 @@
 // build computes. Training, `generate` and the page all build their extractor from this.
 #include "audio/descriptor_config.hpp"
 #include "dance/foot_contact.hpp"
+#include "dance/output_smoother.hpp"
 #include "model/model_file.hpp"
 
 #include <string>
@@ -32,10 +33,11 @@ void store_descriptor_config(const DescriptorConfig& config, ModelFile& file, bo
 double context_running_seconds(const ModelFile& file);
 void store_context_running_seconds(double seconds, ModelFile& file);
 
-// The output smoothing a model is meant to be shown with (Performer::set_output_smoothing);
-// 0 when it has none.
-float output_smoothing_for(const ModelFile& file);
-void store_output_smoothing(float smoothing, ModelFile& file);
+// The output smoothing a model is meant to be shown with (Performer::set_output_smoothing): the
+// header's output_smoothing (0, off, when absent) and output_smoothing_order (1 when absent, as
+// in the files written before it existed).
+OutputSmoothing output_smoothing_for(const ModelFile& file);
+void store_output_smoothing(const OutputSmoothing& smoothing, ModelFile& file);
 
 // The foot-contact clean-up a model is meant to be shown with (foot_contact.hpp), its contact
 // height in metres; height 0 when it has none.

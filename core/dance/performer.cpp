@@ -81,7 +81,7 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
     model_current_.resize(dims.visible);
   }
   features_.resize(dims.visible);
-  smoothed_.resize(dims.visible);
+  smoother_.resize(dims.visible);
   set_output_smoothing(output_smoothing_for(file));
   set_floor_radius(kFloorRadiusMetres);
   set_foot_cleanup(foot_cleanup_for(file));
@@ -99,7 +99,7 @@ void Performer::reset() {
   context_normaliser_.reset();
   if (beat_clock_) beat_clock_->reset();
   if (pattern_phase_) pattern_phase_->reset();
-  smoothed_valid_ = false;
+  smoother_.reset();
   foot_cleanup_.reset();
   if (warp_) {
     warp_->reset();
@@ -124,10 +124,7 @@ void Performer::set_foot_cleanup(const FootCleanupSettings& settings_m) {
                           feet_of(block_.foot_joints, parents));
 }
 
-void Performer::set_output_smoothing(float s) {
-  if (!(s >= 0.0f && s < 1.0f)) throw Error("performer: output smoothing must be in [0, 1), got " + std::to_string(s));
-  smoothing_ = s;
-}
+void Performer::set_output_smoothing(const OutputSmoothing& smoothing) { smoother_.configure(smoothing); }
 
 const float* Performer::step(const float* descriptors) {
   if (labels_ > 0) throw Error("performer: this model is driven by labels, not descriptors");
@@ -216,13 +213,7 @@ void Performer::apply_floor_move(const FloorMove& move) {
 }
 
 const float* Performer::show() {
-  if (!smoothed_valid_ || smoothing_ == 0.0f) {
-    smoothed_ = features_;
-    smoothed_valid_ = true;
-  } else {
-    smoothed_ += double(1.0f - smoothing_) * (features_ - smoothed_);
-  }
-  decoder_.decode(smoothed_.data(), channels_.data());
+  decoder_.decode(smoother_.filter(features_).data(), channels_.data());
   motion::forward_kinematics(skeleton(), channels_.data(), positions_);
   if (foot_cleanup_.enabled()) apply_floor_move(foot_cleanup_.move_for(positions_));
   const double scale = 1.0 / block_.units_per_metre;

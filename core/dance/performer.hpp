@@ -8,6 +8,7 @@
 #include "dance/context_normaliser.hpp"
 #include "dance/foot_contact.hpp"
 #include "dance/motion_block.hpp"
+#include "dance/output_smoother.hpp"
 #include "dance/pattern_clock.hpp"
 #include "dance/tempo_warp.hpp"
 #include "model/dancer.hpp"
@@ -61,12 +62,13 @@ class Performer {
   // Starts again from the model's seed history, at the origin, facing +z.
   void reset();
 
-  // Output smoothing: a one-pole low-pass, y += (1 - s) (x - y), on the generated frames in the
-  // model's representation, after the model and before the pose is decoded. The model's own
-  // history is not smoothed, so its dynamics are unchanged; only what is shown is. 0 is off;
-  // s delays the motion by s / (1 - s) frames (0.5: one frame, 40 ms at 25 fps). The model file
-  // may carry a value (output_smoothing_for); the constructor applies it.
-  void set_output_smoothing(float s);
+  // Output smoothing (output_smoother.hpp): a low-pass of `order` one-pole sections,
+  // y += (1 - s) (x - y), on the generated frames in the model's representation, after the model
+  // and before the pose is decoded. The model's own history is not smoothed, so its dynamics are
+  // unchanged; only what is shown is. s = 0 is off; the motion is delayed by order * s / (1 - s)
+  // frames (one section of 0.5: one frame, 40 ms at 25 fps). The model file may carry settings
+  // (output_smoothing_for); the constructor applies them.
+  void set_output_smoothing(const OutputSmoothing& smoothing);
   // Floor keeping radius in metres (0: off; kFloorRadiusMetres by default).
   void set_floor_radius(double metres);
   // Foot-contact clean-up (foot_contact.hpp), its contact height in metres; height 0 is off. The
@@ -77,7 +79,7 @@ class Performer {
   FootCleanupSettings foot_cleanup() const {
     return {foot_cleanup_.contact_height() / block_.units_per_metre, foot_cleanup_.turns()};
   }
-  float output_smoothing() const { return smoothing_; }
+  const OutputSmoothing& output_smoothing() const { return smoother_.settings(); }
 
   // One frame from descriptor_dimension() raw descriptor values. Returns joint positions in
   // metres, x y z per joint, valid until the next call.
@@ -111,15 +113,14 @@ class Performer {
   std::unique_ptr<BeatClock> beat_clock_;  // null for a model without it
   std::size_t descriptor_dimension_ = 0;
   Eigen::VectorXf raw_context_, context_;
-  Eigen::VectorXd features_, smoothed_, channels_;
-  float smoothing_ = 0.0f;
+  Eigen::VectorXd features_, channels_;
+  OutputSmoother smoother_;
   std::optional<TempoWarp> warp_;
   std::optional<PatternPhase> pattern_phase_;  // a pattern model's beat (pattern_clock.hpp)
   double warp_phase_ = 0, rate_ = 1;
   bool warp_started_ = false;
   Eigen::VectorXd model_previous_, model_current_;  // the warped model's last two frames, denormalised
   std::vector<Eigen::Index> velocity_dims_;          // per-second root velocities: scaled by the rate
-  bool smoothed_valid_ = false;
   FootContactCleanup foot_cleanup_;
   Eigen::Matrix3Xd positions_;
   Eigen::VectorXf positions_out_;

@@ -49,7 +49,7 @@ struct TrainCommandOptions {
   bool init_autoregressive = false;
   AutoregressiveOptions autoregressive;
   double running_context_seconds = 0;
-  float output_smoothing = 0;
+  dance::OutputSmoothing output_smoothing;
   dance::FootCleanupSettings foot_cleanup;  // contact height in metres
   std::vector<double> tempo_factors, speed_factors;
   std::string cache = default_cache_folder();
@@ -279,8 +279,13 @@ void register_train(CLI::App& app) {
   command->add_option("--augment-tempo", options->tempo_factors,
                       "also train on every training take with its song this much faster, e.g. 0.9 1.1 (pitch kept; motion resampled)")
       ->check(CLI::Range(0.5, 2.0));
-  command->add_option("--output-smoothing", options->output_smoothing, "output smoothing the model is shown with, in [0, 1)")
+  command->add_option("--output-smoothing", options->output_smoothing.amount, "output smoothing the model is shown with, in [0, 1)")
       ->check(CLI::Range(0.0, 0.99))
+      ->capture_default_str();
+  command
+      ->add_option("--output-smoothing-order", options->output_smoothing.order,
+                   "one-pole sections of that smoothing in cascade (dance/output_smoother.hpp)")
+      ->check(CLI::Range(1, dance::OutputSmoothing::kMaxOrder))
       ->capture_default_str();
   command->add_option("--foot-cleanup", options->foot_cleanup.contact_height,
                       "foot-contact clean-up the model is shown with: contact height in metres (dance/foot_contact.hpp; 0: off)")

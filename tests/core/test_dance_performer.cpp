@@ -169,11 +169,12 @@ TEST_CASE("performer: output smoothing low-passes what is shown and leaves the m
   const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0), take("b", 90, 2.0)}, {}, order);
   ModelFile file = model_for(set, order);
   dance::Performer plain(file, "plain.gnm");
-  dance::store_output_smoothing(0.5f, file);
+  dance::store_output_smoothing({0.5f, 1}, file);
   dance::Performer smooth(file, "smooth.gnm");
-  CHECK(plain.output_smoothing() == 0.0f);
-  CHECK(smooth.output_smoothing() == 0.5f);
-  CHECK_THROWS_WITH_AS(smooth.set_output_smoothing(1.0f), doctest::Contains("[0, 1)"), groovenet::Error);
+  CHECK(plain.output_smoothing().amount == 0.0f);
+  CHECK(smooth.output_smoothing().amount == 0.5f);
+  CHECK(smooth.output_smoothing().order == 1);
+  CHECK_THROWS_WITH_AS(smooth.set_output_smoothing({1.0f, 1}), doctest::Contains("[0, 1)"), groovenet::Error);
   const dance::DanceTake music = take("m", 60, 1.0);
   // Root yaw speed and joint angles, as channels: the smoothed channels move less per frame.
   double plain_change = 0, smooth_change = 0;
@@ -198,6 +199,41 @@ TEST_CASE("performer: output smoothing low-passes what is shown and leaves the m
     smooth_last = s;
   }
   CHECK(smooth_change < 0.9 * plain_change);
+}
+
+TEST_CASE("performer: the output smoothing's sections come from the model file, and two sections smooth what is shown more than one") {
+  const int order = 4;
+  const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0), take("b", 90, 2.0)}, {}, order);
+  ModelFile file = model_for(set, order);
+  dance::store_output_smoothing({0.3f, 1}, file);
+  dance::Performer one(file, "one.gnm");
+  dance::store_output_smoothing({0.3f, 2}, file);
+  dance::Performer two(file, "two.gnm");
+  CHECK(one.output_smoothing().order == 1);
+  CHECK(two.output_smoothing().order == 2);
+  CHECK(two.output_smoothing().amount == 0.3f);
+  CHECK_THROWS_WITH_AS(two.set_output_smoothing({0.3f, 5}), doctest::Contains("order must be 1 to 4, got 5"), groovenet::Error);
+  CHECK(two.output_smoothing().order == 2);  // a refused setting changes nothing
+  const dance::DanceTake music = take("m", 60, 1.0);
+  // The second difference of the channels (their acceleration), summed: the cascade takes off more.
+  double one_bend = 0, two_bend = 0;
+  std::vector<std::vector<double>> one_frames, two_frames;
+  const std::size_t channels = one.skeleton().channel_count();
+  for (int t = 0; t < 60; ++t) {
+    const float* descriptors = music.descriptors.data() + std::size_t(t) * music.descriptor_dimension;
+    one.step(descriptors);
+    two.step(descriptors);
+    for (int i = 0; i < int(set.motion_block.representation.dimension()); ++i) CHECK(one.visible()[i] == two.visible()[i]);
+    one_frames.emplace_back(one.channels() + 3, one.channels() + channels);
+    two_frames.emplace_back(two.channels() + 3, two.channels() + channels);
+  }
+  for (std::size_t t = 2; t < one_frames.size(); ++t)
+    for (std::size_t i = 0; i < one_frames[t].size(); ++i) {
+      one_bend += std::abs(one_frames[t][i] - 2 * one_frames[t - 1][i] + one_frames[t - 2][i]);
+      two_bend += std::abs(two_frames[t][i] - 2 * two_frames[t - 1][i] + two_frames[t - 2][i]);
+    }
+  CHECK(two_bend > 0);
+  CHECK(two_bend < 0.9 * one_bend);
 }
 
 TEST_CASE("performer: the foot-contact clean-up holds a foot on the floor, and what is shown stays the kinematics of the channels") {

@@ -1,0 +1,42 @@
+#pragma once
+// Output smoothing (Performer::set_output_smoothing): a low-pass on the frames that are shown,
+// made of `order` identical one-pole sections y += (1 - s) (x - y) in cascade. One section rolls
+// off at 6 dB per octave, so the jerk of what is left (third differences, which weigh the
+// highest frequencies most) is still dominated by frame-to-frame jitter; two sections roll off at
+// 12 dB per octave. For the same attenuation at the frame rate's Nyquist frequency, two sections
+// of 0.3 keep 87% of a 2 Hz step at 25 fps where one of 0.55 keeps 77%, and delay the motion by
+// 0.86 frames instead of 1.22. The delay is order * s / (1 - s) frames; DC passes unchanged.
+// Allocates only in resize().
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace groovenet::dance {
+
+struct OutputSmoothing {
+  float amount = 0.0f;  // s in [0, 1); 0 is off
+  int order = 1;        // sections in cascade, 1 to kMaxOrder
+  static constexpr int kMaxOrder = 4;
+};
+
+// Throws groovenet::Error when s is outside [0, 1) or the order outside 1..kMaxOrder; `who` opens
+// the message ("performer", "model: provenance.output_smoothing_order", ...).
+void validate_output_smoothing(const OutputSmoothing& smoothing, const char* who);
+
+class OutputSmoother {
+ public:
+  void resize(Eigen::Index dimension);
+  void configure(const OutputSmoothing& smoothing);  // validated; takes effect from the next frame
+  const OutputSmoothing& settings() const { return settings_; }
+  // Forgets the past: the next frame is shown as it is.
+  void reset() { primed_ = false; }
+  // The smoothed frame for `frame` (dimension values), valid until the next call.
+  const Eigen::VectorXd& filter(const Eigen::VectorXd& frame);
+
+ private:
+  OutputSmoothing settings_;
+  std::vector<Eigen::VectorXd> sections_;  // kMaxOrder states, the first `order` in use
+  bool primed_ = false;
+};
+
+}  // namespace groovenet::dance
