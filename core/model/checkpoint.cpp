@@ -2,6 +2,9 @@
 
 #include "util/error.hpp"
 
+#include <iomanip>
+#include <sstream>
+
 namespace groovenet {
 
 ModelFile make_checkpoint(const Fcrbm& model, const CdTrainer& trainer, const ModelMetadata& metadata) {
@@ -12,19 +15,35 @@ ModelFile make_checkpoint(const Fcrbm& model, const CdTrainer& trainer, const Mo
   return file;
 }
 
+namespace {
+// The options' floats are single precision: shown at that precision, 0.05 reads as 0.05.
+std::string shown(const nlohmann::json& value) {
+  if (!value.is_number_float()) return value.dump();
+  std::ostringstream out;
+  out << std::setprecision(7) << value.get<double>();
+  return out.str();
+}
+}  // namespace
+
+void require_same_run(const TrainingOptions& saved, const TrainingOptions& now, const std::string& source) {
+  // The header's own form of the options, so every option the file stores is compared, and a new
+  // one is compared as soon as it is stored.
+  const nlohmann::json a = training_options_to_json(saved), b = training_options_to_json(now);
+  std::string differences;
+  for (auto it = a.begin(); it != a.end(); ++it) {
+    if (it.key() == "epochs" || it.key() == "threads") continue;
+    const nlohmann::json& other = b.contains(it.key()) ? b[it.key()] : nlohmann::json();
+    if (*it == other) continue;
+    differences += (differences.empty() ? "" : ", ") + it.key() + " " + shown(*it) + " (this run: " + shown(other) + ")";
+  }
+  if (!differences.empty())
+    throw Error(source + ": the checkpoint was trained with other options: " + differences +
+                "; resuming would not continue the same run (delete the checkpoint to start again)");
+}
+
 void resume_from_checkpoint(const ModelFile& checkpoint, CdTrainer& trainer, const std::string& source) {
   if (!checkpoint.training) throw Error(source + ": holds no training state (a finished model, not a checkpoint)");
-  const TrainingOptions& saved = checkpoint.training->options;
-  const TrainingOptions& now = trainer.options();
-  auto differs = [&](const char* name, auto a, auto b) {
-    if (a != b)
-      throw Error(source + ": the checkpoint was trained with " + name + " = " + std::to_string(a) + ", this run has " +
-                  std::to_string(b) + ": resuming would not continue the same run");
-  };
-  differs("seed", saved.seed, now.seed);
-  differs("shards", saved.shards, now.shards);
-  differs("batch_size", saved.batch_size, now.batch_size);
-  differs("cd_steps", saved.cd_steps, now.cd_steps);
+  require_same_run(checkpoint.training->options, trainer.options(), source);
   trainer.restore(checkpoint.training->epochs_done, checkpoint.training->increments);
 }
 

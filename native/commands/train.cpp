@@ -15,6 +15,7 @@
 #include "line_chart_svg.hpp"
 #include "model/autoregressive_init.hpp"
 #include "model/cd_trainer.hpp"
+#include "model/checkpoint.hpp"
 #include "model/model_file.hpp"
 #include "model_io.hpp"
 #include "self_feeding_options.hpp"
@@ -171,6 +172,7 @@ void run_train(const TrainCommandOptions& options) {
     if (!(saved.model.dims == file_dims) || !saved.training || !same_pca) {
       throw Error(checkpoint + ": a checkpoint of a different model or options; delete it to start again");
     }
+    require_same_run(saved.training->options, training, checkpoint);
     // Checkpoints hold the model on the full context, as every model file does.
     if (options.context_pca >= 0) {
       file.model.params = dance::fold_context_weights(saved.model.params, projection);

@@ -1,6 +1,7 @@
 // CD-k training: it lowers the reconstruction error, it is deterministic for a seed whatever the
 // thread count, and it resumes from (parameters, increments, epoch) with nothing lost.
 #include "model/cd_trainer.hpp"
+#include "model/checkpoint.hpp"
 #include "model/synthetic_oscillators.hpp"
 #include "training_helpers.hpp"
 #include "util/error.hpp"
@@ -102,4 +103,44 @@ TEST_CASE("training rejects data that does not fit the model, naming the sequenc
   Fcrbm model = Fcrbm::initialised(small_dims(), 3);
   CHECK_THROWS_WITH_AS(CdTrainer(model, data, fast_training_options()),
                        "training sequence 1: context is 3 x 40, expected 2 x 40", Error);
+}
+
+TEST_CASE("a checkpoint resumes only the run that wrote it: other options are refused, each named with both values") {
+  const auto data = synthetic::oscillator_sequences(false, 2, 4, 40);
+  Fcrbm model = Fcrbm::initialised(small_dims(), 3, 0.1f);
+  CdTrainer first(model, data, fast_training_options());
+  first.run_epoch();
+  const ModelFile saved = make_checkpoint(model, first, ModelMetadata{});
+
+  // More epochs and another thread count continue the same run.
+  TrainingOptions longer = fast_training_options();
+  longer.epochs += 10;
+  longer.threads = 1;
+  Fcrbm again{model.dims, model.params};
+  CdTrainer resumed(again, data, longer);
+  resume_from_checkpoint(saved, resumed, "run.gnm.checkpoint");
+  CHECK(resumed.epoch() == 1);
+
+  TrainingOptions changed = fast_training_options();
+  changed.seed = 12;
+  changed.lr_factors = 0.01f;
+  changed.self_feeding.self_fed = 5;
+  Fcrbm other{model.dims, model.params};
+  CdTrainer refused(other, data, changed);
+  try {
+    resume_from_checkpoint(saved, refused, "run.gnm.checkpoint");
+    FAIL("a checkpoint of other options was resumed");
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    CHECK(message.find("run.gnm.checkpoint: the checkpoint was trained with other options") == 0);
+    CHECK(message.find("lr_factors 0.05 (this run: 0.01)") != std::string::npos);
+    CHECK(message.find("seed \"11\" (this run: \"12\")") != std::string::npos);
+    CHECK(message.find("self_fed 0 (this run: 5)") != std::string::npos);
+    CHECK(message.find("epochs") == std::string::npos);
+  }
+  CHECK(refused.epoch() == 0);  // nothing was restored
+
+  ModelFile finished = saved;
+  finished.training.reset();
+  CHECK_THROWS_WITH_AS(resume_from_checkpoint(finished, refused, "done.gnm"), doctest::Contains("done.gnm: holds no training state"), Error);
 }
