@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace groovenet::dance {
 namespace {
@@ -31,6 +32,21 @@ bool valid_octave_floor(double seconds) {
   return seconds == 0 || (seconds >= metrics::kMinPeriodS && seconds <= metrics::kMaxPeriodS / 2);
 }
 
+std::string beat_clock_timing_problem(const BeatClockSettings& settings) {
+  const auto shown = [](double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", x);
+    return std::string(text);
+  };
+  if (!(settings.tempo_prior_seconds >= 0) || !(settings.tempo_prior_octaves > 0))
+    return "the tempo prior's period must be >= 0 and its width positive, got " + shown(settings.tempo_prior_seconds) + " s and " +
+           shown(settings.tempo_prior_octaves) + " octaves";
+  if (!valid_octave_floor(settings.octave_floor_seconds))
+    return "the octave floor must be 0 or in [" + shown(metrics::kMinPeriodS) + ", " + shown(metrics::kMaxPeriodS / 2) + "] s, got " +
+           shown(settings.octave_floor_seconds);
+  return {};
+}
+
 std::vector<std::string> BeatClock::names() { return {"onset_strength", "beat_period", "beat_phase.sin", "beat_phase.cos"}; }
 
 BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSettings settings) : fps_(fps), settings_(settings) {
@@ -44,11 +60,7 @@ BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSett
   if (window < max_lag_ + 2)
     throw Error("beat clock: a window of " + std::to_string(settings.window_seconds) + " s is shorter than the longest period");
   if (!(settings.default_period_seconds * fps >= double(min_lag_))) throw Error("beat clock: the default period is too short");
-  if (!(settings.tempo_prior_seconds >= 0) || !(settings.tempo_prior_octaves > 0))
-    throw Error("beat clock: the tempo prior's period must be >= 0 and its width positive");
-  if (!valid_octave_floor(settings.octave_floor_seconds))
-    throw Error("beat clock: the octave floor must be 0 or in [" + std::to_string(metrics::kMinPeriodS) + ", " +
-                std::to_string(metrics::kMaxPeriodS / 2) + "] s, got " + std::to_string(settings.octave_floor_seconds));
+  if (const std::string problem = beat_clock_timing_problem(settings); !problem.empty()) throw Error("beat clock: " + problem);
   previous_log_bark_.assign(descriptor_index::kBarkBands, 0.0);
   ring_.assign(window, 0.0);
   detrend_.assign(std::max<std::size_t>(1, std::size_t(std::lround(settings.detrend_seconds * fps))), 0.0);

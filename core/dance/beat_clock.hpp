@@ -45,6 +45,10 @@ double fold_into_octave(double period, double floor);
 // Whether an octave floor is 0 (off) or in [kMinPeriodS, kMaxPeriodS / 2], so that its octave
 // lies within the periods the clock measures.
 bool valid_octave_floor(double seconds);
+// What is wrong with the tempo prior and the octave floor of `settings`, as a sentence the
+// caller puts after its own name ("beat clock: ", "model: provenance.beat_clock: "); empty when
+// they are valid. The clock and the model header reader refuse by the same rule and words.
+std::string beat_clock_timing_problem(const BeatClockSettings& settings);
 
 class BeatClock {
  public:

@@ -32,10 +32,8 @@ BeatClockSettings beat_clock_settings_for(const ModelFile& file) {
     settings.tempo_prior_seconds = number(*clock, kClock, "tempo_prior_seconds", settings.tempo_prior_seconds);
     settings.tempo_prior_octaves = number(*clock, kClock, "tempo_prior_octaves", settings.tempo_prior_octaves);
     settings.octave_floor_seconds = number(*clock, kClock, "octave_floor_seconds", settings.octave_floor_seconds);
-    if (!(settings.tempo_prior_seconds >= 0) || !(settings.tempo_prior_octaves > 0))
-      throw Error("model: provenance.beat_clock has a negative tempo prior or a width that is not positive");
-    if (!valid_octave_floor(settings.octave_floor_seconds))
-      throw Error("model: provenance.beat_clock.octave_floor_seconds must be 0 or in [0.25, 1.5]");
+    if (const std::string problem = beat_clock_timing_problem(settings); !problem.empty())
+      throw Error(std::string("model: provenance.") + kClock + ": " + problem);
   }
   return settings;
 }

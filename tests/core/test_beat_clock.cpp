@@ -84,7 +84,7 @@ TEST_CASE("with an octave floor the beat clock keeps one octave: a beat and its 
     CHECK(out[BeatClock::kPeriodOutput] == doctest::Approx(octave.period_seconds()));
   }
   folded.octave_floor_seconds = 0.1;
-  CHECK_THROWS_WITH(BeatClock(kFps, dimension, folded), doctest::Contains("the octave floor must be 0 or in [0.25"));
+  CHECK_THROWS_WITH(BeatClock(kFps, dimension, folded), "beat clock: the octave floor must be 0 or in [0.25, 1.5] s, got 0.1");
 }
 
 TEST_CASE("the beat clock is causal, survives non-finite bands and allocates nothing per frame") {

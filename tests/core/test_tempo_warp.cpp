@@ -135,7 +135,12 @@ TEST_CASE("a tempo-warped model's settings round-trip through its header, and ba
   file.metadata.provenance["beat_clock"].erase("octave_floor_seconds");  // a model from before the octave floor
   CHECK(dance::beat_clock_settings_for(file).octave_floor_seconds == 0.0);
   file.metadata.provenance["beat_clock"]["octave_floor_seconds"] = 2.0;  // [2, 4) s leaves the clock's range
-  CHECK_THROWS_WITH(dance::beat_clock_settings_for(file), "model: provenance.beat_clock.octave_floor_seconds must be 0 or in [0.25, 1.5]");
+  CHECK_THROWS_WITH(dance::beat_clock_settings_for(file), "model: provenance.beat_clock: the octave floor must be 0 or in [0.25, 1.5] s, got 2");
+  file.metadata.provenance["beat_clock"]["octave_floor_seconds"] = 0.4;
+  file.metadata.provenance["beat_clock"]["tempo_prior_octaves"] = 0.0;
+  CHECK_THROWS_WITH(dance::beat_clock_settings_for(file),
+                    "model: provenance.beat_clock: the tempo prior's period must be >= 0 and its width positive, got 0.55 s and 0 octaves");
+  file.metadata.provenance["beat_clock"]["tempo_prior_octaves"] = 0.5;
   file.metadata.provenance["beat_clock"]["octave_floor_seconds"] = 0.4;
   file.metadata.provenance["tempo_warp"]["max_rate"] = 5.0;
   CHECK_THROWS_WITH(dance::tempo_warp_for(file), doctest::Contains("provenance.tempo_warp"));
