@@ -21,11 +21,13 @@
 #include "metrics/kinetic_features.hpp"
 #include "metrics/patterns.hpp"
 #include "model/cd_trainer.hpp"
+#include "model/checkpoint.hpp"
 #include "model/model_file.hpp"
 #include "model_io.hpp"
 #include "pattern_take.hpp"
 #include "self_feeding_options.hpp"
 #include "tang_take_cache.hpp"
+#include "text_files.hpp"
 #include "util/error.hpp"
 #include "util/version.hpp"
 
@@ -33,6 +35,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <thread>
 
@@ -41,6 +44,7 @@ namespace {
 
 struct TrainPatternsOptions {
   std::string data, take, output;
+  std::string checkpoint;  // default: <output>.checkpoint
   int segments = 4;
   double block_seconds = 1.0, min_segment_seconds = 15.0, smooth_seconds = 5.0;
   FcrbmDims dims{0, 150, 400, 200, 200, 6, 32, 0};  // the paper's label model: 150 hidden, 400 factors, order 6
@@ -53,6 +57,16 @@ struct TrainPatternsOptions {
   std::string cache = default_cache_folder();
   bool no_cache = false;
 };
+
+// Whether a checkpoint's header describes this run before training: the same take, parts, beat
+// and start (what the provenance holds then), whatever the build or the curve so far.
+bool same_pattern_run(nlohmann::json saved, nlohmann::json now) {
+  for (const char* key : {"curve", "groovenet_version"}) {
+    saved.erase(key);
+    now.erase(key);
+  }
+  return saved == now;
+}
 
 std::string clock_time(double seconds) {
   char text[32];
@@ -181,17 +195,44 @@ void run_train_patterns(const TrainPatternsOptions& options) {
   std::fprintf(stderr, "train-patterns: D=%d labels=%d K=%d H=%d F=%d FA=%d FB=%d N=%d, %zu parameters\n", dims.visible, dims.labels,
                dims.context, dims.hidden, dims.factors, dims.factors_a, dims.factors_b, dims.order, file.model.params.parameter_count());
 
+  file.metadata.provenance["init_scale"] = options.init_scale;
+  file.metadata.provenance["label_init_scale"] = options.label_init_scale;
+
   nlohmann::json curve = nlohmann::json::array();
   CdTrainer trainer(file.model, sequences, options.training);
+  const std::string checkpoint = options.checkpoint.empty() ? options.output + ".checkpoint" : options.checkpoint;
+  remove_stale_temporaries(checkpoint);
+  remove_stale_temporaries(options.output);
+  if (std::filesystem::exists(checkpoint)) {
+    const ModelFile saved = load_model_file(checkpoint);
+    if (!saved.training) throw Error(checkpoint + ": holds no training state (a finished model, not a checkpoint)");
+    if (!(saved.model.dims == file.model.dims) || !same_pattern_run(saved.metadata.provenance, file.metadata.provenance))
+      throw Error(checkpoint + ": a checkpoint of another take, segmentation, beat or model size; delete it to start again");
+    require_same_run(saved.training->options, options.training, checkpoint);
+    file.model.params = saved.model.params;
+    trainer.restore(saved.training->epochs_done, saved.training->increments);
+    if (saved.metadata.provenance.contains("curve")) curve = saved.metadata.provenance["curve"];
+    std::fprintf(stderr, "train-patterns: resuming %s after epoch %d\n", checkpoint.c_str(), saved.training->epochs_done);
+  }
   while (trainer.epoch() < options.training.epochs) {
     const EpochReport report = trainer.run_epoch();
     const bool last = trainer.epoch() == options.training.epochs;
-    if (report.epoch % 10 != 0 && report.epoch != 1 && !last) continue;
+    // Every epoch is checkpointed, so a kill loses at most the epoch in progress.
+    ModelFile state = file;
+    state.training = TrainingState{trainer.epoch(), trainer.options(), trainer.increments()};
+    const bool reported = report.epoch % 10 == 0 || report.epoch == 1 || last;
+    if (!reported) {
+      state.metadata.provenance["curve"] = curve;
+      save_model_file(checkpoint, state);
+      continue;
+    }
     const ValidationReport check = evaluate(file.model, sequences, 10);
     if (!std::isfinite(report.reconstruction_mse) || !std::isfinite(check.one_step_mse)) {
       throw Error("train-patterns: training diverged at epoch " + std::to_string(report.epoch) + " (try a smaller --lr or --max-update-ratio)");
     }
     curve.push_back({{"epoch", report.epoch}, {"reconstruction_mse", report.reconstruction_mse}, {"one_step_mse", check.one_step_mse}});
+    state.metadata.provenance["curve"] = curve;
+    save_model_file(checkpoint, state);
     std::fprintf(stderr, "train-patterns: epoch %3d/%d recon %.4f one-step %.4f (%.0f s)\n", report.epoch, options.training.epochs,
                  report.reconstruction_mse, check.one_step_mse,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
@@ -199,8 +240,6 @@ void run_train_patterns(const TrainPatternsOptions& options) {
   file.metadata.provenance["curve"] = curve;
   file.metadata.provenance["epochs"] = options.training.epochs;
   file.metadata.provenance["training"] = training_options_to_json(options.training);
-  file.metadata.provenance["init_scale"] = options.init_scale;
-  file.metadata.provenance["label_init_scale"] = options.label_init_scale;
   save_model_file(options.output, file);
   std::fprintf(stderr, "train-patterns: wrote %s (%.1f min)\n", options.output.c_str(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60);
@@ -215,6 +254,8 @@ void register_train_patterns(CLI::App& app) {
   command->add_option("data", options->data, "the Tang data folder (DANCE_* takes)")->required()->check(CLI::ExistingDirectory);
   command->add_option("--take", options->take, "the training take to cut into parts (folder name, e.g. DANCE_R_4)")->required();
   command->add_option("-o,--output", options->output, "model file to write (.gnm)")->required();
+  command->add_option("--checkpoint", options->checkpoint,
+                      "checkpoint file, written every epoch and resumed from when it exists (default: <output>.checkpoint)");
   command->add_option("--segments", options->segments, "parts, one label each")->capture_default_str();
   command->add_option("--block-seconds", options->block_seconds, "length of the blocks the segmentation works on")->capture_default_str();
   command->add_option("--smooth-seconds", options->smooth_seconds, "moving average of the block features before the split")->capture_default_str();
