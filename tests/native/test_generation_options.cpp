@@ -1,6 +1,6 @@
 // `generate` and `eval` share their generation options (native/generation_options.hpp): a
-// foot-contact setting given alone keeps the model's other one, and a turn setting for a model
-// without a clean-up is refused with a message that says what to add.
+// foot-contact or smoothing setting given alone keeps the model's other one, and a turn setting
+// for a model without a clean-up is refused with a message that says what to add.
 #include "generation_options.hpp"
 #include "model_io.hpp"
 #include "util/error.hpp"
@@ -12,7 +12,8 @@
 using namespace groovenet;
 
 namespace {
-// The shipped model: its header has a 2.5 cm clean-up that does not hold turns.
+// The shipped model: its header has a 2.5 cm clean-up that does not hold turns, and output
+// smoothing of two sections of 0.3.
 ModelFile shipped() { return cli::load_model_file(std::string(GROOVENET_MODELS_DIR) + "/tang-beat-clock.gnm"); }
 }  // namespace
 
@@ -36,6 +37,30 @@ TEST_CASE("generation options: each foot-contact setting alone keeps the model's
 
   options.foot_cleanup_m = 0;  // off
   CHECK(cli::make_performer(file, "m.gnm", options)->foot_cleanup().contact_height == 0.0);
+}
+
+TEST_CASE("generation options: each smoothing setting alone keeps the model's other one") {
+  const ModelFile file = shipped();
+  cli::GenerationOptions options;
+  const auto plain = cli::make_performer(file, "m.gnm", options);
+  CHECK(plain->output_smoothing().amount == doctest::Approx(0.3));
+  CHECK(plain->output_smoothing().order == 2);
+
+  options.smoothing = 0.5f;
+  const auto stronger = cli::make_performer(file, "m.gnm", options);
+  CHECK(stronger->output_smoothing().amount == doctest::Approx(0.5));
+  CHECK(stronger->output_smoothing().order == 2);
+
+  options.smoothing = -1;
+  options.smoothing_order = 1;
+  const auto one = cli::make_performer(file, "m.gnm", options);
+  CHECK(one->output_smoothing().amount == doctest::Approx(0.3));
+  CHECK(one->output_smoothing().order == 1);
+
+  CLI::App app;
+  cli::GenerationOptions parsed;
+  cli::add_generation_options(app, parsed);
+  CHECK_THROWS_AS(app.parse(std::vector<std::string>{"5", "--smoothing-order"}), CLI::ValidationError);
 }
 
 TEST_CASE("generation options: turns for a model without a clean-up need a contact height") {
