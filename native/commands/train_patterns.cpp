@@ -217,25 +217,24 @@ void run_train_patterns(const TrainPatternsOptions& options) {
   while (trainer.epoch() < options.training.epochs) {
     const EpochReport report = trainer.run_epoch();
     const bool last = trainer.epoch() == options.training.epochs;
+    // A diverged epoch is never checkpointed: the checkpoint keeps the last good one.
+    const auto diverged = [&] {
+      return Error("train-patterns: training diverged at epoch " + std::to_string(report.epoch) + " (try a smaller --lr or --max-update-ratio)");
+    };
+    if (!std::isfinite(report.reconstruction_mse)) throw diverged();
+    if (report.epoch % 10 == 0 || report.epoch == 1 || last) {
+      const ValidationReport check = evaluate(file.model, sequences, 10);
+      if (!std::isfinite(check.one_step_mse)) throw diverged();
+      curve.push_back({{"epoch", report.epoch}, {"reconstruction_mse", report.reconstruction_mse}, {"one_step_mse", check.one_step_mse}});
+      std::fprintf(stderr, "train-patterns: epoch %3d/%d recon %.4f one-step %.4f (%.0f s)\n", report.epoch, options.training.epochs,
+                   report.reconstruction_mse, check.one_step_mse,
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    }
     // Every epoch is checkpointed, so a kill loses at most the epoch in progress.
     ModelFile state = file;
     state.training = TrainingState{trainer.epoch(), trainer.options(), trainer.increments()};
-    const bool reported = report.epoch % 10 == 0 || report.epoch == 1 || last;
-    if (!reported) {
-      state.metadata.provenance["curve"] = curve;
-      save_model_file(checkpoint, state);
-      continue;
-    }
-    const ValidationReport check = evaluate(file.model, sequences, 10);
-    if (!std::isfinite(report.reconstruction_mse) || !std::isfinite(check.one_step_mse)) {
-      throw Error("train-patterns: training diverged at epoch " + std::to_string(report.epoch) + " (try a smaller --lr or --max-update-ratio)");
-    }
-    curve.push_back({{"epoch", report.epoch}, {"reconstruction_mse", report.reconstruction_mse}, {"one_step_mse", check.one_step_mse}});
     state.metadata.provenance["curve"] = curve;
     save_model_file(checkpoint, state);
-    std::fprintf(stderr, "train-patterns: epoch %3d/%d recon %.4f one-step %.4f (%.0f s)\n", report.epoch, options.training.epochs,
-                 report.reconstruction_mse, check.one_step_mse,
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   }
   file.metadata.provenance["curve"] = curve;
   file.metadata.provenance["epochs"] = options.training.epochs;
