@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <cstdio>
 #include <optional>
 #include <filesystem>
@@ -84,6 +85,9 @@ LoadedTakes with_tempo_changes(LoadedTakes loaded, const std::string& root, cons
   }
   (void)only;
   const std::size_t originals = loaded.train.size();
+  // Gathered apart and appended at the end: a push_back onto loaded.train inside the loop would
+  // move the takes that `take` refers to (it did, and the next factor read a freed take).
+  std::vector<dance::DanceTake> changed_takes;
   for (std::size_t i = 0; i < originals; ++i) {
     progress(keep_pitch ? "changing tempo" : "changing speed", i, originals);
     const dance::DanceTake& take = loaded.train[i];
@@ -100,10 +104,11 @@ LoadedTakes with_tempo_changes(LoadedTakes loaded, const std::string& root, cons
       changed.motion = motion::resample(changed.motion, take.motion.frame_time);
       const std::vector<float> faster =
           keep_pitch ? change_tempo(audio.samples, audio.sample_rate, factor) : change_speed(audio.samples, factor);
-      loaded.train.push_back(align_with_song(std::move(changed), extract_descriptors(faster.data(), faster.size(), song_config),
-                                             std::size_t(std::lround(double(take.song_offset_frames) / factor))));
+      changed_takes.push_back(align_with_song(std::move(changed), extract_descriptors(faster.data(), faster.size(), song_config),
+                                              std::size_t(std::lround(double(take.song_offset_frames) / factor))));
     }
   }
+  loaded.train.insert(loaded.train.end(), std::make_move_iterator(changed_takes.begin()), std::make_move_iterator(changed_takes.end()));
   progress(keep_pitch ? "changing tempo" : "changing speed", originals, originals);
   if (!cache.empty()) {
     try {
