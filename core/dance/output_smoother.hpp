@@ -4,8 +4,9 @@
 // off at 6 dB per octave, so the jerk of what is left (third differences, which weigh the
 // highest frequencies most) is still dominated by frame-to-frame jitter; two sections roll off at
 // 12 dB per octave. For the same attenuation at the frame rate's Nyquist frequency, two sections
-// of 0.3 keep 87% of a 2 Hz step at 25 fps where one of 0.55 keeps 77%, and delay the motion by
-// 0.86 frames instead of 1.22. The delay is order * s / (1 - s) frames; DC passes unchanged.
+// of 0.3 keep 87% of a 2 Hz motion's amplitude at 25 fps where one of 0.55 keeps 77%, and delay
+// the motion by 0.86 frames instead of 1.22. The delay is order * s / (1 - s) frames; DC passes
+// unchanged.
 // Allocates only in resize().
 #include <Eigen/Core>
 
@@ -20,7 +21,7 @@ struct OutputSmoothing {
 };
 
 // Throws groovenet::Error when s is outside [0, 1) or the order outside 1..kMaxOrder; `who` opens
-// the message ("performer", "model: provenance.output_smoothing_order", ...).
+// the message ("performer", "model").
 void validate_output_smoothing(const OutputSmoothing& smoothing, const char* who);
 
 class OutputSmoother {
