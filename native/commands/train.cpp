@@ -203,8 +203,7 @@ void run_train(const TrainCommandOptions& options) {
                  report.epoch, epochs, bar(report.epoch, epochs).c_str(), report.reconstruction_mse, train_check.one_step_mse,
                  validation.one_step_mse, validation.mean_free_energy - train_check.mean_free_energy, seconds);
 
-    ModelFile state = file;
-    state.training = TrainingState{trainer.epoch(), trainer.options(), trainer.increments()};
+    ModelFile state = make_checkpoint(file.model, trainer, file.metadata);
     if (options.context_pca >= 0) {
       state.model = dance::unfold_context(file.model, projection);
       state.training->increments = dance::unfold_context_weights(trainer.increments(), projection);

@@ -205,14 +205,12 @@ void run_train_patterns(const TrainPatternsOptions& options) {
   remove_stale_temporaries(options.output);
   if (std::filesystem::exists(checkpoint)) {
     const ModelFile saved = load_model_file(checkpoint);
-    if (!saved.training) throw Error(checkpoint + ": holds no training state (a finished model, not a checkpoint)");
     if (!(saved.model.dims == file.model.dims) || !same_pattern_run(saved.metadata.provenance, file.metadata.provenance))
       throw Error(checkpoint + ": a checkpoint of another take, segmentation, beat or model size; delete it to start again");
-    require_same_run(saved.training->options, options.training, checkpoint);
     file.model.params = saved.model.params;
-    trainer.restore(saved.training->epochs_done, saved.training->increments);
+    resume_from_checkpoint(saved, trainer, checkpoint);  // refuses a finished model or other training options
     if (saved.metadata.provenance.contains("curve")) curve = saved.metadata.provenance["curve"];
-    std::fprintf(stderr, "train-patterns: resuming %s after epoch %d\n", checkpoint.c_str(), saved.training->epochs_done);
+    std::fprintf(stderr, "train-patterns: resuming %s after epoch %d\n", checkpoint.c_str(), trainer.epoch());
   }
   while (trainer.epoch() < options.training.epochs) {
     const EpochReport report = trainer.run_epoch();
@@ -231,10 +229,9 @@ void run_train_patterns(const TrainPatternsOptions& options) {
                    std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     }
     // Every epoch is checkpointed, so a kill loses at most the epoch in progress.
-    ModelFile state = file;
-    state.training = TrainingState{trainer.epoch(), trainer.options(), trainer.increments()};
-    state.metadata.provenance["curve"] = curve;
-    save_model_file(checkpoint, state);
+    ModelMetadata metadata = file.metadata;
+    metadata.provenance["curve"] = curve;
+    save_model_file(checkpoint, make_checkpoint(file.model, trainer, metadata));
   }
   file.metadata.provenance["curve"] = curve;
   file.metadata.provenance["epochs"] = options.training.epochs;
