@@ -30,6 +30,7 @@ CdTrainer::CdTrainer(Fcrbm& model, std::vector<TrainingSequence> sequences, Trai
   if (options_.cd_steps < 1) throw Error("training: cd_steps must be at least 1");
   if (options_.shards < 1 || options_.threads < 1) throw Error("training: shards and threads must be at least 1");
   validate(options_.self_feeding);
+  validate(options_.lr_decay);
   batches_ = make_batches(sequences_, model_.dims, options_.batch_size);
   if (batches_.empty()) throw Error("training: no sequence is longer than the model order " + std::to_string(model_.dims.order));
   increments_ = FcrbmParams::zeros(model_.dims);
@@ -123,6 +124,10 @@ EpochReport CdTrainer::run_epoch() {
 
   if (options_.self_feeding.enabled()) build_histories(epoch);
   const float momentum = epoch < options_.momentum_delay_epochs ? 0.0f : options_.momentum;
+  // The cap is scaled with the rates: under momentum the cap is what bounds most steps, so
+  // decaying the rates alone would leave those steps as long as before.
+  const float lr_scale = learning_rate_scale(options_.lr_decay, epoch + 1);
+  const float update_ratio = options_.max_update_ratio * lr_scale;
   double squared_error = 0.0;
   long frames = 0;
   const int shard_count = options_.shards;
@@ -171,10 +176,11 @@ EpochReport CdTrainer::run_epoch() {
       }
       const float decay = group == TensorGroup::bias ? 0.0f : options_.weight_decay;
       FcrbmParams::Matrix& inc = *incs[i];
+      lr *= lr_scale;
       inc = momentum * inc + lr * (inv_batch * *grads[i] - decay * w);
-      if (options_.max_update_ratio > 0.0f) {
+      if (update_ratio > 0.0f) {
         // A floor keeps tensors that start at zero (the biases) from being frozen by the cap.
-        const float limit = options_.max_update_ratio * std::max(w.norm(), std::sqrt(float(w.size())) * 1e-2f);
+        const float limit = update_ratio * std::max(w.norm(), std::sqrt(float(w.size())) * 1e-2f);
         const float step = inc.norm();
         if (step > limit) inc *= limit / step;
       }

@@ -10,6 +10,7 @@
 // thread count. Resuming after epoch e needs the parameters, the momentum increments and e: no
 // generator state is carried between epochs.
 #include "model/fcrbm.hpp"
+#include "model/learning_rate_decay.hpp"
 #include "model/self_fed_history.hpp"
 #include "model/training_data.hpp"
 
@@ -39,6 +40,9 @@ struct TrainingOptions {
   // multiplies Taylor's step by ten; on the real data a few batches then blow the three-way
   // factors up within an epoch. The cap bounds the step without changing its direction.
   float max_update_ratio = 0.0f;
+  // Scales the learning rates and the cap from a given epoch on (learning_rate_decay.hpp). Off by
+  // default.
+  LearningRateDecay lr_decay;
   // Auto-conditioning (self_fed_history.hpp): each epoch the pasts come partly from the model's
   // own generation, made with the parameters at the epoch's start. Off by default.
   SelfFeeding self_feeding;

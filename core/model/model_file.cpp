@@ -128,7 +128,8 @@ json training_options_to_json(const TrainingOptions& o) {
           {"lr_labels", o.lr_labels}, {"weight_decay", o.weight_decay}, {"momentum", o.momentum},
           {"momentum_delay_epochs", o.momentum_delay_epochs}, {"past_noise", o.past_noise},
           {"context_noise", o.context_noise}, {"context_noise_dims", o.context_noise_dims},
-          {"max_update_ratio", o.max_update_ratio}, {"self_fed", o.self_feeding.self_fed},
+          {"max_update_ratio", o.max_update_ratio}, {"lr_decay", o.lr_decay.per_epoch},
+          {"lr_decay_from", o.lr_decay.from_epoch}, {"self_fed", o.self_feeding.self_fed},
           {"true_fed", o.self_feeding.true_fed}, {"self_fed_gibbs", o.self_feeding.gibbs_iterations},
           {"self_fed_pose_limit", o.self_feeding.pose_limit},
           {"seed", std::to_string(o.seed)}, {"shards", o.shards}, {"threads", o.threads}};
@@ -154,6 +155,13 @@ TrainingOptions training_options_from_json(const json& j, const std::string& whe
   if (j.contains("context_noise")) o.context_noise = float(r.number(j, p, "context_noise"));
   if (j.contains("context_noise_dims")) o.context_noise_dims = r.integer(j, p, "context_noise_dims");
   if (j.contains("max_update_ratio")) o.max_update_ratio = float(r.number(j, p, "max_update_ratio"));
+  if (j.contains("lr_decay")) o.lr_decay.per_epoch = float(r.number(j, p, "lr_decay"));
+  if (j.contains("lr_decay_from")) o.lr_decay.from_epoch = r.integer(j, p, "lr_decay_from");
+  try {
+    validate(o.lr_decay);
+  } catch (const Error& e) {
+    r.fail(std::string("header field '") + p + "lr_decay': " + e.what());
+  }
   if (j.contains("self_fed")) o.self_feeding.self_fed = r.integer(j, p, "self_fed");
   if (j.contains("true_fed")) o.self_feeding.true_fed = r.integer(j, p, "true_fed");
   if (j.contains("self_fed_gibbs")) o.self_feeding.gibbs_iterations = r.integer(j, p, "self_fed_gibbs");

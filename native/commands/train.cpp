@@ -18,6 +18,7 @@
 #include "model/checkpoint.hpp"
 #include "model/model_file.hpp"
 #include "model_io.hpp"
+#include "learning_rate_decay_options.hpp"
 #include "self_feeding_options.hpp"
 #include "tang_take_cache.hpp"
 #include "tang_takes.hpp"
@@ -268,6 +269,7 @@ void register_train(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--seed", options->training.seed, "random seed")->capture_default_str();
   add_self_feeding_options(*command, options->training.self_feeding);
+  add_learning_rate_decay_options(*command, options->training.lr_decay);
   command->add_option("--threads", options->training.threads, "training threads")->capture_default_str();
   command->add_option("--init-scale", options->init_scale,
                       "std of the initial weights (Taylor: 0.01; three-way products of such small factors learn slowly)")

@@ -25,6 +25,7 @@
 #include "model/model_file.hpp"
 #include "model_io.hpp"
 #include "pattern_take.hpp"
+#include "learning_rate_decay_options.hpp"
 #include "self_feeding_options.hpp"
 #include "tang_take_cache.hpp"
 #include "text_files.hpp"
@@ -282,6 +283,7 @@ void register_train_patterns(CLI::App& app) {
   command->add_option("--label-init-scale", options->label_init_scale, "std of the initial label features (the last is 1)")->capture_default_str();
   command->add_option("--seed", options->training.seed, "random seed")->capture_default_str();
   add_self_feeding_options(*command, options->training.self_feeding);
+  add_learning_rate_decay_options(*command, options->training.lr_decay);
   command->add_option("--threads", options->training.threads, "training threads")->capture_default_str();
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit the take again, and store nothing");
