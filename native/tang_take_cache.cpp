@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 namespace {
-constexpr const char* kFormat = "groovenet-tang-cache-1";
+// 2: the bone offsets and the frame time are stored bit-exact beside the skeleton's BVH text.
+constexpr const char* kFormat = "groovenet-tang-cache-2";
 
 std::uint64_t fnv1a(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;
@@ -32,6 +33,20 @@ std::string file_stamp(const fs::path& path) {
   if (error) return path.string() + ":absent";
   const auto time = fs::last_write_time(path, error).time_since_epoch().count();
   return path.string() + ":" + std::to_string(size) + ":" + std::to_string(time);
+}
+std::vector<std::uint8_t> exact_offsets(const motion::Skeleton& skeleton) {
+  std::vector<std::uint8_t> bytes(skeleton.joint_count() * 3 * sizeof(double));
+  for (std::size_t j = 0; j < skeleton.joint_count(); ++j)
+    std::memcpy(bytes.data() + j * 3 * sizeof(double), skeleton.joint(j).offset.data(), 3 * sizeof(double));
+  return bytes;
+}
+
+void restore_exact_offsets(motion::Motion& motion, const std::vector<std::uint8_t>& bytes, const std::string& take) {
+  std::vector<motion::Joint> joints = motion.skeleton.joints();
+  if (bytes.size() != joints.size() * 3 * sizeof(double)) throw Error("offsets of " + take + " have a wrong size");
+  for (std::size_t j = 0; j < joints.size(); ++j)
+    std::memcpy(joints[j].offset.data(), bytes.data() + j * 3 * sizeof(double), 3 * sizeof(double));
+  motion.skeleton = motion::Skeleton(std::move(joints));
 }
 }  // namespace
 
@@ -72,9 +87,12 @@ std::optional<LoadedTakes> read_tang_cache(const std::string& path, std::string*
     for (const json& t : j.at("takes")) {
       dance::DanceTake take;
       take.name = t.at("name").get<std::string>();
-      // The skeleton comes from a one-frame BVH; the frames are kept bit-exact beside it, so
-      // that a run from the cache trains exactly as a run without it.
+      // The skeleton comes from a one-frame BVH, whose text rounds the offsets to 10 digits; the
+      // offsets, the frame time and the frames are kept bit-exact beside it, so that a run from
+      // the cache trains exactly as a run without it.
       take.motion = motion::parse_bvh(t.at("skeleton_bvh").get<std::string>(), path + " (" + take.name + ")");
+      restore_exact_offsets(take.motion, t.at("offsets").get_binary(), take.name);
+      take.motion.frame_time = t.at("frame_time").get<double>();
       const auto& frames = t.at("frames").get_binary();
       const auto rows = t.at("frame_count").get<Eigen::Index>(), cols = take.motion.frames.cols();
       if (rows < 1 || frames.size() != std::size_t(rows * cols) * sizeof(double)) throw Error("motion block of " + take.name + " has a wrong size");
@@ -108,6 +126,8 @@ void write_tang_cache(const std::string& path, const LoadedTakes& loaded) {
     j["takes"].push_back({{"name", take.name},
                           {"validation", validation},
                           {"skeleton_bvh", motion::write_bvh(first)},
+                          {"offsets", json::binary(exact_offsets(take.motion.skeleton))},
+                          {"frame_time", take.motion.frame_time},
                           {"frame_count", take.motion.frames.rows()},
                           {"frames", json::binary(std::move(frames))},
                           {"descriptor_dimension", take.descriptor_dimension},
