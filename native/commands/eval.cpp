@@ -146,6 +146,7 @@ void run_eval(const EvalOptions& options) {
   for (const Clip& c : real_all) real_views.push_back(c.view());
   const metrics::StabilityReference reference = metrics::stability_reference(real_views);
   TempoCalibration calibration;
+  std::vector<MonoAudio> validation_audio;  // in takes.validation's order
 
   // Calibration on every take: how often real motion matches its own song's tempo, and how
   // often the motion of another take does (the chance level of the tempo test).
@@ -155,8 +156,10 @@ void run_eval(const EvalOptions& options) {
       for (const auto& take : *set) all.push_back(&take);
     std::vector<metrics::MusicAnalysis> music;
     for (const auto* take : all) {
-      const MonoAudio audio = take_audio(options.data, *take, fps);
+      MonoAudio audio = take_audio(options.data, *take, fps);
       music.push_back(metrics::analyse_music(audio.samples.data(), audio.samples.size(), audio.sample_rate));
+      // The validation songs are described below: kept so they are not decoded again.
+      if (music.size() > takes.train.size()) validation_audio.push_back(std::move(audio));
       progress("analysing every take", music.size(), all.size());
     }
     for (std::size_t i = 0; i < all.size(); ++i) {
@@ -173,8 +176,9 @@ void run_eval(const EvalOptions& options) {
   // The songs it was not trained on.
   std::vector<Song> songs;
   const TangFolders folders = list_tang_folders(options.data);
-  for (const auto& take : takes.validation) {
-    MonoAudio audio = take_audio(options.data, take, fps);
+  for (std::size_t i = 0; i < takes.validation.size(); ++i) {
+    const dance::DanceTake& take = takes.validation[i];
+    MonoAudio& audio = validation_audio[i];
     songs.push_back(make_song(take.name, std::move(audio.samples), audio.sample_rate, config));
     songs.back().take = &take;
     progress("describing songs", songs.size(), takes.validation.size() + folders.songs_only.size() + options.songs.size());
