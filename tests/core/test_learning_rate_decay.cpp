@@ -114,3 +114,23 @@ TEST_CASE("a checkpoint of another decay is not resumed") {
   CHECK_THROWS_WITH_AS(resume_from_checkpoint(saved, refused, "run.checkpoint"),
                        doctest::Contains("lr_decay 1 (this run: 0.9"), Error);
 }
+
+TEST_CASE("a decayed run resumed from its checkpoint ends with a straight run's weights") {
+  const auto data = synthetic::oscillator_sequences(false, 2, 4, 40);
+  TrainingOptions o = fast_training_options();
+  o.lr_decay = LearningRateDecay{1, 0.5f};
+  Fcrbm straight = Fcrbm::initialised(small_dims(), 3, 0.1f), first = straight;
+  CdTrainer whole(straight, data, o);
+  for (int e = 0; e < 3; ++e) whole.run_epoch();
+
+  CdTrainer part(first, data, o);
+  part.run_epoch();
+  const ModelFile saved = make_checkpoint(first, part, ModelMetadata{});
+  Fcrbm resumed_model{first.dims, saved.model.params};
+  CdTrainer resumed(resumed_model, data, o);
+  resume_from_checkpoint(saved, resumed, "run.checkpoint");
+  resumed.run_epoch();
+  resumed.run_epoch();
+  CHECK(resumed.epoch() == 3);
+  CHECK(same_params(resumed_model.params, straight.params));
+}
