@@ -195,6 +195,9 @@ json clip_json(const metrics::ClipMetrics& m) {
 std::string header(const EvaluationReport& report) {
   return "Model `" + report.model + "`, " + fixed(report.fps, 0) + " fps, " + std::to_string(report.gibbs) + " Gibbs iterations per frame, output smoothing " + fixed(report.smoothing.amount, 2) +
          (report.smoothing.order > 1 ? " in " + std::to_string(report.smoothing.order) + " sections" : std::string()) +
+         (report.motion_gain.enabled() ? ", motion gain " + fixed(report.motion_gain.gain, 2) + " about a " +
+                                             fixed(report.motion_gain.mean_seconds, 1) + "-s mean"
+                                       : std::string()) +
          (report.foot_cleanup.contact_height > 0
               ? ", foot-contact clean-up below " + fixed(100 * report.foot_cleanup.contact_height, 1) + " cm" +
                     (report.foot_cleanup.turns == dance::TurnHold::always     ? " holding turns"
@@ -228,6 +231,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
   write_file_atomically((fs::path(folder) / "report.md").string(), evaluation_summary_markdown(report));
 
   json j = {{"model", report.model}, {"fps", report.fps}, {"gibbs", report.gibbs}, {"output_smoothing", report.smoothing.amount}, {"output_smoothing_order", report.smoothing.order},
+            {"motion_gain", report.motion_gain.gain}, {"motion_gain_seconds", report.motion_gain.mean_seconds},
             {"foot_cleanup", {{"contact_height_m", report.foot_cleanup.contact_height}, {"turns", dance::turn_hold_name(report.foot_cleanup.turns)}}}, {"seconds", report.seconds},
             {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"real_foot_skating_m_per_s", report.real_foot_skating},
             {"real_jerk_m_per_s3", report.real_jerk}, {"real_median_energy_m_per_s", report.real_median_energy},

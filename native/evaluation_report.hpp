@@ -2,6 +2,7 @@
 // The figures `groovenet eval` measures, and how they are written: report.md (tables a person
 // reads), report.json (every figure, for scripts) and report.html (the tables and the plots).
 #include "dance/foot_contact.hpp"
+#include "dance/motion_gain.hpp"
 #include "dance/output_smoother.hpp"
 #include "line_chart_svg.hpp"
 #include "metrics/dance_evaluation.hpp"
@@ -50,6 +51,7 @@ struct EvaluationReport {
   double fps = 0, seconds = 0, long_seconds = 0, stretch = 0;
   int gibbs = 0;
   dance::OutputSmoothing smoothing;
+  dance::MotionGain motion_gain;
   dance::FootCleanupSettings foot_cleanup;  // contact height in metres (0: off)
   std::vector<SongReport> songs;
   std::vector<DistributionRow> distributions;

@@ -82,6 +82,8 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   }
   features_.resize(dims.visible);
   smoother_.resize(dims.visible);
+  gain_.resize(dims.visible);
+  gain_.configure(MotionGain{}, fps_);
   set_output_smoothing(output_smoothing_for(file));
   set_floor_radius(kFloorRadiusMetres);
   set_foot_cleanup(foot_cleanup_for(file));
@@ -100,6 +102,7 @@ void Performer::reset() {
   if (beat_clock_) beat_clock_->reset();
   if (pattern_phase_) pattern_phase_->reset();
   smoother_.reset();
+  gain_.reset();
   foot_cleanup_.reset();
   if (warp_) {
     warp_->reset();
@@ -125,6 +128,7 @@ void Performer::set_foot_cleanup(const FootCleanupSettings& settings_m) {
 }
 
 void Performer::set_output_smoothing(const OutputSmoothing& smoothing) { smoother_.configure(smoothing); }
+void Performer::set_motion_gain(const MotionGain& settings) { gain_.configure(settings, fps_); }
 
 const float* Performer::step(const float* descriptors) {
   if (labels_ > 0) throw Error("performer: this model is driven by labels, not descriptors");
@@ -213,7 +217,8 @@ void Performer::apply_floor_move(const FloorMove& move) {
 }
 
 const float* Performer::show() {
-  decoder_.decode(smoother_.filter(features_).data(), channels_.data());
+  const Eigen::VectorXd& smoothed = smoother_.filter(features_);
+  decoder_.decode(gain_.apply(smoothed).data(), channels_.data());
   motion::forward_kinematics(skeleton(), channels_.data(), positions_);
   if (foot_cleanup_.enabled()) apply_floor_move(foot_cleanup_.move_for(positions_));
   const double scale = 1.0 / block_.units_per_metre;

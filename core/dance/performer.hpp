@@ -8,6 +8,7 @@
 #include "dance/context_normaliser.hpp"
 #include "dance/foot_contact.hpp"
 #include "dance/motion_block.hpp"
+#include "dance/motion_gain.hpp"
 #include "dance/output_smoother.hpp"
 #include "dance/pattern_clock.hpp"
 #include "dance/tempo_warp.hpp"
@@ -69,6 +70,10 @@ class Performer {
   // frames (one section of 0.5: one frame, 40 ms at 25 fps). The model file may carry settings
   // (output_smoothing_for); the constructor applies them.
   void set_output_smoothing(const OutputSmoothing& smoothing);
+  // Motion gain (motion_gain.hpp): after the smoothing, each shown frame's deviation from its
+  // slow running mean is scaled by the gain. Off (gain 1) unless set.
+  void set_motion_gain(const MotionGain& settings);
+  const MotionGain& motion_gain() const { return gain_.settings(); }
   // Floor keeping radius in metres (0: off; kFloorRadiusMetres by default).
   void set_floor_radius(double metres);
   // Foot-contact clean-up (foot_contact.hpp), its contact height in metres; height 0 is off. The
@@ -100,7 +105,7 @@ class Performer {
   // the rate asks (0 to 2) and the interpolation between the last two.
   void advance(double rate, bool step_label_mode, int label);
   void denormalise(const float* pose, Eigen::VectorXd& features) const;
-  const float* show();  // features_ -> smoothing, decoding, kinematics, foot-contact clean-up
+  const float* show();  // features_ -> smoothing, gain, decoding, kinematics, foot-contact clean-up
   void apply_floor_move(const FloorMove& move);  // to the positions, the root's channels and the decoder
 
   double fps_;
@@ -115,6 +120,7 @@ class Performer {
   Eigen::VectorXf raw_context_, context_;
   Eigen::VectorXd features_, channels_;
   OutputSmoother smoother_;
+  MotionGainStage gain_;
   std::optional<TempoWarp> warp_;
   std::optional<PatternPhase> pattern_phase_;  // a pattern model's beat (pattern_clock.hpp)
   double warp_phase_ = 0, rate_ = 1;

@@ -205,6 +205,7 @@ void run_eval(const EvalOptions& options) {
   report.fps = fps;
   report.gibbs = options.generation.gibbs;
   report.smoothing = performer.output_smoothing();
+  report.motion_gain = performer.motion_gain();
   report.foot_cleanup = performer.foot_cleanup();
   report.seconds = options.seconds;
   report.long_seconds = options.long_seconds;

@@ -7,7 +7,10 @@
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
+#include <vector>
 
 using namespace groovenet;
 
@@ -87,4 +90,46 @@ TEST_CASE("generation options: the command line names the turn settings and refu
   CLI::App strict;
   cli::add_generation_options(strict, bad);
   CHECK_THROWS_AS(strict.parse(std::vector<std::string>{"both", "--foot-cleanup-turns"}), CLI::ValidationError);
+}
+
+namespace {
+// Mean joint speed (m per frame) over frames 100..399 of the shipped model dancing to a made-up
+// song: every descriptor pulsing at 2 Hz, a different phase each, so that the beat clock locks.
+double mean_joint_step(dance::Performer& performer) {
+  const std::size_t dimension = performer.descriptor_dimension();
+  std::vector<float> descriptors(dimension);
+  std::vector<float> previous;
+  double total = 0;
+  long steps = 0;
+  for (int t = 0; t < 400; ++t) {
+    for (std::size_t k = 0; k < dimension; ++k)
+      descriptors[k] = float(std::max(0.0, std::sin(2 * 3.14159265358979 * 2.0 * t / 25.0 + 0.1 * double(k))));
+    const float* positions = performer.step(descriptors.data());
+    std::vector<float> now(positions, positions + 3 * performer.joint_count());
+    if (t >= 100 && !previous.empty()) {
+      for (std::size_t j = 0; j + 2 < now.size(); j += 3)
+        total += std::hypot(now[j] - previous[j], now[j + 1] - previous[j + 1], now[j + 2] - previous[j + 2]);
+      steps += long(now.size() / 3);
+    }
+    previous = now;
+  }
+  return total / double(steps);
+}
+}  // namespace
+
+TEST_CASE("generation options: the motion gain reaches the Performer, and a gain of 2 makes the dance move more") {
+  const ModelFile file = shipped();
+  cli::GenerationOptions options;
+  const auto plain = cli::make_performer(file, "m.gnm", options);
+  CHECK_FALSE(plain->motion_gain().enabled());
+  options.motion_gain = 2.0f;
+  options.motion_gain_seconds = 1.5f;
+  const auto amplified = cli::make_performer(file, "m.gnm", options);
+  CHECK(amplified->motion_gain().gain == 2.0f);
+  CHECK(amplified->motion_gain().mean_seconds == 1.5f);
+  const double before = mean_joint_step(*plain), after = mean_joint_step(*amplified);
+  MESSAGE("mean joint step: gain 1 " << before << " m, gain 2 " << after << " m");
+  CHECK(before > 0);
+  CHECK(after > 1.5 * before);
+  CHECK(after < 2.5 * before);
 }

@@ -1,0 +1,48 @@
+#pragma once
+// Motion gain (Performer::set_motion_gain): the shown frame's deviation from its own slow running
+// mean, scaled by `gain`: y = m + gain (x - m), with m a one-pole mean over `mean_seconds`.
+//
+// Why: trained by CD on every take, the model's next frame is close to a conditional mean given
+// the music and the past, and what each dancer adds beyond what those determine averages out. The
+// shipped model's joints move at 0.14 m/s relative to its root, the real dancers' at 0.63. This is
+// the remedy of speech synthesis for the same over-smoothing (the "global variance" of Toda and
+// Tokuda, 2007, applied as a fixed gain): the moves the model makes are kept, only larger, and the
+// slow part (where the dancer stands, the posture it drifts through) passes unchanged. Like the
+// smoothing, it acts on what is shown only: the model's own history is unchanged, so its dynamics
+// are too.
+// Allocates only in resize().
+#include <Eigen/Core>
+
+namespace groovenet::dance {
+
+struct MotionGain {
+  float gain = 1.0f;          // 1 is off; in [kMinGain, kMaxGain]
+  float mean_seconds = 2.0f;  // time constant of the running mean, in (0, kMaxMeanSeconds]
+  static constexpr float kMinGain = 0.25f, kMaxGain = 4.0f, kMaxMeanSeconds = 60.0f;
+  bool enabled() const { return gain != 1.0f; }
+};
+
+// Throws groovenet::Error when the gain or the time constant is out of range; `who` opens the
+// message ("performer", "model").
+void validate_motion_gain(const MotionGain& settings, const char* who);
+
+class MotionGainStage {
+ public:
+  void resize(Eigen::Index dimension);
+  // Validated; takes effect from the next frame, with the running mean kept.
+  void configure(const MotionGain& settings, double fps);
+  const MotionGain& settings() const { return settings_; }
+  // Forgets the running mean: the next frame becomes it, and is shown as it is.
+  void reset() { primed_ = false; }
+  // The frame with its deviation from the running mean scaled, valid until the next call; with
+  // the gain off, `frame` itself.
+  const Eigen::VectorXd& apply(const Eigen::VectorXd& frame);
+
+ private:
+  MotionGain settings_;
+  double mean_step_ = 0;  // 1 - exp(-1 / (fps * mean_seconds))
+  Eigen::VectorXd mean_, out_;
+  bool primed_ = false;
+};
+
+}  // namespace groovenet::dance
