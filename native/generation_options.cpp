@@ -28,12 +28,13 @@ void add_generation_options(CLI::App& command, GenerationOptions& options) {
                      "one-pole sections of the output smoothing in cascade (default: the model's; dance/output_smoother.hpp)")
       ->check(CLI::Range(1, dance::OutputSmoothing::kMaxOrder));
   command.add_option("--motion-gain", options.motion_gain,
-                     "scale each shown frame's deviation from its slow running mean by this (1: off; dance/motion_gain.hpp)")
-      ->check(CLI::Range(double(dance::MotionGain::kMinGain), double(dance::MotionGain::kMaxGain)))
-      ->capture_default_str();
-  command.add_option("--motion-gain-seconds", options.motion_gain_seconds, "time constant of that running mean, seconds")
-      ->check(CLI::Range(0.04, double(dance::MotionGain::kMaxMeanSeconds)))
-      ->capture_default_str();
+                     "scale each shown frame's deviation from its slow running mean by this, times the model's per-dimension gains "
+                     "(default: the model's; 1 when it has none: off; dance/motion_gain.hpp)")
+      ->check(CLI::Range(double(dance::MotionGain::kMinGain), double(dance::MotionGain::kMaxGain)));
+  command.add_option("--motion-gain-seconds", options.motion_gain_seconds,
+                     "time constant of that running mean, seconds (default: the model's; 2 when it has none)")
+      ->check(CLI::Range(0.04, double(dance::MotionGain::kMaxMeanSeconds)));
+  command.add_flag("--no-fitted-motion-gain", options.no_fitted_gains, "leave out the model's per-dimension motion gains (fit-motion-gain)");
   command.add_option("--foot-cleanup", options.foot_cleanup_m,
                      "foot-contact clean-up: contact height in metres, 0: off (default: the model's; dance/foot_contact.hpp)")
       ->check(CLI::Range(0.0, 0.99));
@@ -53,7 +54,12 @@ std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const st
   if (options.smoothing >= 0) smoothing.amount = options.smoothing;
   if (options.smoothing_order > 0) smoothing.order = options.smoothing_order;
   performer->set_output_smoothing(smoothing);
-  performer->set_motion_gain({options.motion_gain, options.motion_gain_seconds});
+  // Each motion-gain setting given keeps the model's others.
+  dance::MotionGain gain = performer->motion_gain();
+  if (options.motion_gain >= 0) gain.gain = options.motion_gain;
+  if (options.motion_gain_seconds >= 0) gain.mean_seconds = options.motion_gain_seconds;
+  if (options.no_fitted_gains) gain.per_dimension.clear();
+  performer->set_motion_gain(gain);
   // Either setting alone keeps the model's other one.
   dance::FootCleanupSettings cleanup = performer->foot_cleanup();
   if (options.foot_cleanup_m >= 0) cleanup.contact_height = options.foot_cleanup_m;

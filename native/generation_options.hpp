@@ -20,8 +20,9 @@ struct GenerationOptions {
   float init_noise = DancerOptions{}.init_noise;
   float smoothing = -1;  // < 0: the model's own
   int smoothing_order = 0;  // 0: the model's own
-  float motion_gain = 1;  // 1: off (dance/motion_gain.hpp)
-  float motion_gain_seconds = dance::MotionGain{}.mean_seconds;
+  float motion_gain = -1;          // < 0: the model's own (dance/motion_gain.hpp; 1 when it has none)
+  float motion_gain_seconds = -1;  // < 0: the model's own
+  bool no_fitted_gains = false;    // drop the model's per-dimension gains
   double foot_cleanup_m = -1;  // < 0: the model's own
   std::string foot_cleanup_turns;  // empty: the model's own (dance::turn_hold_name otherwise)
 };

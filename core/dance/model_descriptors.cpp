@@ -47,6 +47,7 @@ constexpr const char* kFootCleanup = "foot_cleanup_height_m";
 constexpr const char* kFootCleanupTurns = "foot_cleanup_turns";
 constexpr const char* kOutputSmoothing = "output_smoothing";
 constexpr const char* kOutputSmoothingOrder = "output_smoothing_order";
+constexpr const char* kMotionGain = "motion_gain";
 
 // The number stored in the provenance under `key`, or 0 when there is none. Throws
 // "model: provenance.<key> must be <rule>" when it is not a number or `valid` refuses it.
@@ -88,6 +89,41 @@ void store_output_smoothing(const OutputSmoothing& smoothing, ModelFile& file) {
   validate_output_smoothing(smoothing, "model");
   file.metadata.provenance[kOutputSmoothing] = smoothing.amount;
   file.metadata.provenance[kOutputSmoothingOrder] = smoothing.order;
+}
+
+MotionGain motion_gain_for(const ModelFile& file, long dimension) {
+  MotionGain settings;
+  const auto& provenance = file.metadata.provenance;
+  if (!provenance.is_object() || !provenance.contains(kMotionGain)) return settings;
+  const auto& entry = provenance[kMotionGain];
+  const std::string where = std::string("model: provenance.") + kMotionGain;
+  if (!entry.is_object()) throw Error(where + " must be an object");
+  const auto number = [&](const char* key) {
+    if (!entry.contains(key) || !entry[key].is_number()) throw Error(where + "." + key + " must be a number");
+    return entry[key].get<float>();
+  };
+  settings.gain = number("gain");
+  settings.mean_seconds = number("mean_seconds");
+  if (entry.contains("per_dimension")) {
+    const auto& gains = entry["per_dimension"];
+    if (!gains.is_array()) throw Error(where + ".per_dimension must be an array of numbers");
+    for (const auto& gain : gains) {
+      if (!gain.is_number()) throw Error(where + ".per_dimension holds a non-number: " + gain.dump());
+      settings.per_dimension.push_back(gain.get<float>());
+    }
+  }
+  validate_motion_gain(settings, "model", dimension);
+  return settings;
+}
+
+void store_motion_gain(const MotionGain& settings, ModelFile& file) {
+  validate_motion_gain(settings, "model", file.model.dims.visible);
+  if (!settings.enabled()) {
+    if (file.metadata.provenance.is_object()) file.metadata.provenance.erase(kMotionGain);
+    return;
+  }
+  file.metadata.provenance[kMotionGain] = {
+      {"gain", settings.gain}, {"mean_seconds", settings.mean_seconds}, {"per_dimension", settings.per_dimension}};
 }
 
 FootCleanupSettings foot_cleanup_for(const ModelFile& file) {

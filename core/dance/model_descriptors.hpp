@@ -4,6 +4,7 @@
 // build computes. Training, `generate` and the page all build their extractor from this.
 #include "audio/descriptor_config.hpp"
 #include "dance/foot_contact.hpp"
+#include "dance/motion_gain.hpp"
 #include "dance/output_smoother.hpp"
 #include "model/model_file.hpp"
 
@@ -38,6 +39,12 @@ void store_context_running_seconds(double seconds, ModelFile& file);
 // in the files written before it existed).
 OutputSmoothing output_smoothing_for(const ModelFile& file);
 void store_output_smoothing(const OutputSmoothing& smoothing, ModelFile& file);
+
+// The motion gain a model is meant to be shown with (Performer::set_motion_gain): the header's
+// motion_gain entry ({"gain", "mean_seconds", "per_dimension"}), off when absent. `dimension` is
+// the model's visible count, which per_dimension must match.
+MotionGain motion_gain_for(const ModelFile& file, long dimension);
+void store_motion_gain(const MotionGain& settings, ModelFile& file);
 
 // The foot-contact clean-up a model is meant to be shown with (foot_contact.hpp), its contact
 // height in metres; height 0 when it has none.

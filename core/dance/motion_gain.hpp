@@ -13,18 +13,25 @@
 // Allocates only in resize().
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace groovenet::dance {
 
 struct MotionGain {
   float gain = 1.0f;          // 1 is off; in [kMinGain, kMaxGain]
   float mean_seconds = 2.0f;  // time constant of the running mean, in (0, kMaxMeanSeconds]
+  // Empty, or one gain per dimension of the representation (each in [kMinGain, kMaxGain]),
+  // multiplied by `gain`: fitted so that each dimension deviates from its mean as much as the
+  // real dancers' do (motion_gain_fit.hpp), since one gain for all moves some too much.
+  std::vector<float> per_dimension;
   static constexpr float kMinGain = 0.25f, kMaxGain = 4.0f, kMaxMeanSeconds = 60.0f;
-  bool enabled() const { return gain != 1.0f; }
+  bool enabled() const { return gain != 1.0f || !per_dimension.empty(); }
 };
 
-// Throws groovenet::Error when the gain or the time constant is out of range; `who` opens the
-// message ("performer", "model").
-void validate_motion_gain(const MotionGain& settings, const char* who);
+// Throws groovenet::Error when a gain or the time constant is out of range, or the per-dimension
+// gains are not `dimension` many (dimension < 0: not checked); `who` opens the message
+// ("performer", "model").
+void validate_motion_gain(const MotionGain& settings, const char* who, long dimension = -1);
 
 class MotionGainStage {
  public:
@@ -41,6 +48,7 @@ class MotionGainStage {
  private:
   MotionGain settings_;
   double mean_step_ = 0;  // 1 - exp(-1 / (fps * mean_seconds))
+  Eigen::VectorXd gains_;  // gain times the per-dimension gains (or 1 each)
   Eigen::VectorXd mean_, out_;
   bool primed_ = false;
 };

@@ -83,7 +83,7 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   features_.resize(dims.visible);
   smoother_.resize(dims.visible);
   gain_.resize(dims.visible);
-  gain_.configure(MotionGain{}, fps_);
+  gain_.configure(motion_gain_for(file, dims.visible), fps_);
   set_output_smoothing(output_smoothing_for(file));
   set_floor_radius(kFloorRadiusMetres);
   set_foot_cleanup(foot_cleanup_for(file));
@@ -217,8 +217,8 @@ void Performer::apply_floor_move(const FloorMove& move) {
 }
 
 const float* Performer::show() {
-  const Eigen::VectorXd& smoothed = smoother_.filter(features_);
-  decoder_.decode(gain_.apply(smoothed).data(), channels_.data());
+  shown_features_ = &smoother_.filter(features_);
+  decoder_.decode(gain_.apply(*shown_features_).data(), channels_.data());
   motion::forward_kinematics(skeleton(), channels_.data(), positions_);
   if (foot_cleanup_.enabled()) apply_floor_move(foot_cleanup_.move_for(positions_));
   const double scale = 1.0 / block_.units_per_metre;

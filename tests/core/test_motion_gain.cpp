@@ -1,7 +1,10 @@
 // Motion gain: its step response and its gain at 2 Hz against the closed forms of a one-pole
 // mean, that off passes every frame bit for bit, that a gain set while running does not jump,
 // and the refusals.
+#include "dance/model_descriptors.hpp"
 #include "dance/motion_gain.hpp"
+#include "dance/motion_gain_fit.hpp"
+#include "model/model_file.hpp"
 #include "util/error.hpp"
 
 #include <doctest/doctest.h>
@@ -9,6 +12,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <vector>
 
 using namespace groovenet;
 
@@ -83,4 +87,78 @@ TEST_CASE("motion gain: settings outside the range are refused with what was giv
   CHECK_THROWS_WITH_AS(stage.configure({2.0f, 100.0f}, 25), doctest::Contains("got 100"), Error);
   CHECK_THROWS_AS(stage.configure({2.0f, 2.0f}, 0), Error);
   CHECK(stage.settings().gain == 1.0f);  // a refused setting changes nothing
+}
+
+TEST_CASE("motion gain fit: each dimension gets the real deviation over the generated one, clamped, the mean's settling left out") {
+  const double fps = 25, seconds = 1;
+  dance::DeviationStatistics real(3, fps, seconds), generated(3, fps, seconds);
+  // Dimension 0: real swings 3 times as far as generated; 1: 0.1 times (clamped to the minimum);
+  // 2: only the real one moves (the largest gain). Each take starts far from 0, so frames counted
+  // before the mean settles would show.
+  for (int take = 0; take < 2; ++take) {
+    real.restart();
+    generated.restart();
+    for (int t = 0; t < 500; ++t) {
+      const double wave = std::sin(2 * kPi * 2.0 * t / fps);
+      Eigen::VectorXd r(3), g(3);
+      r << 100 + 3 * wave, 100 + 0.1 * wave, 50 + wave;
+      g << -40 + wave, -40 + wave, 7;
+      real.add(r);
+      generated.add(g);
+    }
+  }
+  CHECK(real.frames() == 2 * (500 - 25));
+  const std::vector<float> gains = dance::fit_motion_gains(real, generated, 3.5f);
+  REQUIRE(gains.size() == 3);
+  CHECK(gains[0] == doctest::Approx(3.0).epsilon(0.01));
+  CHECK(gains[1] == dance::MotionGain::kMinGain);
+  CHECK(gains[2] == 3.5f);
+  CHECK(dance::fit_motion_gains(real, generated, 2.0f)[0] == 2.0f);
+
+  CHECK_THROWS_WITH_AS(dance::fit_motion_gains(real, generated, 5.0f), doctest::Contains("largest gain must be in [1, 4"), Error);
+  dance::DeviationStatistics empty(3, fps, seconds), other(4, fps, seconds);
+  CHECK_THROWS_WITH_AS(dance::fit_motion_gains(real, empty, 3.0f), doctest::Contains("no frame was counted"), Error);
+  CHECK_THROWS_WITH_AS(other.add(Eigen::VectorXd::Zero(3)), doctest::Contains("a frame of 3 values, expected 4"), Error);
+}
+
+TEST_CASE("motion gain: per-dimension gains scale each dimension, and must be one per dimension") {
+  dance::MotionGainStage stage;
+  stage.resize(2);
+  dance::MotionGain settings;
+  settings.gain = 2.0f;
+  settings.mean_seconds = 1.0f;
+  settings.per_dimension = {1.0f, 1.5f};
+  stage.configure(settings, 25);
+  Eigen::VectorXd frame(2);
+  frame << 0, 0;
+  stage.apply(frame);
+  frame << 1, 1;
+  const double a = 1 - std::exp(-1 / 25.0), mean = a;
+  const Eigen::VectorXd shown = stage.apply(frame);
+  CHECK(shown[0] == doctest::Approx(mean + 2.0 * (1 - mean)));
+  CHECK(shown[1] == doctest::Approx(mean + 3.0 * (1 - mean)));
+
+  settings.per_dimension = {1.0f, 1.0f, 1.0f};
+  CHECK_THROWS_WITH_AS(stage.configure(settings, 25), doctest::Contains("3 per-dimension motion gains for 2 dimensions"), Error);
+  settings.per_dimension = {1.0f, 9.0f};
+  CHECK_THROWS_WITH_AS(stage.configure(settings, 25), doctest::Contains("dimension 1 must be in"), Error);
+}
+
+TEST_CASE("motion gain: the model header keeps the settings, reads their absence as off, and refuses a wrong count") {
+  ModelFile file;
+  file.model.dims.visible = 2;
+  CHECK_FALSE(dance::motion_gain_for(file, 2).enabled());
+  dance::MotionGain settings;
+  settings.mean_seconds = 1.5f;
+  settings.per_dimension = {2.5f, 0.5f};
+  dance::store_motion_gain(settings, file);
+  const dance::MotionGain back = dance::motion_gain_for(file, 2);
+  CHECK(back.gain == 1.0f);
+  CHECK(back.mean_seconds == 1.5f);
+  CHECK(back.per_dimension == std::vector<float>{2.5f, 0.5f});
+  CHECK_THROWS_WITH_AS(dance::motion_gain_for(file, 3), doctest::Contains("2 per-dimension motion gains for 3 dimensions"), Error);
+  file.metadata.provenance["motion_gain"]["per_dimension"] = {2.5, "x"};
+  CHECK_THROWS_WITH_AS(dance::motion_gain_for(file, 2), doctest::Contains("per_dimension holds a non-number"), Error);
+  dance::store_motion_gain(dance::MotionGain{}, file);  // off: the entry goes
+  CHECK_FALSE(file.metadata.provenance.contains("motion_gain"));
 }
