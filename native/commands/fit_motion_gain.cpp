@@ -1,8 +1,9 @@
 // `groovenet fit-motion-gain <tang-dir> -m <model.gnm> -o <out.gnm>`: fits the model's
 // per-dimension motion gains (core/dance/motion_gain_fit.hpp) on the training takes, never the
 // validation split: the model dances to each training take's song, and each dimension of what it
-// shows is set against the real dancer's on that song. The output is the model with the gains in
-// its header, which the Performer, generate, eval and the page then apply.
+// shows (with the output smoothing it will be shown with, --smoothing) is set against the real
+// dancer's on that song. The output is the model with the gains and that smoothing in its header,
+// which the Performer, generate, eval and the page then apply.
 #include "commands.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/motion_gain_fit.hpp"
@@ -80,6 +81,8 @@ void run_fit_motion_gain(const FitMotionGainOptions& options) {
   fitted.mean_seconds = options.mean_seconds;
   fitted.per_dimension = dance::fit_motion_gains(real, generated, options.max_gain);
   dance::store_motion_gain(fitted, file);
+  // The gains hold for the smoothing they were fitted at: the model is stored with it.
+  dance::store_output_smoothing(performer->output_smoothing(), file);
   file.metadata.provenance["motion_gain_fit"] = {{"takes", takes.train.size()}, {"seconds_per_take", options.seconds},
                                                  {"frames", generated.frames()}, {"max_gain", options.max_gain}};
   save_model_file(options.output, file);
@@ -112,6 +115,11 @@ void register_fit_motion_gain(CLI::App& app) {
       ->check(CLI::Range(1.0, double(dance::MotionGain::kMaxGain)))
       ->capture_default_str();
   command->add_option("--gibbs", options->generation.gibbs, "Gibbs iterations per frame")->capture_default_str();
+  command->add_option("--smoothing", options->generation.smoothing,
+                      "output smoothing to fit at and to store with the gains, in [0, 1) (default: the model's)");
+  command->add_option("--smoothing-order", options->generation.smoothing_order,
+                      "its one-pole sections in cascade (default: the model's)")
+      ->check(CLI::Range(1, dance::OutputSmoothing::kMaxOrder));
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit the takes again, and store nothing");
   command->callback([options] { run_fit_motion_gain(*options); });
