@@ -26,6 +26,7 @@ namespace {
 
 struct FitMotionGainOptions {
   std::string data, model, output;
+  std::vector<std::string> only;  // restrict to these take folders (the validation ones are never used)
   double seconds = 30;
   float mean_seconds = dance::MotionGain{}.mean_seconds;
   float max_gain = 3;
@@ -50,7 +51,7 @@ void run_fit_motion_gain(const FitMotionGainOptions& options) {
     if (done == total) std::fputc('\n', stderr);
     std::fflush(stderr);
   };
-  const LoadedTakes takes = load_tang_takes(options.data, dance::descriptor_config_for(file, options.model), {}, progress,
+  const LoadedTakes takes = load_tang_takes(options.data, dance::descriptor_config_for(file, options.model), options.only, progress,
                                             options.no_cache ? "" : options.cache);
   if (takes.train.empty()) throw Error(options.data + ": no training take to fit on");
   const motion::MotionRepresentation& representation = performer->motion_block().representation;
@@ -105,6 +106,7 @@ void register_fit_motion_gain(CLI::App& app) {
   command->add_option("data", options->data, "the Tang data folder (DANCE_* takes)")->required()->check(CLI::ExistingDirectory);
   command->add_option("-m,--model", options->model, "model file (.gnm)")->required();
   command->add_option("-o,--output", options->output, "model file to write, with the gains (.gnm)")->required();
+  command->add_option("--only", options->only, "fit on these training takes only (folder names)");
   command->add_option("--seconds", options->seconds, "seconds of each training take to dance and compare")
       ->check(CLI::Range(5.0, 3600.0))
       ->capture_default_str();

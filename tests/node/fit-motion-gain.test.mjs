@@ -1,0 +1,75 @@
+// `groovenet fit-motion-gain` writes the model it was given with one motion gain per dimension
+// and the smoothing it fitted at in the header, and its weights untouched; it refuses a pattern
+// model and a missing file, naming them. Needs the native CLI, the shipped models and the Tang
+// take DANCE_R_7 under ../shared/data; skipped, saying so, without them.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { nativeCli, sharedData } from './wasm-module.mjs';
+
+const tang = path.join(sharedData, 'tang');
+const models = path.join(path.dirname(fileURLToPath(import.meta.url)), '..', '..', 'models');
+const shipped = path.join(models, 'tang-beat-clock.gnm');
+const skip = !existsSync(nativeCli) ? `no native CLI at ${nativeCli}`
+  : !existsSync(path.join(tang, 'DANCE_R_7')) ? `no Tang take DANCE_R_7 under ${tang}` : false;
+
+function fit(args) {
+  const run = spawnSync(nativeCli, ['fit-motion-gain', tang, '--only', 'DANCE_R_7', '--seconds', '10', ...args], { encoding: 'utf8' });
+  return { status: run.status, stderr: run.stderr };
+}
+
+// model_file.cpp's layout: 16-byte preamble with the header's length at byte 12, the header, then
+// the tensors 64-byte aligned.
+function header(file) {
+  const bytes = readFileSync(file);
+  return JSON.parse(bytes.subarray(16, 16 + bytes.readUInt32LE(12)).toString('utf8'));
+}
+function tensorBytes(file) {
+  const bytes = readFileSync(file);
+  return bytes.subarray(Math.ceil((16 + bytes.readUInt32LE(12)) / 64) * 64);
+}
+
+test('fit-motion-gain stores a gain per dimension and the smoothing it fitted at, and keeps the weights', { skip }, () => {
+  const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-fit-gain-'));
+  try {
+    const out = path.join(dir, 'gained.gnm');
+    const run = fit(['-m', shipped, '-o', out, '--max-gain', '2.5', '--smoothing', '0.4', '--smoothing-order', '3']);
+    assert.equal(run.status, 0, run.stderr);
+    assert.match(run.stderr, /frames of 1 training takes; gains/);
+    const h = header(out);
+    const gains = h.provenance.motion_gain.per_dimension;
+    assert.equal(gains.length, h.dims.visible);
+    for (const g of gains) assert.ok(g >= 0.25 && g <= 2.5, `gain ${g} outside [0.25, 2.5]`);
+    assert.ok(gains.some((g) => g > 1), 'the model moves less than the dancer somewhere');
+    assert.equal(h.provenance.motion_gain.gain, 1);
+    assert.equal(h.provenance.motion_gain.mean_seconds, 2);
+    assert.ok(Math.abs(h.provenance.output_smoothing - 0.4) < 1e-6);
+    assert.equal(h.provenance.output_smoothing_order, 3);
+    assert.equal(h.provenance.motion_gain_fit.takes, 1);
+    assert.deepEqual(tensorBytes(out), tensorBytes(shipped));
+    assert.equal(spawnSync(nativeCli, ['model-info', out], { encoding: 'utf8' }).status, 0);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('fit-motion-gain refuses a pattern model and a missing model, naming the file, and writes nothing', { skip }, () => {
+  const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-fit-gain-'));
+  try {
+    const out = path.join(dir, 'never.gnm');
+    const patterns = path.join(models, 'tang-patterns-R_7.gnm');
+    const labels = fit(['-m', patterns, '-o', out]);
+    assert.notEqual(labels.status, 0);
+    assert.match(labels.stderr, /tang-patterns-R_7\.gnm: a pattern model dances to labels, not songs/);
+    const missing = fit(['-m', path.join(dir, 'absent.gnm'), '-o', out]);
+    assert.notEqual(missing.status, 0);
+    assert.match(missing.stderr, /absent\.gnm/);
+    assert.ok(!existsSync(out), 'no output after a refusal');
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
