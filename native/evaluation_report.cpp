@@ -195,9 +195,11 @@ json clip_json(const metrics::ClipMetrics& m) {
 std::string header(const EvaluationReport& report) {
   return "Model `" + report.model + "`, " + fixed(report.fps, 0) + " fps, " + std::to_string(report.gibbs) + " Gibbs iterations per frame, output smoothing " + fixed(report.smoothing.amount, 2) +
          (report.smoothing.order > 1 ? " in " + std::to_string(report.smoothing.order) + " sections" : std::string()) +
-         (report.motion_gain.enabled() ? ", motion gain " + fixed(report.motion_gain.gain, 2) + " about a " +
-                                             fixed(report.motion_gain.mean_seconds, 1) + "-s mean"
-                                       : std::string()) +
+         (report.motion_gain.enabled()
+              ? ", motion gain " + fixed(report.motion_gain.gain, 2) +
+                    (report.motion_gain.per_dimension.empty() ? std::string() : " times gains fitted per dimension") + " about a " +
+                    fixed(report.motion_gain.mean_seconds, 1) + "-s mean"
+              : std::string()) +
          (report.foot_cleanup.contact_height > 0
               ? ", foot-contact clean-up below " + fixed(100 * report.foot_cleanup.contact_height, 1) + " cm" +
                     (report.foot_cleanup.turns == dance::TurnHold::always     ? " holding turns"
