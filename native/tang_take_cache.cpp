@@ -34,6 +34,7 @@ std::string file_stamp(const fs::path& path) {
   const auto time = fs::last_write_time(path, error).time_since_epoch().count();
   return path.string() + ":" + std::to_string(size) + ":" + std::to_string(time);
 }
+
 std::vector<std::uint8_t> exact_offsets(const motion::Skeleton& skeleton) {
   std::vector<std::uint8_t> bytes(skeleton.joint_count() * 3 * sizeof(double));
   for (std::size_t j = 0; j < skeleton.joint_count(); ++j)

@@ -34,7 +34,7 @@ TEST_CASE("the decay keeps the full rate up to its epoch, then multiplies by gam
   CHECK(learning_rate_scale(LearningRateDecay{0, 0.9f}, 1) == doctest::Approx(0.9));
 }
 
-TEST_CASE("a decay outside (0, 1] or starting before epoch 0 is refused") {
+TEST_CASE("a decay factor outside 0 < gamma <= 1, or a start before epoch 0, is refused") {
   CHECK_THROWS_WITH_AS(validate(LearningRateDecay{0, 0.0f}), doctest::Contains("must be in (0, 1]"), Error);
   CHECK_THROWS_WITH_AS(validate(LearningRateDecay{0, 1.5f}), doctest::Contains("must be in (0, 1]"), Error);
   CHECK_THROWS_AS(validate(LearningRateDecay{0, std::numeric_limits<float>::quiet_NaN()}), Error);
