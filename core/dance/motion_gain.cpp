@@ -27,32 +27,48 @@ void validate_motion_gain(const MotionGain& settings, const char* who, long dime
                 "] s, got " + std::to_string(settings.mean_seconds));
 }
 
-void MotionGainStage::resize(Eigen::Index dimension) {
+void RunningMean::resize(Eigen::Index dimension) {
   mean_ = Eigen::VectorXd::Zero(dimension);
-  out_ = Eigen::VectorXd::Zero(dimension);
   primed_ = false;
 }
 
-void MotionGainStage::configure(const MotionGain& settings, double fps) {
-  validate_motion_gain(settings, "performer", long(mean_.size()));
-  if (!(fps > 0)) throw Error("performer: the motion gain needs a positive frame rate");
-  settings_ = settings;
-  gains_ = Eigen::VectorXd::Constant(mean_.size(), double(settings.gain));
-  for (std::size_t d = 0; d < settings.per_dimension.size(); ++d) gains_[Eigen::Index(d)] *= double(settings.per_dimension[d]);
-  mean_step_ = 1.0 - std::exp(-1.0 / (fps * double(settings.mean_seconds)));
+void RunningMean::set_time_constant(double fps, double seconds) {
+  if (!(fps > 0) || !(seconds > 0)) throw Error("running mean: the frame rate and the time constant must be positive");
+  step_ = 1.0 - std::exp(-1.0 / (fps * seconds));
 }
 
-const Eigen::VectorXd& MotionGainStage::apply(const Eigen::VectorXd& frame) {
+const Eigen::VectorXd& RunningMean::add(const Eigen::VectorXd& frame) {
+  if (frame.size() != mean_.size())
+    throw Error("running mean: a frame of " + std::to_string(frame.size()) + " values, expected " + std::to_string(mean_.size()));
   if (!primed_) {
     mean_ = frame;
     primed_ = true;
   } else {
-    mean_ += mean_step_ * (frame - mean_);
+    mean_ += step_ * (frame - mean_);
   }
+  return mean_;
+}
+
+void MotionGainStage::resize(Eigen::Index dimension) {
+  mean_.resize(dimension);
+  out_ = Eigen::VectorXd::Zero(dimension);
+}
+
+void MotionGainStage::configure(const MotionGain& settings, double fps) {
+  validate_motion_gain(settings, "performer", long(mean_.dimension()));
+  if (!(fps > 0)) throw Error("performer: the motion gain needs a positive frame rate");
+  mean_.set_time_constant(fps, double(settings.mean_seconds));
+  settings_ = settings;
+  gains_ = Eigen::VectorXd::Constant(mean_.dimension(), double(settings.gain));
+  for (std::size_t d = 0; d < settings.per_dimension.size(); ++d) gains_[Eigen::Index(d)] *= double(settings.per_dimension[d]);
+}
+
+const Eigen::VectorXd& MotionGainStage::apply(const Eigen::VectorXd& frame) {
+  const Eigen::VectorXd& mean = mean_.add(frame);
   // Off, the frame passes as it is (bit for bit); the mean is still kept, so that a gain set
   // later starts from the motion's own mean, without a jump.
   if (!settings_.enabled()) return frame;
-  out_ = mean_ + gains_.cwiseProduct(frame - mean_);
+  out_ = mean + gains_.cwiseProduct(frame - mean);
   return out_;
 }
 

@@ -33,6 +33,24 @@ struct MotionGain {
 // ("performer", "model").
 void validate_motion_gain(const MotionGain& settings, const char* who, long dimension = -1);
 
+// The running mean that the stage and its fit (motion_gain_fit.hpp) measure deviations from: one
+// pole, m += (1 - exp(-1 / (fps * seconds))) (x - m), started at the first frame after a restart.
+// One piece for both, so that a fitted gain holds for the stage that applies it.
+class RunningMean {
+ public:
+  void resize(Eigen::Index dimension);
+  Eigen::Index dimension() const { return mean_.size(); }
+  void set_time_constant(double fps, double seconds);
+  // The next frame becomes the mean.
+  void restart() { primed_ = false; }
+  const Eigen::VectorXd& add(const Eigen::VectorXd& frame);
+
+ private:
+  double step_ = 0;
+  Eigen::VectorXd mean_;
+  bool primed_ = false;
+};
+
 class MotionGainStage {
  public:
   void resize(Eigen::Index dimension);
@@ -40,17 +58,16 @@ class MotionGainStage {
   void configure(const MotionGain& settings, double fps);
   const MotionGain& settings() const { return settings_; }
   // Forgets the running mean: the next frame becomes it, and is shown as it is.
-  void reset() { primed_ = false; }
+  void reset() { mean_.restart(); }
   // The frame with its deviation from the running mean scaled, valid until the next call; with
   // the gain off, `frame` itself.
   const Eigen::VectorXd& apply(const Eigen::VectorXd& frame);
 
  private:
   MotionGain settings_;
-  double mean_step_ = 0;  // 1 - exp(-1 / (fps * mean_seconds))
+  RunningMean mean_;
   Eigen::VectorXd gains_;  // gain times the per-dimension gains (or 1 each)
-  Eigen::VectorXd mean_, out_;
-  bool primed_ = false;
+  Eigen::VectorXd out_;
 };
 
 }  // namespace groovenet::dance

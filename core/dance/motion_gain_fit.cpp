@@ -10,30 +10,29 @@
 namespace groovenet::dance {
 
 DeviationStatistics::DeviationStatistics(Eigen::Index dimension, double fps, double mean_seconds)
-    : mean_step_(1.0 - std::exp(-1.0 / (fps * mean_seconds))),
-      settle_frames_(long(std::lround(fps * mean_seconds))),
-      mean_(Eigen::VectorXd::Zero(dimension)),
-      sum_squares_(Eigen::VectorXd::Zero(dimension)) {
+    : settle_frames_(long(std::lround(fps * mean_seconds))), sum_squares_(Eigen::VectorXd::Zero(dimension)) {
   if (!(fps > 0) || !(mean_seconds > 0)) throw Error("motion gain fit: the frame rate and the mean's time constant must be positive");
+  mean_.resize(dimension);
+  mean_.set_time_constant(fps, mean_seconds);
 }
 
-void DeviationStatistics::restart() { since_restart_ = 0; }
+void DeviationStatistics::restart() {
+  mean_.restart();
+  since_restart_ = 0;
+}
 
 void DeviationStatistics::add(const Eigen::VectorXd& frame) {
-  if (frame.size() != mean_.size())
-    throw Error("motion gain fit: a frame of " + std::to_string(frame.size()) + " values, expected " + std::to_string(mean_.size()));
-  if (since_restart_ == 0)
-    mean_ = frame;
-  else
-    mean_ += mean_step_ * (frame - mean_);
+  if (frame.size() != mean_.dimension())
+    throw Error("motion gain fit: a frame of " + std::to_string(frame.size()) + " values, expected " + std::to_string(mean_.dimension()));
+  const Eigen::VectorXd& mean = mean_.add(frame);
   if (++since_restart_ > settle_frames_) {
-    sum_squares_ += (frame - mean_).cwiseAbs2();
+    sum_squares_ += (frame - mean).cwiseAbs2();
     ++counted_;
   }
 }
 
 Eigen::VectorXd DeviationStatistics::deviation_rms() const {
-  if (counted_ == 0) return Eigen::VectorXd::Zero(mean_.size());
+  if (counted_ == 0) return Eigen::VectorXd::Zero(mean_.dimension());
   return (sum_squares_ / double(counted_)).cwiseSqrt();
 }
 

@@ -2,9 +2,11 @@
 // Fitting the per-dimension motion gains (motion_gain.hpp): for each dimension of the motion
 // representation, the real dancers' deviation from their running mean over the model's own
 // deviation from its running mean, on the same training songs. The mean is the gain stage's own
-// (one pole over mean_seconds), so a fitted gain makes the shown dance deviate as the real one
+// (RunningMean over mean_seconds), so a fitted gain makes the shown dance deviate as the real one
 // does. One gain for every dimension doubled the dance's energy but moved some dimensions far
 // more than real dancers do (FID_k 108 -> 192-492, models/tang-beat-clock.md).
+#include "dance/motion_gain.hpp"
+
 #include <Eigen/Core>
 
 #include <vector>
@@ -23,9 +25,9 @@ class DeviationStatistics {
   Eigen::VectorXd deviation_rms() const;  // zeros before any frame is counted
 
  private:
-  double mean_step_;
+  RunningMean mean_;
   long settle_frames_;
-  Eigen::VectorXd mean_, sum_squares_;
+  Eigen::VectorXd sum_squares_;
   long since_restart_ = 0, counted_ = 0;
 };
 
