@@ -33,6 +33,9 @@ class OutputSmoother {
   void reset() { primed_ = false; }
   // The smoothed frame for `frame` (dimension values), valid until the next call.
   const Eigen::VectorXd& filter(const Eigen::VectorXd& frame);
+  // The last frame filter() returned (zeros before the first); until the next filter() after a
+  // configure() that lowers the order, the new last section's state instead.
+  const Eigen::VectorXd& output() const { return sections_[std::size_t(settings_.order - 1)]; }
 
  private:
   OutputSmoothing settings_;

@@ -217,8 +217,7 @@ void Performer::apply_floor_move(const FloorMove& move) {
 }
 
 const float* Performer::show() {
-  shown_features_ = &smoother_.filter(features_);
-  decoder_.decode(gain_.apply(*shown_features_).data(), channels_.data());
+  decoder_.decode(gain_.apply(smoother_.filter(features_)).data(), channels_.data());
   motion::forward_kinematics(skeleton(), channels_.data(), positions_);
   if (foot_cleanup_.enabled()) apply_floor_move(foot_cleanup_.move_for(positions_));
   const double scale = 1.0 / block_.units_per_metre;

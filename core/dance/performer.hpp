@@ -76,8 +76,8 @@ class Performer {
   void set_motion_gain(const MotionGain& settings);
   const MotionGain& motion_gain() const { return gain_.settings(); }
   // The last shown frame in the model's representation, smoothed, before the motion gain (what
-  // motion_gain_fit.hpp compares with the real dancers'); valid after a step until the next.
-  const Eigen::VectorXd& shown_features() const { return *shown_features_; }
+  // motion_gain_fit.hpp compares with the real dancers'); zeros before the first step.
+  const Eigen::VectorXd& shown_features() const { return smoother_.output(); }
   // Floor keeping radius in metres (0: off; kFloorRadiusMetres by default).
   void set_floor_radius(double metres);
   // Foot-contact clean-up (foot_contact.hpp), its contact height in metres; height 0 is off. The
@@ -125,7 +125,6 @@ class Performer {
   Eigen::VectorXd features_, channels_;
   OutputSmoother smoother_;
   MotionGainStage gain_;
-  const Eigen::VectorXd* shown_features_ = nullptr;  // the smoother's output of the last frame
   std::optional<TempoWarp> warp_;
   std::optional<PatternPhase> pattern_phase_;  // a pattern model's beat (pattern_clock.hpp)
   double warp_phase_ = 0, rate_ = 1;
