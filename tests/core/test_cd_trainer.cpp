@@ -16,9 +16,7 @@ namespace {
 using namespace groovenet;
 using test::fast_training_options;
 using test::same_params;
-
-FcrbmDims small_dims() { return FcrbmDims{2, 16, 16, 16, 16, 3, 2, 0}; }
-
+using test::small_dims;
 }  // namespace
 
 TEST_CASE("CD-1 lowers the reconstruction error and the one-step error on oscillators") {

@@ -18,9 +18,7 @@ namespace {
 using namespace groovenet;
 using test::fast_training_options;
 using test::same_params;
-
-FcrbmDims small_dims() { return FcrbmDims{2, 16, 16, 16, 16, 3, 2, 0}; }
-
+using test::small_dims;
 }  // namespace
 
 TEST_CASE("the decay keeps the full rate up to its epoch, then multiplies by gamma once per epoch") {

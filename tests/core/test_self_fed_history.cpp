@@ -16,8 +16,7 @@
 namespace {
 using namespace groovenet;
 using test::same_params;
-
-FcrbmDims small_dims(int labels = 0) { return FcrbmDims{2, 16, 16, 16, 16, 3, 2, labels}; }
+using test::small_dims;
 
 // Every weight zero: the generated pose is the visible bias a, whatever the past and the noise.
 Fcrbm bias_only_model(int labels = 0) {

@@ -1,12 +1,15 @@
 #pragma once
-// What the trainer's tests share: quick training settings for the small oscillator models, and an
-// exact comparison of two parameter sets.
+// What the trainer's tests share: the small oscillator models' size, quick training settings for
+// them, and an exact comparison of two parameter sets.
 #include "model/cd_trainer.hpp"
 #include "model/fcrbm.hpp"
 
 #include <vector>
 
 namespace groovenet::test {
+
+// 2 visible units (the oscillators), 16 hidden units and factors, order 3, 2 context units.
+inline FcrbmDims small_dims(int labels = 0) { return FcrbmDims{2, 16, 16, 16, 16, 3, 2, labels}; }
 
 // CD-1 with large learning rates: the small oscillator models learn in tens of epochs.
 inline TrainingOptions fast_training_options() {
