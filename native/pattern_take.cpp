@@ -1,6 +1,7 @@
 #include "pattern_take.hpp"
 
 #include "audio/descriptor_config.hpp"
+#include "console_progress.hpp"
 #include "dance/pattern_clock.hpp"
 #include "motion/kinematics.hpp"
 #include "util/error.hpp"
@@ -65,11 +66,7 @@ LoadedTakes load_pattern_take(const std::string& data, const std::string& take, 
   }
   DescriptorConfig descriptors;
   descriptors.fps = 25.0;  // the data's rate, as `groovenet train` (the cache is shared with it)
-  auto progress = [](const std::string& what, std::size_t done, std::size_t total) {
-    std::fprintf(stderr, "\rpatterns: %-24s %zu/%zu", what.c_str(), done, total);
-    if (done == total) std::fputc('\n', stderr);
-    std::fflush(stderr);
-  };
+  const Progress progress = console_progress("patterns");
   LoadedTakes loaded = load_tang_takes(data, descriptors, {take}, progress, cache);
   if (loaded.train.size() != 1) throw Error(data + ": loading " + take + " gave " + std::to_string(loaded.train.size()) + " takes");
   return loaded;

@@ -10,6 +10,7 @@
 #include "audio/descriptor_extractor.hpp"
 #include "audio_file.hpp"
 #include "commands.hpp"
+#include "console_progress.hpp"
 #include "generation_options.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/performer.hpp"
@@ -125,11 +126,7 @@ void run_eval(const EvalOptions& options) {
   const std::size_t dimension = DescriptorConfig::size();
   if (performer.descriptor_dimension() != dimension) throw Error(options.model + ": the model's descriptors are not the extractor's layout");
 
-  auto progress = [](const std::string& what, std::size_t done, std::size_t total) {
-    std::fprintf(stderr, "\reval: %-24s %zu/%zu", what.c_str(), done, total);
-    if (done == total) std::fputc('\n', stderr);
-    std::fflush(stderr);
-  };
+  const Progress progress = console_progress("eval");
   DescriptorConfig take_config = config;
   const LoadedTakes takes = load_tang_takes(options.data, take_config, {}, progress, options.no_cache ? "" : options.cache);
   const double units = performer.motion_block().units_per_metre;

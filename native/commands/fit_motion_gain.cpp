@@ -5,6 +5,7 @@
 // dancer's on that song. The output is the model with the gains and that smoothing in its header,
 // which the Performer, generate, eval and the page then apply.
 #include "commands.hpp"
+#include "console_progress.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/motion_gain_fit.hpp"
 #include "generation_options.hpp"
@@ -46,11 +47,7 @@ void run_fit_motion_gain(const FitMotionGainOptions& options) {
   if (performer->descriptor_dimension() != dimension) throw Error(options.model + ": the model's descriptors are not the extractor's layout");
   const double fps = performer->fps();
 
-  auto progress = [](const std::string& what, std::size_t done, std::size_t total) {
-    std::fprintf(stderr, "\rfit-motion-gain: %-24s %zu/%zu", what.c_str(), done, total);
-    if (done == total) std::fputc('\n', stderr);
-    std::fflush(stderr);
-  };
+  const Progress progress = console_progress("fit-motion-gain");
   const LoadedTakes takes = load_tang_takes(options.data, dance::descriptor_config_for(file, options.model), options.only, progress,
                                             options.no_cache ? "" : options.cache);
   if (takes.train.empty()) throw Error(options.data + ": no training take to fit on");
