@@ -34,7 +34,7 @@ void add_generation_options(CLI::App& command, GenerationOptions& options) {
   command.add_option("--motion-gain-seconds", options.motion_gain_seconds,
                      "time constant of that running mean, seconds (default: the model's; 2 when it has none)")
       ->check(CLI::Range(0.04, double(dance::MotionGain::kMaxMeanSeconds)));
-  command.add_flag("--no-fitted-motion-gain", options.no_fitted_gains, "leave out the model's per-dimension motion gains (fit-motion-gain)");
+  command.add_flag("--no-fitted-motion-gain", options.no_fitted_gains, "leave out the model's fitted motion gains (fit-motion-gain)");
   command.add_option("--foot-cleanup", options.foot_cleanup_m,
                      "foot-contact clean-up: contact height in metres, 0: off (default: the model's; dance/foot_contact.hpp)")
       ->check(CLI::Range(0.0, 0.99));
@@ -58,7 +58,10 @@ std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const st
   dance::MotionGain gain = performer->motion_gain();
   if (options.motion_gain >= 0) gain.gain = options.motion_gain;
   if (options.motion_gain_seconds >= 0) gain.mean_seconds = options.motion_gain_seconds;
-  if (options.no_fitted_gains) gain.per_dimension.clear();
+  if (options.no_fitted_gains) {
+    gain.per_dimension.clear();
+    gain.per_pattern.clear();
+  }
   performer->set_motion_gain(gain);
   // Either setting alone keeps the model's other one.
   dance::FootCleanupSettings cleanup = performer->foot_cleanup();

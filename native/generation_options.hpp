@@ -22,7 +22,7 @@ struct GenerationOptions {
   int smoothing_order = 0;  // 0: the model's own
   float motion_gain = -1;          // < 0: the model's own (dance/motion_gain.hpp; 1 when it has none)
   float motion_gain_seconds = -1;  // < 0: the model's own
-  bool no_fitted_gains = false;    // drop the model's per-dimension gains
+  bool no_fitted_gains = false;    // drop the model's per-dimension (or per-pattern) gains
   double foot_cleanup_m = -1;  // < 0: the model's own
   std::string foot_cleanup_turns;  // empty: the model's own (dance::turn_hold_name otherwise)
 };

@@ -80,4 +80,28 @@ PositionClip take_positions(const dance::DanceTake& take, double units_per_metre
   return clip;
 }
 
+namespace {
+std::vector<metrics::FrameWindow> part_windows(const PatternSpec& spec, const PositionClip& real, std::size_t window, std::size_t hop,
+                                               const std::string& source, std::vector<int>& labels) {
+  std::vector<metrics::FrameWindow> windows;
+  for (std::size_t k = 0; k < spec.segments.size(); ++k) {
+    const PatternSegment& s = spec.segments[k];
+    if (s.first + s.frames > real.frames()) throw Error(source + ": part '" + s.name + "' ends after the take's " + std::to_string(real.frames()) + " frames");
+    const auto w = metrics::sliding_windows(s.first, s.first + s.frames, window, hop);
+    if (w.empty()) throw Error(source + ": part '" + s.name + "' is shorter than one window of " + std::to_string(window) + " frames");
+    windows.insert(windows.end(), w.begin(), w.end());
+    labels.insert(labels.end(), w.size(), int(k));
+  }
+  return windows;
+}
+}  // namespace
+
+PatternReference::PatternReference(const PatternSpec& spec, const PositionClip& real, std::size_t window, std::size_t hop,
+                                   const std::string& source)
+    : windows(part_windows(spec, real, window, hop, source, labels)),
+      raw(metrics::window_pattern_features(real.view(), windows)),
+      normaliser(raw),
+      features(normaliser.apply(raw)),
+      classifier(features, labels, int(spec.segments.size())) {}
+
 }  // namespace groovenet::cli

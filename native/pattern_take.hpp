@@ -2,6 +2,7 @@
 // The pattern experiment's data (train_patterns.cpp, eval_patterns.cpp): one Tang take cut into
 // labelled contiguous parts, and the description of those parts that a pattern model stores in
 // its header (provenance "patterns", and one name per label in "label_names").
+#include "metrics/kinetic_features.hpp"
 #include "metrics/patterns.hpp"
 #include "model/model_file.hpp"
 #include "tang_takes.hpp"
@@ -42,5 +43,23 @@ struct PositionClip {
   metrics::JointPositions view() const { return {xyz.data(), frames(), joints, fps}; }
 };
 PositionClip take_positions(const dance::DanceTake& take, double units_per_metre, double fps);
+
+// The windows eval-patterns classifies, and that fit-motion-gain fits a pattern model's gains on.
+constexpr double kPatternWindowSeconds = 2.0, kPatternHopSeconds = 0.5;
+
+// The real parts of a take as the pattern measures see them: windows of `window` frames every
+// `hop` frames inside each part, their pattern features (metrics/patterns.hpp) z-scored by the
+// real windows' own statistics, and the nearest-centroid classifier built on them. Throws
+// groovenet::Error naming `source` when a part lies outside the take or is shorter than a window.
+struct PatternReference {
+  PatternReference(const PatternSpec& spec, const PositionClip& real, std::size_t window, std::size_t hop, const std::string& source);
+  // In this order: the constructor fills labels while it cuts the windows.
+  std::vector<int> labels;  // each window's part
+  std::vector<metrics::FrameWindow> windows;
+  Eigen::MatrixXd raw;  // pattern features, a row per window
+  metrics::FeatureNormaliser normaliser;
+  Eigen::MatrixXd features;  // z-scored, a row per window
+  metrics::NearestCentroid classifier;
+};
 
 }  // namespace groovenet::cli

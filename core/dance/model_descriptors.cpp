@@ -104,13 +104,21 @@ MotionGain motion_gain_for(const ModelFile& file, long dimension) {
   };
   settings.gain = number("gain");
   settings.mean_seconds = number("mean_seconds");
-  if (entry.contains("per_dimension")) {
-    const auto& gains = entry["per_dimension"];
-    if (!gains.is_array()) throw Error(where + ".per_dimension must be an array of numbers");
+  const auto numbers = [&](const nlohmann::json& gains, const std::string& key) {
+    if (!gains.is_array()) throw Error(where + "." + key + " must be an array of numbers");
+    std::vector<float> values;
     for (const auto& gain : gains) {
-      if (!gain.is_number()) throw Error(where + ".per_dimension holds a non-number: " + gain.dump());
-      settings.per_dimension.push_back(gain.get<float>());
+      if (!gain.is_number()) throw Error(where + "." + key + " holds a non-number: " + gain.dump());
+      values.push_back(gain.get<float>());
     }
+    return values;
+  };
+  if (entry.contains("per_dimension")) settings.per_dimension = numbers(entry["per_dimension"], "per_dimension");
+  if (entry.contains("per_pattern")) {
+    const auto& patterns = entry["per_pattern"];
+    if (!patterns.is_array()) throw Error(where + ".per_pattern must be an array of arrays of numbers");
+    for (std::size_t p = 0; p < patterns.size(); ++p)
+      settings.per_pattern.push_back(numbers(patterns[p], "per_pattern[" + std::to_string(p) + "]"));
   }
   validate_motion_gain(settings, "model", dimension);
   return settings;
@@ -124,6 +132,7 @@ void store_motion_gain(const MotionGain& settings, ModelFile& file) {
   }
   file.metadata.provenance[kMotionGain] = {
       {"gain", settings.gain}, {"mean_seconds", settings.mean_seconds}, {"per_dimension", settings.per_dimension}};
+  if (!settings.per_pattern.empty()) file.metadata.provenance[kMotionGain]["per_pattern"] = settings.per_pattern;
 }
 
 FootCleanupSettings foot_cleanup_for(const ModelFile& file) {

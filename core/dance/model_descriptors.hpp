@@ -41,8 +41,9 @@ OutputSmoothing output_smoothing_for(const ModelFile& file);
 void store_output_smoothing(const OutputSmoothing& smoothing, ModelFile& file);
 
 // The motion gain a model is meant to be shown with (Performer::set_motion_gain): the header's
-// motion_gain entry ({"gain", "mean_seconds", "per_dimension"}), off when absent. `dimension` is
-// the model's visible count, which per_dimension must match.
+// motion_gain entry ({"gain", "mean_seconds", "per_dimension"}, and for a pattern model
+// "per_pattern", an array of per-dimension arrays), off when absent. `dimension` is the model's
+// visible count, which per_dimension and every pattern's gains must match.
 MotionGain motion_gain_for(const ModelFile& file, long dimension);
 void store_motion_gain(const MotionGain& settings, ModelFile& file);
 

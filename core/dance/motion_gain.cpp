@@ -22,6 +22,19 @@ void validate_motion_gain(const MotionGain& settings, const char* who, long dime
   if (dimension >= 0 && !settings.per_dimension.empty() && long(settings.per_dimension.size()) != dimension)
     throw Error(std::string(who) + ": " + std::to_string(settings.per_dimension.size()) + " per-dimension motion gains for " +
                 std::to_string(dimension) + " dimensions");
+  if (!settings.per_pattern.empty() && !settings.per_dimension.empty())
+    throw Error(std::string(who) + ": motion gains per dimension and per pattern at once; a pattern's gains are its per-dimension gains");
+  for (std::size_t p = 0; p < settings.per_pattern.size(); ++p) {
+    const std::vector<float>& gains = settings.per_pattern[p];
+    const std::size_t expected = dimension >= 0 ? std::size_t(dimension) : settings.per_pattern.front().size();
+    if (gains.size() != expected || gains.empty())
+      throw Error(std::string(who) + ": pattern " + std::to_string(p) + " has " + std::to_string(gains.size()) + " motion gains for " +
+                  std::to_string(expected) + " dimensions");
+    for (std::size_t d = 0; d < gains.size(); ++d)
+      if (!valid_gain(gains[d]))
+        throw Error(std::string(who) + ": the motion gain of pattern " + std::to_string(p) + ", dimension " + std::to_string(d) +
+                    " must be in " + gain_range() + ", got " + std::to_string(gains[d]));
+  }
   if (!(settings.mean_seconds > 0.0f && settings.mean_seconds <= MotionGain::kMaxMeanSeconds))
     throw Error(std::string(who) + ": the motion gain's mean must last (0, " + std::to_string(MotionGain::kMaxMeanSeconds) +
                 "] s, got " + std::to_string(settings.mean_seconds));
@@ -58,9 +71,32 @@ void MotionGainStage::configure(const MotionGain& settings, double fps) {
   validate_motion_gain(settings, "performer", long(mean_.dimension()));
   if (!(fps > 0)) throw Error("performer: the motion gain needs a positive frame rate");
   mean_.set_time_constant(fps, double(settings.mean_seconds));
+  glide_step_ = 1.0 - std::exp(-1.0 / (fps * double(MotionGain::kPatternGlideSeconds)));
   settings_ = settings;
-  gains_ = Eigen::VectorXd::Constant(mean_.dimension(), double(settings.gain));
-  for (std::size_t d = 0; d < settings.per_dimension.size(); ++d) gains_[Eigen::Index(d)] *= double(settings.per_dimension[d]);
+  gains_ = gains_of(settings.per_pattern.empty() ? settings.per_dimension : settings.per_pattern.front());
+  target_ = gains_;
+  snap_to_pattern_ = true;
+}
+
+Eigen::VectorXd MotionGainStage::gains_of(const std::vector<float>& per_dimension) const {
+  Eigen::VectorXd gains = Eigen::VectorXd::Constant(mean_.dimension(), double(settings_.gain));
+  for (std::size_t d = 0; d < per_dimension.size(); ++d) gains[Eigen::Index(d)] *= double(per_dimension[d]);
+  return gains;
+}
+
+void MotionGainStage::select_pattern(int pattern) {
+  const std::size_t patterns = settings_.per_pattern.size();
+  if (pattern < 0 || std::size_t(pattern) >= patterns)
+    throw Error("performer: pattern " + std::to_string(pattern) + " has no motion gains (" + std::to_string(patterns) + " patterns have)");
+  const std::vector<float>& gains = settings_.per_pattern[std::size_t(pattern)];
+  for (std::size_t d = 0; d < gains.size(); ++d) target_[Eigen::Index(d)] = double(settings_.gain) * double(gains[d]);
+  if (snap_to_pattern_) gains_ = target_;
+  snap_to_pattern_ = false;
+}
+
+void MotionGainStage::reset() {
+  mean_.restart();
+  snap_to_pattern_ = true;
 }
 
 const Eigen::VectorXd& MotionGainStage::apply(const Eigen::VectorXd& frame) {
@@ -68,6 +104,7 @@ const Eigen::VectorXd& MotionGainStage::apply(const Eigen::VectorXd& frame) {
   // Off, the frame passes as it is (bit for bit); the mean is still kept, so that a gain set
   // later starts from the motion's own mean, without a jump.
   if (!settings_.enabled()) return frame;
+  if (!settings_.per_pattern.empty()) gains_ += glide_step_ * (target_ - gains_);
   out_ = mean + gains_.cwiseProduct(frame - mean);
   return out_;
 }

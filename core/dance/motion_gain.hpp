@@ -24,13 +24,22 @@ struct MotionGain {
   // multiplied by `gain`: fitted so that each dimension deviates from its mean as much as the
   // real dancers' do (motion_gain_fit.hpp), since one gain for all moves some too much.
   std::vector<float> per_dimension;
+  // Empty, or for a pattern model one set of per-dimension gains per pattern (each like
+  // per_dimension, which must then be empty), used while that pattern's label is held
+  // (MotionGainStage::select_pattern). The patterns of a dance move at different speeds (R_7's
+  // parts at 0.26-0.75 m/s), and the model falls short of them by different factors: one set of
+  // gains for every pattern would move the calm ones too much or the energetic one too little.
+  std::vector<std::vector<float>> per_pattern;
   static constexpr float kMinGain = 0.25f, kMaxGain = 4.0f, kMaxMeanSeconds = 60.0f;
-  bool enabled() const { return gain != 1.0f || !per_dimension.empty(); }
+  // A change of pattern glides the gains over this time constant: switched at once, every joint
+  // would jump by the change of gain times its deviation.
+  static constexpr float kPatternGlideSeconds = 0.5f;
+  bool enabled() const { return gain != 1.0f || !per_dimension.empty() || !per_pattern.empty(); }
 };
 
 // Throws groovenet::Error when a gain or the time constant is out of range, or the per-dimension
-// gains are not `dimension` many (dimension < 0: not checked); `who` opens the message
-// ("performer", "model").
+// gains (or any pattern's) are not `dimension` many (dimension < 0: not checked), or both
+// per_dimension and per_pattern are given; `who` opens the message ("performer", "model").
 void validate_motion_gain(const MotionGain& settings, const char* who, long dimension = -1);
 
 // The running mean that the stage and its fit (motion_gain_fit.hpp) measure deviations from: one
@@ -54,19 +63,29 @@ class RunningMean {
 class MotionGainStage {
  public:
   void resize(Eigen::Index dimension);
-  // Validated; takes effect from the next frame, with the running mean kept.
+  // Validated; takes effect from the next frame, with the running mean kept. With per-pattern
+  // gains, pattern 0's until select_pattern() says otherwise.
   void configure(const MotionGain& settings, double fps);
   const MotionGain& settings() const { return settings_; }
+  // With per-pattern gains: the pattern now held. Its gains are glided into (kPatternGlideSeconds),
+  // except for the first pattern selected after configure() or reset(), which takes effect at
+  // once. Throws groovenet::Error when the settings have no such pattern.
+  void select_pattern(int pattern);
   // Forgets the running mean: the next frame becomes it, and is shown as it is.
-  void reset() { mean_.restart(); }
+  void reset();
   // The frame with its deviation from the running mean scaled, valid until the next call; with
   // the gain off, `frame` itself.
   const Eigen::VectorXd& apply(const Eigen::VectorXd& frame);
 
  private:
+  Eigen::VectorXd gains_of(const std::vector<float>& per_dimension) const;
+
   MotionGain settings_;
   RunningMean mean_;
-  Eigen::VectorXd gains_;  // gain times the per-dimension gains (or 1 each)
+  Eigen::VectorXd gains_;   // gain times the per-dimension gains (or 1 each), as applied now
+  Eigen::VectorXd target_;  // what gains_ glides to (the selected pattern's)
+  double glide_step_ = 1;
+  bool snap_to_pattern_ = true;
   Eigen::VectorXd out_;
 };
 

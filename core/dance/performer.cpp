@@ -83,7 +83,7 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   features_.resize(dims.visible);
   smoother_.resize(dims.visible);
   gain_.resize(dims.visible);
-  gain_.configure(motion_gain_for(file, dims.visible), fps_);
+  set_motion_gain(motion_gain_for(file, dims.visible));
   set_output_smoothing(output_smoothing_for(file));
   set_floor_radius(kFloorRadiusMetres);
   set_foot_cleanup(foot_cleanup_for(file));
@@ -128,7 +128,13 @@ void Performer::set_foot_cleanup(const FootCleanupSettings& settings_m) {
 }
 
 void Performer::set_output_smoothing(const OutputSmoothing& smoothing) { smoother_.configure(smoothing); }
-void Performer::set_motion_gain(const MotionGain& settings) { gain_.configure(settings, fps_); }
+void Performer::set_motion_gain(const MotionGain& settings) {
+  const std::size_t patterns = settings.per_pattern.size();
+  if (patterns > 0 && labels_ == 0) throw Error("performer: motion gains per pattern need a pattern model; this one dances to music");
+  if (patterns > 0 && int(patterns) != labels_)
+    throw Error("performer: motion gains for " + std::to_string(patterns) + " patterns, the model has " + std::to_string(labels_));
+  gain_.configure(settings, fps_);
+}
 
 const float* Performer::step(const float* descriptors) {
   if (labels_ > 0) throw Error("performer: this model is driven by labels, not descriptors");
@@ -165,6 +171,7 @@ const float* Performer::step_label(int label) {
   if (label < 0 || label >= labels_) {
     throw Error("performer: label " + std::to_string(label) + " is not one of the model's " + std::to_string(labels_));
   }
+  if (!gain_.settings().per_pattern.empty()) gain_.select_pattern(label);
   advance(1.0, true, pattern_phase_ ? pattern_phase_->step(label) : label);
   return show();
 }

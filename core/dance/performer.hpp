@@ -72,7 +72,8 @@ class Performer {
   void set_output_smoothing(const OutputSmoothing& smoothing);
   // Motion gain (motion_gain.hpp): after the smoothing, each shown frame's deviation from its
   // slow running mean is scaled by the gain. The model file may carry settings (motion_gain_for);
-  // the constructor applies them. Off (gain 1) otherwise.
+  // the constructor applies them. Off (gain 1) otherwise. A pattern model's gains may be per
+  // pattern (MotionGain::per_pattern, one set for each of label_count()); step_label() selects them.
   void set_motion_gain(const MotionGain& settings);
   const MotionGain& motion_gain() const { return gain_.settings(); }
   // The last shown frame in the model's representation, smoothed, before the motion gain (what

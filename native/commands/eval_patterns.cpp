@@ -15,6 +15,7 @@
 // held, which tells a model that freezes from one that dances the wrong pattern.
 #include "commands.hpp"
 #include "dance/performer.hpp"
+#include "generation_options.hpp"
 #include "metrics/kinetic_features.hpp"
 #include "metrics/motion_quality.hpp"
 #include "metrics/patterns.hpp"
@@ -23,6 +24,7 @@
 #include "tang_take_cache.hpp"
 #include "text_files.hpp"
 #include "util/error.hpp"
+#include "util/median.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,12 +39,18 @@ using nlohmann::json;
 
 struct EvalPatternsOptions {
   std::string data, model, json_output;
-  double seconds_per_label = 10, window_s = 2, hop_s = 0.5, confirm_s = 1;
-  int gibbs = 30;
-  std::uint32_t seed = 1;
+  double seconds_per_label = 10, window_s = kPatternWindowSeconds, hop_s = kPatternHopSeconds, confirm_s = 1;
+  GenerationOptions generation;  // only the Gibbs iterations, the seed and --no-fitted-motion-gain are options here
   std::string cache = default_cache_folder();
   bool no_cache = false;
 };
+
+// What the report says of the motion gains the dance was shown with.
+std::string motion_gain_text(const dance::MotionGain& gain) {
+  if (!gain.enabled()) return "no motion gain";
+  if (!gain.per_pattern.empty()) return "motion gains fitted per pattern (fit-motion-gain)";
+  return gain.per_dimension.empty() ? "motion gain " + std::to_string(gain.gain) : "motion gains fitted per dimension";
+}
 
 struct Run {
   std::string order_name;
@@ -81,12 +89,6 @@ json matrix_json(const Eigen::MatrixXi& m) {
   return rows;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 void run_eval_patterns(const EvalPatternsOptions& options) {
   if (!(options.seconds_per_label > 0) || !(options.window_s > 0) || !(options.hop_s > 0) || options.confirm_s < 0) {
     throw Error("eval-patterns: --seconds-per-label, --window and --hop must be positive, --confirm not negative");
@@ -97,10 +99,8 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
   }
   const ModelFile file = load_model_file(options.model);
   const PatternSpec spec = pattern_spec_from_model(file, options.model);
-  DancerOptions dancer;
-  dancer.gibbs_iterations = options.gibbs;
-  dancer.seed = options.seed;
-  dance::Performer performer(file, options.model, dancer);
+  const std::unique_ptr<dance::Performer> made = make_performer(file, options.model, options.generation);
+  dance::Performer& performer = *made;
   const int labels = performer.label_count();
   const double fps = performer.fps();
   std::vector<std::string> names;
@@ -116,20 +116,12 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
   }
   const auto window = std::size_t(std::lround(options.window_s * fps)), hop = std::max<std::size_t>(1, std::size_t(std::lround(options.hop_s * fps)));
   const auto confirm = std::size_t(std::lround(options.confirm_s * fps));
-  std::vector<metrics::FrameWindow> real_windows;
-  std::vector<int> real_labels;
-  for (int k = 0; k < labels; ++k) {
-    const PatternSegment& s = spec.segments[std::size_t(k)];
-    if (s.first + s.frames > real.frames()) throw Error(options.model + ": part '" + s.name + "' ends after the take's " + std::to_string(real.frames()) + " frames");
-    const auto w = metrics::sliding_windows(s.first, s.first + s.frames, window, hop);
-    if (w.empty()) throw Error(options.model + ": part '" + s.name + "' is shorter than one window of " + std::to_string(options.window_s) + " s");
-    real_windows.insert(real_windows.end(), w.begin(), w.end());
-    real_labels.insert(real_labels.end(), w.size(), k);
-  }
-  const Eigen::MatrixXd real_raw = metrics::window_pattern_features(real.view(), real_windows);
-  const metrics::FeatureNormaliser normaliser(real_raw);
-  const Eigen::MatrixXd real_features = normaliser.apply(real_raw);
-  const metrics::NearestCentroid classifier(real_features, real_labels, labels);
+  const PatternReference reference(spec, real, window, hop, options.model);
+  const std::vector<metrics::FrameWindow>& real_windows = reference.windows;
+  const std::vector<int>& real_labels = reference.labels;
+  const metrics::FeatureNormaliser& normaliser = reference.normaliser;
+  const Eigen::MatrixXd& real_features = reference.features;
+  const metrics::NearestCentroid& classifier = reference.classifier;
   const std::vector<int> ceiling_predicted = metrics::classify_leaving_overlaps_out(real_features, real_labels, labels, real_windows);
   std::vector<int> ceiling_truth, ceiling_kept;
   for (std::size_t i = 0; i < ceiling_predicted.size(); ++i)
@@ -199,8 +191,9 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
   const Eigen::MatrixXi confusion = metrics::confusion_matrix(all_truth, all_predicted, labels);
 
   // The report.
-  std::printf("eval-patterns: %s, %d patterns of %s; windows of %.1f s every %.2f s; %.1f s per label; %d Gibbs iterations\n",
-              options.model.c_str(), labels, spec.take.c_str(), options.window_s, options.hop_s, options.seconds_per_label, options.gibbs);
+  std::printf("eval-patterns: %s, %d patterns of %s; windows of %.1f s every %.2f s; %.1f s per label; %d Gibbs iterations; %s\n",
+              options.model.c_str(), labels, spec.take.c_str(), options.window_s, options.hop_s, options.seconds_per_label,
+              options.generation.gibbs, motion_gain_text(performer.motion_gain()).c_str());
   std::printf("  chance: %.1f%%\n", 100.0 / labels);
   std::printf("  ceiling (real parts, each window against centroids without the windows it overlaps): %.1f%% of %d windows\n%s",
               100 * metrics::accuracy(ceiling), ceiling.sum(), matrix_text(ceiling, names).c_str());
@@ -245,8 +238,10 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
                          {"hop_seconds", options.hop_s},
                          {"seconds_per_label", options.seconds_per_label},
                          {"confirm_seconds", options.confirm_s},
-                         {"gibbs", options.gibbs},
-                         {"seed", options.seed},
+                         {"gibbs", options.generation.gibbs},
+                         {"seed", options.generation.seed},
+                         {"motion_gain", motion_gain_text(performer.motion_gain())},
+                         {"motion_gain_per_pattern", performer.motion_gain().per_pattern},
                          {"chance", 1.0 / labels},
                          {"ceiling_accuracy", metrics::accuracy(ceiling)},
                          {"ceiling_confusion", matrix_json(ceiling)},
@@ -273,8 +268,10 @@ void register_eval_patterns(CLI::App& app) {
   command->add_option("--window", options->window_s, "classified window, seconds")->capture_default_str();
   command->add_option("--hop", options->hop_s, "hop between windows, seconds")->capture_default_str();
   command->add_option("--confirm", options->confirm_s, "a switch counts once the new label holds this long")->capture_default_str();
-  command->add_option("--gibbs", options->gibbs, "Gibbs iterations per frame")->check(CLI::PositiveNumber)->capture_default_str();
-  command->add_option("--seed", options->seed, "random seed")->capture_default_str();
+  command->add_option("--gibbs", options->generation.gibbs, "Gibbs iterations per frame")->check(CLI::PositiveNumber)->capture_default_str();
+  command->add_option("--seed", options->generation.seed, "random seed")->capture_default_str();
+  command->add_flag("--no-fitted-motion-gain", options->generation.no_fitted_gains,
+                    "leave out the model's motion gains fitted per pattern (fit-motion-gain)");
   command->add_option("--json", options->json_output, "also write the figures as JSON");
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit the take again, and store nothing");

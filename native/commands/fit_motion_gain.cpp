@@ -2,21 +2,27 @@
 // per-dimension motion gains (core/dance/motion_gain_fit.hpp) on the training takes, never the
 // validation split: the model dances to each training take's song, and each dimension of what it
 // shows (with the output smoothing it will be shown with, --smoothing) is set against the real
-// dancer's on that song. The output is the model with the gains and that smoothing in its header,
-// which the Performer, generate, eval and the page then apply.
+// dancer's on that song. A pattern model (train-patterns) instead holds each pattern's label, and
+// gets one set of gains per pattern, each against the real part of its take. The output is the
+// model with the gains and that smoothing in its header, which the Performer, generate, eval,
+// eval-patterns and the page then apply.
 #include "commands.hpp"
 #include "console_progress.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/motion_gain_fit.hpp"
 #include "generation_options.hpp"
+#include "metrics/motion_quality.hpp"
 #include "model_io.hpp"
+#include "pattern_take.hpp"
 #include "tang_take_cache.hpp"
 #include "tang_takes.hpp"
 #include "util/error.hpp"
+#include "util/median.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -31,68 +37,209 @@ struct FitMotionGainOptions {
   double seconds = 30;
   float mean_seconds = dance::MotionGain{}.mean_seconds;
   float max_gain = 3;
+  std::string pattern_match = "speed";  // a pattern model's criterion: speed or features (fit_on_patterns)
   GenerationOptions generation;
   std::string cache = default_cache_folder();
   bool no_cache = false;
 };
 
-void run_fit_motion_gain(const FitMotionGainOptions& options) {
-  ModelFile file = load_model_file(options.model);
-  if (file.model.dims.labels > 0) throw Error(options.model + ": a pattern model dances to labels, not songs; there is nothing to fit it on");
-  GenerationOptions generation = options.generation;
-  generation.no_fitted_gains = true;  // the model's own dance, as the smoothing shows it
-  generation.motion_gain = 1;
-  const std::unique_ptr<dance::Performer> performer = make_performer(file, options.model, generation);
-  const std::size_t dimension = DescriptorConfig::size();
-  if (performer->descriptor_dimension() != dimension) throw Error(options.model + ": the model's descriptors are not the extractor's layout");
-  const double fps = performer->fps();
+// A fit's gains and what the header says of how they were found.
+struct FittedGains {
+  dance::MotionGain gain;
+  nlohmann::json provenance;
+  std::string summary;  // for the console
+};
 
+// The model dances to each training take's song; one set of gains for every song.
+FittedGains fit_on_songs(const FitMotionGainOptions& options, const ModelFile& file, dance::Performer& performer) {
+  const std::size_t dimension = DescriptorConfig::size();
+  if (performer.descriptor_dimension() != dimension) throw Error(options.model + ": the model's descriptors are not the extractor's layout");
+  const double fps = performer.fps();
   const Progress progress = console_progress("fit-motion-gain");
   const LoadedTakes takes = load_tang_takes(options.data, dance::descriptor_config_for(file, options.model), options.only, progress,
                                             options.no_cache ? "" : options.cache);
   if (takes.train.empty()) throw Error(options.data + ": no training take to fit on");
-  const motion::MotionRepresentation& representation = performer->motion_block().representation;
+  const motion::MotionRepresentation& representation = performer.motion_block().representation;
   const auto visible = Eigen::Index(representation.dimension());
-  if (visible != file.model.dims.visible) throw Error(options.model + ": its representation and its FCRBM disagree on the dimensions");
 
   dance::DeviationStatistics real(visible, fps, options.mean_seconds), generated(visible, fps, options.mean_seconds);
   std::size_t done = 0;
   for (const dance::DanceTake& take : takes.train) {
-    if (take.motion.skeleton.joint_count() != performer->joint_count())
-      throw Error(options.model + ": its skeleton has " + std::to_string(performer->joint_count()) + " joints, " + take.name + "'s " +
+    if (take.motion.skeleton.joint_count() != performer.joint_count())
+      throw Error(options.model + ": its skeleton has " + std::to_string(performer.joint_count()) + " joints, " + take.name + "'s " +
                   std::to_string(take.motion.skeleton.joint_count()) + "; was it trained on this data?");
     const motion::FeatureClip clip = representation.encode(take.motion);
     const auto frames = std::min<std::size_t>({std::size_t(clip.frames.rows()), take.descriptors.size() / dimension,
                                               std::size_t(std::lround(options.seconds * fps))});
     real.restart();
     generated.restart();
-    performer->reset();
+    performer.reset();
     for (std::size_t t = 0; t < frames; ++t) {
       real.add(clip.frames.row(Eigen::Index(t)).transpose());
-      performer->step(take.descriptors.data() + t * dimension);
-      generated.add(performer->shown_features());
+      performer.step(take.descriptors.data() + t * dimension);
+      generated.add(performer.shown_features());
     }
     progress("dancing the training songs", ++done, takes.train.size());
   }
+  FittedGains fitted;
+  fitted.gain.mean_seconds = options.mean_seconds;
+  fitted.gain.per_dimension = dance::fit_motion_gains(real, generated, options.max_gain);
+  fitted.provenance = {{"takes", takes.train.size()}, {"seconds_per_take", options.seconds}, {"frames", generated.frames()},
+                       {"max_gain", options.max_gain}};
+  fitted.summary = std::to_string(generated.frames()) + " frames of " + std::to_string(takes.train.size()) + " training takes";
+  return fitted;
+}
 
-  dance::MotionGain fitted;
-  fitted.mean_seconds = options.mean_seconds;
-  fitted.per_dimension = dance::fit_motion_gains(real, generated, options.max_gain);
-  dance::store_motion_gain(fitted, file);
+// A pattern model: one gain per pattern, the same for every dimension. Matching each dimension's
+// deviation, as for songs, sets every gain of every part at the cap (R_7: 3 on all 48 dimensions
+// of all four parts): this model's dance is smaller and quicker than the real one, so what it
+// lacks is not one factor of its deviations. Two criteria instead, each on the dance holding the
+// pattern's label from a fresh start for --seconds, leaving out the running mean's settling:
+//   speed     (the default) the gain at which the median joint speed matches the real part's,
+//             refined a few times (the speed is not linear in the gain: the mean and the floor
+//             travel are not scaled);
+//   features  the gain, on a grid, whose windows lie nearest, on average, to the real part's own
+//             windows (the centroid of their z-scored pattern features, as eval-patterns builds
+//             it). It moves the gains little (R_7, four parts: 1, 1, 2.25, 1), and eval-patterns
+//             classifies by the same measure, so its held accuracy after this fit is not
+//             independent of it.
+struct PatternFit {
+  const FitMotionGainOptions& options;
+  dance::Performer& performer;
+  FittedGains fitted;
+  std::size_t settle = 0, hold = 0;
+
+  // The dance holding pattern k, with the gains fitted so far, after the running mean settles.
+  PositionClip dance(int k) {
+    performer.set_motion_gain(fitted.gain);
+    PositionClip clip{{}, performer.joint_count(), performer.fps()};
+    performer.reset();
+    for (std::size_t t = 0; t < hold; ++t) {
+      const float* p = performer.step_label(k);
+      if (t >= settle) clip.xyz.insert(clip.xyz.end(), p, p + 3 * clip.joints);
+    }
+    return clip;
+  }
+  void set_gain(int k, float gain) {
+    std::vector<float>& gains = fitted.gain.per_pattern[std::size_t(k)];
+    std::fill(gains.begin(), gains.end(), gain);
+  }
+};
+
+FittedGains fit_on_patterns(const FitMotionGainOptions& options, dance::Performer& performer, const ModelFile& file) {
+  if (!options.only.empty()) throw Error("fit-motion-gain: --only names training takes; a pattern model is fitted on its own take's parts");
+  const PatternSpec spec = pattern_spec_from_model(file, options.model);
+  const int patterns = performer.label_count();
+  if (int(spec.segments.size()) != patterns)
+    throw Error(options.model + ": " + std::to_string(spec.segments.size()) + " parts described, " + std::to_string(patterns) +
+                " patterns in the model");
+  const LoadedTakes loaded = load_pattern_take(options.data, spec.take, options.no_cache ? "" : options.cache);
+  const double fps = performer.fps();
+  const PositionClip real = take_positions(loaded.train.front(), performer.motion_block().units_per_metre, fps);
+  if (real.joints != performer.joint_count())
+    throw Error(options.model + ": its skeleton has " + std::to_string(performer.joint_count()) + " joints, " + spec.take + "'s " +
+                std::to_string(real.joints) + "; was it trained on this take?");
+  const auto window = std::size_t(std::lround(kPatternWindowSeconds * fps)), hop = std::size_t(std::lround(kPatternHopSeconds * fps));
+  const PatternReference reference(spec, real, window, hop, options.model);
+  const std::vector<double> real_energy = metrics::motion_energy(real.view());
+
+  PatternFit fit{options, performer, {}, std::size_t(std::lround(double(options.mean_seconds) * fps)),
+                 std::size_t(std::lround(options.seconds * fps))};
+  if (fit.hold < fit.settle + window) throw Error("fit-motion-gain: --seconds must outlast the running mean (--mean-seconds) by a window");
+  fit.fitted.gain.mean_seconds = options.mean_seconds;
+  fit.fitted.gain.per_pattern.assign(std::size_t(patterns), std::vector<float>(std::size_t(file.model.dims.visible), 1.0f));
+  const auto speed_of = [](const PositionClip& clip) { return median(metrics::motion_energy(clip.view())); };
+  const auto distance_of = [&](const PositionClip& clip, int k) {
+    const auto windows = metrics::sliding_windows(0, clip.frames(), window, hop);
+    const Eigen::MatrixXd features = reference.normaliser.apply(metrics::window_pattern_features(clip.view(), windows));
+    return (features.rowwise() - reference.classifier.centroids().row(k)).rowwise().norm().mean();
+  };
+
+  std::vector<double> real_speed, speed_before, speed_after, distance_before, distance_after;
+  for (int k = 0; k < patterns; ++k) {
+    const PatternSegment& part = spec.segments[std::size_t(k)];
+    real_speed.push_back(median(std::vector<double>(real_energy.begin() + long(part.first), real_energy.begin() + long(part.first + part.frames - 1))));
+    const PositionClip ungained = fit.dance(k);
+    speed_before.push_back(speed_of(ungained));
+    distance_before.push_back(distance_of(ungained, k));
+  }
+  if (options.pattern_match == "speed") {
+    std::vector<double> speed = speed_before;
+    constexpr int kRounds = 4;
+    for (int round = 0; round < kRounds; ++round)
+      for (int k = 0; k < patterns; ++k) {
+        const float now = fit.fitted.gain.per_pattern[std::size_t(k)].front();
+        const double ratio = speed[std::size_t(k)] > 1e-9 ? real_speed[std::size_t(k)] / speed[std::size_t(k)] : options.max_gain;
+        fit.set_gain(k, float(std::clamp(double(now) * ratio, double(dance::MotionGain::kMinGain), double(options.max_gain))));
+        speed[std::size_t(k)] = speed_of(fit.dance(k));
+      }
+  } else {
+    // Gains from 0.5 to the cap in steps of 0.25.
+    for (int k = 0; k < patterns; ++k) {
+      float best_gain = 1;
+      double best = std::numeric_limits<double>::infinity();
+      for (float gain = 0.5f; gain <= options.max_gain + 1e-4f; gain += 0.25f) {
+        fit.set_gain(k, gain);
+        const double distance = distance_of(fit.dance(k), k);
+        if (distance < best) best = distance, best_gain = gain;
+      }
+      fit.set_gain(k, best_gain);
+    }
+  }
+  std::vector<float> gains;
+  for (int k = 0; k < patterns; ++k) {
+    gains.push_back(fit.fitted.gain.per_pattern[std::size_t(k)].front());
+    const PositionClip gained = fit.dance(k);
+    speed_after.push_back(speed_of(gained));
+    distance_after.push_back(distance_of(gained, k));
+  }
+  FittedGains& fitted = fit.fitted;
+  fitted.provenance = {{"take", spec.take}, {"patterns", patterns}, {"seconds_per_pattern", options.seconds}, {"max_gain", options.max_gain},
+                       {"pattern_match", options.pattern_match}, {"gain_per_pattern", gains}, {"real_speed_m_per_s", real_speed},
+                       {"speed_without_gain_m_per_s", speed_before}, {"speed_with_gain_m_per_s", speed_after},
+                       {"distance_to_own_part_without_gain", distance_before}, {"distance_to_own_part_with_gain", distance_after}};
+  fitted.summary = std::to_string(patterns) + " patterns of " + spec.take + ", matched by " + options.pattern_match + ":";
+  for (int k = 0; k < patterns; ++k) {
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "\n  pattern %d: gain %.2f; median joint speed %.3f -> %.3f m/s (real %.3f); distance to its real part %.1f -> %.1f", k + 1,
+                  double(gains[std::size_t(k)]), speed_before[std::size_t(k)], speed_after[std::size_t(k)], real_speed[std::size_t(k)],
+                  distance_before[std::size_t(k)], distance_after[std::size_t(k)]);
+    fitted.summary += line;
+  }
+  return fitted;
+}
+
+void run_fit_motion_gain(const FitMotionGainOptions& options) {
+  ModelFile file = load_model_file(options.model);
+  GenerationOptions generation = options.generation;
+  generation.no_fitted_gains = true;  // the model's own dance, as the smoothing shows it
+  generation.motion_gain = 1;
+  const std::unique_ptr<dance::Performer> performer = make_performer(file, options.model, generation);
+  const motion::MotionRepresentation& representation = performer->motion_block().representation;
+  if (Eigen::Index(representation.dimension()) != file.model.dims.visible)
+    throw Error(options.model + ": its representation and its FCRBM disagree on the dimensions");
+
+  const FittedGains fitted = file.model.dims.labels > 0 ? fit_on_patterns(options, *performer, file) : fit_on_songs(options, file, *performer);
+  dance::store_motion_gain(fitted.gain, file);
   // The gains hold for the smoothing they were fitted at: the model is stored with it.
   dance::store_output_smoothing(performer->output_smoothing(), file);
-  file.metadata.provenance["motion_gain_fit"] = {{"takes", takes.train.size()}, {"seconds_per_take", options.seconds},
-                                                 {"frames", generated.frames()}, {"max_gain", options.max_gain}};
+  file.metadata.provenance["motion_gain_fit"] = fitted.provenance;
   save_model_file(options.output, file);
 
-  // What was fitted: the spread, and the dimensions changed most either way.
-  const std::vector<std::string> names = representation.names();
-  std::vector<std::size_t> order(names.size());
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return fitted.per_dimension[a] < fitted.per_dimension[b]; });
-  std::fprintf(stderr, "fit-motion-gain: %ld frames of %zu training takes; gains %.2f (%s) to %.2f (%s), median %.2f\n",
-               generated.frames(), takes.train.size(), fitted.per_dimension[order.front()], names[order.front()].c_str(),
-               fitted.per_dimension[order.back()], names[order.back()].c_str(), fitted.per_dimension[order[order.size() / 2]]);
+  // What was fitted: for songs the spread, and the dimensions changed most either way; for
+  // patterns the summary already says each pattern's gain.
+  if (fitted.gain.per_pattern.empty()) {
+    const std::vector<float>& gains = fitted.gain.per_dimension;
+    const std::vector<std::string> names = representation.names();
+    std::vector<std::size_t> order(names.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gains[a] < gains[b]; });
+    std::fprintf(stderr, "fit-motion-gain: %s; gains %.2f (%s) to %.2f (%s), median %.2f\n", fitted.summary.c_str(), gains[order.front()],
+                 names[order.front()].c_str(), gains[order.back()], names[order.back()].c_str(), gains[order[order.size() / 2]]);
+  } else {
+    std::fprintf(stderr, "fit-motion-gain: %s\n", fitted.summary.c_str());
+  }
   std::fprintf(stderr, "fit-motion-gain: wrote %s\n", options.output.c_str());
 }
 
@@ -104,7 +251,7 @@ void register_fit_motion_gain(CLI::App& app) {
   command->add_option("-m,--model", options->model, "model file (.gnm)")->required();
   command->add_option("-o,--output", options->output, "model file to write, with the gains (.gnm)")->required();
   command->add_option("--only", options->only, "fit on these training takes only (folder names)");
-  command->add_option("--seconds", options->seconds, "seconds of each training take to dance and compare")
+  command->add_option("--seconds", options->seconds, "seconds of each training take to dance and compare (a pattern model: each pattern held)")
       ->check(CLI::Range(5.0, 3600.0))
       ->capture_default_str();
   command->add_option("--mean-seconds", options->mean_seconds, "time constant of the running mean the deviations are measured from")
@@ -112,6 +259,11 @@ void register_fit_motion_gain(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--max-gain", options->max_gain, "largest gain a dimension may get")
       ->check(CLI::Range(1.0, double(dance::MotionGain::kMaxGain)))
+      ->capture_default_str();
+  command->add_option("--pattern-match", options->pattern_match,
+                      "a pattern model's gain per pattern makes its dance: speed (as fast as the real part) or features "
+                      "(nearest to the real part's windows)")
+      ->check(CLI::IsMember({"speed", "features"}))
       ->capture_default_str();
   command->add_option("--gibbs", options->generation.gibbs, "Gibbs iterations per frame")->capture_default_str();
   command->add_option("--smoothing", options->generation.smoothing,

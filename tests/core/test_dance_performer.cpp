@@ -457,3 +457,42 @@ TEST_CASE("performer: a pattern model with a pattern clock is chosen by pattern,
   clocked.metadata.label_names = {"one", "two", "three", "four"};
   CHECK_THROWS_WITH_AS(dance::Performer(clocked, "bad.gnm"), "bad.gnm: label_names names 4 patterns, the model has 2", Error);
 }
+
+TEST_CASE("performer: a pattern model's gains per pattern follow the label held, and a music model refuses them") {
+  const int order = 4, patterns = 2;
+  const dance::TrainingSet set = dance::build_training_set({take("a", 60, 1.0)}, {}, order);
+  const auto dimension = std::size_t(set.motion_block.representation.dimension());
+  ModelFile plain;
+  plain.model = Fcrbm::initialised({int(dimension), 16, 12, 12, 12, order, 5, patterns}, 3, 0.5f);  // large weights: it moves
+  plain.model.params.L.setRandom();
+  plain.metadata.fps = 25;
+  plain.metadata.motion = set.motion;
+  plain.metadata.skeleton = dance::motion_block_to_json(set.motion_block);
+  ModelFile gained = plain;
+  dance::MotionGain settings;
+  settings.per_pattern = {std::vector<float>(dimension, 1.0f), std::vector<float>(dimension, 2.5f)};
+  dance::store_motion_gain(settings, gained);
+  dance::Performer without(plain, "plain.gnm"), with(gained, "gained.gnm");
+  CHECK(with.motion_gain().per_pattern.size() == 2);
+  // Pattern 0's gains are 1: the same dance. Pattern 1's are 2.5: another.
+  double apart0 = 0, apart1 = 0;
+  for (int t = 0; t < 50; ++t) {
+    const float* a = without.step_label(0);
+    const float* b = with.step_label(0);
+    for (int i = 0; i < 3 * without.joint_count(); ++i) apart0 = std::max(apart0, double(std::abs(a[i] - b[i])));
+  }
+  for (int t = 0; t < 50; ++t) {
+    const float* a = without.step_label(1);
+    const float* b = with.step_label(1);
+    for (int i = 0; i < 3 * without.joint_count(); ++i) apart1 = std::max(apart1, double(std::abs(a[i] - b[i])));
+  }
+  CHECK(apart0 < 1e-5);
+  CHECK(apart1 > 1e-3);
+
+  settings.per_pattern.push_back(std::vector<float>(dimension, 1.0f));
+  CHECK_THROWS_WITH_AS(with.set_motion_gain(settings), "performer: motion gains for 3 patterns, the model has 2", Error);
+  ModelFile music = model_for(set, order);
+  settings.per_pattern.pop_back();
+  CHECK_THROWS_WITH_AS(dance::Performer(music, "music.gnm").set_motion_gain(settings),
+                       doctest::Contains("motion gains per pattern need a pattern model"), Error);
+}

@@ -162,3 +162,72 @@ TEST_CASE("motion gain: the model header keeps the settings, reads their absence
   dance::store_motion_gain(dance::MotionGain{}, file);  // off: the entry goes
   CHECK_FALSE(file.metadata.provenance.contains("motion_gain"));
 }
+
+TEST_CASE("motion gain: per-pattern gains take the first pattern at once, then glide to the next over half a second") {
+  const double fps = 25;
+  dance::MotionGainStage stage;
+  stage.resize(2);
+  dance::MotionGain settings;
+  settings.mean_seconds = 2.0f;
+  settings.per_pattern = {{1.0f, 2.0f}, {3.0f, 0.5f}};
+  stage.configure(settings, fps);
+  // A still frame, then a step to 1 held: the mean after k frames of 1 is 1 - (1 - a)^k, and
+  // each dimension shows mean + gain (1 - mean).
+  const double a = 1 - std::exp(-1 / (fps * 2.0)), step = 1 - std::exp(-1 / (fps * dance::MotionGain::kPatternGlideSeconds));
+  const auto mean_after = [&](int k) { return 1 - std::pow(1 - a, k); };
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(2), one = Eigen::VectorXd::Ones(2);
+  stage.select_pattern(1);  // the first selection after configure: at once
+  stage.apply(still);
+  Eigen::VectorXd shown = stage.apply(one);
+  CHECK(shown[0] == doctest::Approx(mean_after(1) + 3.0 * (1 - mean_after(1))).epsilon(1e-12));
+  CHECK(shown[1] == doctest::Approx(mean_after(1) + 0.5 * (1 - mean_after(1))).epsilon(1e-12));
+
+  // Pattern 0 from now: each frame the gains move a glide step towards (1, 2), so the body does
+  // not jump by the whole change (2 times the deviation on dimension 0).
+  stage.select_pattern(0);
+  for (int n = 1; n <= 75; ++n) {
+    shown = stage.apply(one);
+    const double decay = std::pow(1 - step, n), m = mean_after(1 + n);
+    CHECK(shown[0] == doctest::Approx(m + (1.0 + (3.0 - 1.0) * decay) * (1 - m)).epsilon(1e-9));
+    CHECK(shown[1] == doctest::Approx(m + (2.0 + (0.5 - 2.0) * decay) * (1 - m)).epsilon(1e-9));
+  }
+  CHECK(std::pow(1 - step, 75) < 0.005);  // after 3 s, within 0.5% of the change
+
+  // After a reset the next selection is at once again.
+  stage.reset();
+  stage.select_pattern(1);
+  stage.apply(still);
+  shown = stage.apply(one);
+  CHECK(shown[0] == doctest::Approx(mean_after(1) + 3.0 * (1 - mean_after(1))).epsilon(1e-12));
+  CHECK_THROWS_WITH_AS(stage.select_pattern(2), doctest::Contains("pattern 2 has no motion gains (2 patterns have)"), Error);
+}
+
+TEST_CASE("motion gain: per-pattern gains are refused with the wrong count, out of range, or beside per-dimension gains") {
+  dance::MotionGainStage stage;
+  stage.resize(2);
+  dance::MotionGain settings;
+  settings.per_pattern = {{1.0f, 2.0f}, {1.0f}};
+  CHECK_THROWS_WITH_AS(stage.configure(settings, 25), doctest::Contains("pattern 1 has 1 motion gains for 2 dimensions"), Error);
+  settings.per_pattern = {{1.0f, 2.0f}, {1.0f, 0.1f}};
+  CHECK_THROWS_WITH_AS(stage.configure(settings, 25), doctest::Contains("the motion gain of pattern 1, dimension 1 must be in"), Error);
+  settings.per_pattern = {{1.0f, 2.0f}};
+  settings.per_dimension = {1.0f, 2.0f};
+  CHECK_THROWS_WITH_AS(stage.configure(settings, 25), doctest::Contains("per dimension and per pattern at once"), Error);
+}
+
+TEST_CASE("motion gain: the model header keeps per-pattern gains and refuses a malformed entry") {
+  ModelFile file;
+  file.model.dims.visible = 2;
+  dance::MotionGain settings;
+  settings.per_pattern = {{2.5f, 0.5f}, {1.0f, 3.0f}, {1.25f, 1.25f}};
+  dance::store_motion_gain(settings, file);
+  const dance::MotionGain back = dance::motion_gain_for(file, 2);
+  CHECK(back.enabled());
+  CHECK(back.per_dimension.empty());
+  CHECK(back.per_pattern == settings.per_pattern);
+  CHECK_THROWS_WITH_AS(dance::motion_gain_for(file, 3), doctest::Contains("pattern 0 has 2 motion gains for 3 dimensions"), Error);
+  file.metadata.provenance["motion_gain"]["per_pattern"] = {{2.5, 0.5}, 7};
+  CHECK_THROWS_WITH_AS(dance::motion_gain_for(file, 2), doctest::Contains("per_pattern[1] must be an array of numbers"), Error);
+  file.metadata.provenance["motion_gain"]["per_pattern"] = "loud";
+  CHECK_THROWS_WITH_AS(dance::motion_gain_for(file, 2), doctest::Contains("per_pattern must be an array of arrays of numbers"), Error);
+}

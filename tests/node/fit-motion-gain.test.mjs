@@ -1,7 +1,8 @@
 // `groovenet fit-motion-gain` writes the model it was given with one motion gain per dimension
-// and the smoothing it fitted at in the header, and its weights untouched; it refuses a pattern
-// model and a missing file, naming them. Needs the native CLI, the shipped models and the Tang
-// take DANCE_R_7 under ../shared/data; skipped, saying so, without them.
+// and the smoothing it fitted at in the header, and its weights untouched; a pattern model gets
+// one gain per pattern, fitted on its own take's parts; a missing file is refused, named. Needs
+// the native CLI, the shipped models and the Tang take DANCE_R_7 under ../shared/data; skipped,
+// saying so, without them.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
@@ -57,14 +58,49 @@ test('fit-motion-gain stores a gain per dimension and the smoothing it fitted at
   }
 });
 
-test('fit-motion-gain refuses a pattern model and a missing model, naming the file, and writes nothing', { skip }, () => {
+test('fit-motion-gain fits a pattern model one gain per pattern on its parts, and refuses --only for it', { skip }, () => {
+  const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-fit-gain-'));
+  try {
+    const patterns = path.join(models, 'tang-patterns-R_7.gnm');
+    const plain = path.join(dir, 'plain.gnm');
+    // The fit dances without the model's own gains, so the shipped model, which has them, is fitted afresh.
+    const out = path.join(dir, 'gained.gnm');
+    const run = spawnSync(nativeCli, ['fit-motion-gain', tang, '-m', patterns, '-o', out, '--seconds', '10'], { encoding: 'utf8' });
+    assert.equal(run.status, 0, run.stderr);
+    const h = header(out);
+    const parts = h.label_names.length;
+    assert.match(run.stderr, new RegExp(`${parts} patterns of DANCE_R_7, matched by speed`));
+    const perPattern = h.provenance.motion_gain.per_pattern;
+    assert.equal(perPattern.length, parts);
+    for (const gains of perPattern) {
+      assert.equal(gains.length, h.dims.visible);
+      assert.ok(gains.every((g) => g === gains[0]), 'one gain for every dimension of a pattern');
+      assert.ok(gains[0] >= 0.25 && gains[0] <= 3, `gain ${gains[0]} outside [0.25, 3]`);
+    }
+    const fit = h.provenance.motion_gain_fit;
+    assert.equal(fit.take, 'DANCE_R_7');
+    assert.equal(fit.real_speed_m_per_s.length, parts);
+    // Each pattern is danced nearer its real part's speed than without the gain, or held at the cap.
+    for (let k = 0; k < parts; k++) {
+      const real = fit.real_speed_m_per_s[k];
+      const before = Math.abs(Math.log(fit.speed_without_gain_m_per_s[k] / real));
+      const after = Math.abs(Math.log(fit.speed_with_gain_m_per_s[k] / real));
+      assert.ok(after <= before + 1e-9 || fit.gain_per_pattern[k] === 3, `pattern ${k + 1}: ${before} -> ${after}`);
+    }
+    assert.deepEqual(tensorBytes(out), tensorBytes(patterns));
+    const only = spawnSync(nativeCli, ['fit-motion-gain', tang, '-m', patterns, '-o', plain, '--only', 'DANCE_R_7'], { encoding: 'utf8' });
+    assert.notEqual(only.status, 0);
+    assert.match(only.stderr, /--only names training takes; a pattern model is fitted on its own take's parts/);
+    assert.ok(!existsSync(plain), 'no output after a refusal');
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('fit-motion-gain refuses a missing model, naming the file, and writes nothing', { skip }, () => {
   const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-fit-gain-'));
   try {
     const out = path.join(dir, 'never.gnm');
-    const patterns = path.join(models, 'tang-patterns-R_7.gnm');
-    const labels = fit(['-m', patterns, '-o', out]);
-    assert.notEqual(labels.status, 0);
-    assert.match(labels.stderr, /tang-patterns-R_7\.gnm: a pattern model dances to labels, not songs/);
     const missing = fit(['-m', path.join(dir, 'absent.gnm'), '-o', out]);
     assert.notEqual(missing.status, 0);
     assert.match(missing.stderr, /absent\.gnm/);
