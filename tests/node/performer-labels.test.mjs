@@ -51,3 +51,51 @@ test('label names that do not match the labels are refused with the core\'s mess
   assert.throws(() => new gn.Performer(labelModelFrom(shipped, { labels: 3, names: ['one', 'two'] }), 5, 1),
     /label_names names 2 labels, the model has 3/);
 });
+
+// model_file.cpp's layout: 16-byte preamble with the header's length at byte 12, then the header.
+function headerOf(bytes) {
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  return JSON.parse(new TextDecoder().decode(bytes.subarray(16, 16 + view.getUint32(12, true))));
+}
+
+// Median over frames of the mean joint speed (m/s), as metrics::motion_energy and the fit measure it.
+function medianJointSpeed(positions, joints, fps) {
+  const frames = positions.length / (3 * joints);
+  const speeds = [];
+  for (let t = 0; t + 1 < frames; ++t) {
+    let sum = 0;
+    for (let j = 0; j < joints; ++j) {
+      const a = 3 * (t * joints + j), b = a + 3 * joints;
+      sum += Math.hypot(positions[b] - positions[a], positions[b + 1] - positions[a + 1], positions[b + 2] - positions[a + 2]);
+    }
+    speeds.push((sum * fps) / joints);
+  }
+  speeds.sort((x, y) => x - y);
+  const mid = speeds.length >> 1;
+  return speeds.length % 2 ? speeds[mid] : 0.5 * (speeds[mid - 1] + speeds[mid]);
+}
+
+test('the shipped pattern model dances each part at the speed its gains were fitted for, as the native fit measured', () => {
+  const bytes = new Uint8Array(readFileSync(path.join(projectRoot, 'models', 'tang-patterns-R_7.gnm')));
+  const fit = headerOf(bytes).provenance.motion_gain_fit;
+  using(new gn.Performer(bytes, 30, 1), (performer) => {
+    assert.equal(performer.labelCount, fit.patterns);
+    const joints = performer.positionsView().length / 3;
+    // The fit holds each label from a fresh start for seconds_per_pattern and leaves out the
+    // running mean's first 2 s.
+    const hold = Math.round(fit.seconds_per_pattern * performer.fps), settle = Math.round(2 * performer.fps);
+    const speeds = [];
+    for (let label = 0; label < fit.patterns; ++label) {
+      const positions = stream(performer, label, hold).slice(3 * joints * settle);
+      assert.ok(positions.every(Number.isFinite));
+      speeds.push(medianJointSpeed(positions, joints, performer.fps));
+    }
+    for (let k = 0; k < fit.patterns; ++k) {
+      // Without the gains the parts move at speed_without_gain (0.19 / 0.50 / 0.40 m/s), far outside this.
+      assert.ok(Math.abs(speeds[k] / fit.speed_with_gain_m_per_s[k] - 1) < 0.05,
+        `part ${k + 1}: ${speeds[k].toFixed(3)} m/s here, ${fit.speed_with_gain_m_per_s[k].toFixed(3)} in the native fit`);
+      assert.ok(Math.abs(fit.speed_without_gain_m_per_s[k] / fit.speed_with_gain_m_per_s[k] - 1) > 0.1);
+    }
+    assert.ok(speeds[1] > 1.5 * speeds[0], 'the energetic part moves faster than the calm one');
+  });
+});
