@@ -27,7 +27,7 @@ struct MotionGain {
   // Empty, or for a pattern model one set of per-dimension gains per pattern (each like
   // per_dimension, which must then be empty), used while that pattern's label is held
   // (MotionGainStage::select_pattern). The patterns of a dance move at different speeds (R_7's
-  // parts at 0.26-0.75 m/s), and the model falls short of them by different factors: one set of
+  // three parts at 0.29-0.75 m/s), and the model falls short of them by different factors: one set of
   // gains for every pattern would move the calm ones too much or the energetic one too little.
   std::vector<std::vector<float>> per_pattern;
   static constexpr float kMinGain = 0.25f, kMaxGain = 4.0f, kMaxMeanSeconds = 60.0f;

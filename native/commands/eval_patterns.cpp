@@ -49,7 +49,10 @@ struct EvalPatternsOptions {
 std::string motion_gain_text(const dance::MotionGain& gain) {
   if (!gain.enabled()) return "no motion gain";
   if (!gain.per_pattern.empty()) return "motion gains fitted per pattern (fit-motion-gain)";
-  return gain.per_dimension.empty() ? "motion gain " + std::to_string(gain.gain) : "motion gains fitted per dimension";
+  if (!gain.per_dimension.empty()) return "motion gains fitted per dimension";
+  char text[32];
+  std::snprintf(text, sizeof text, "motion gain %.2f", double(gain.gain));
+  return text;
 }
 
 struct Run {

@@ -91,9 +91,10 @@ FittedGains fit_on_songs(const FitMotionGainOptions& options, const ModelFile& f
 }
 
 // A pattern model: one gain per pattern, the same for every dimension. Matching each dimension's
-// deviation, as for songs, sets every gain of every part at the cap (R_7: 3 on all 48 dimensions
-// of all four parts): this model's dance is smaller and quicker than the real one, so what it
-// lacks is not one factor of its deviations. Two criteria instead, each on the dance holding the
+// deviation, as for songs, sets nearly every gain of every part at the cap (R_7 in four parts:
+// 2.85-3 on all 48 dimensions, the calm parts then danced at 1.3-2.4 times their real speed):
+// this model's dance is smaller and quicker than the real one, so what it lacks is not one factor
+// of its deviations. Two criteria instead, each on the dance holding the
 // pattern's label from a fresh start for --seconds, leaving out the running mean's settling:
 //   speed     (the default) the gain at which the median joint speed matches the real part's,
 //             refined a few times (the speed is not linear in the gain: the mean and the floor
@@ -104,7 +105,6 @@ FittedGains fit_on_songs(const FitMotionGainOptions& options, const ModelFile& f
 //             classifies by the same measure, so its held accuracy after this fit is not
 //             independent of it.
 struct PatternFit {
-  const FitMotionGainOptions& options;
   dance::Performer& performer;
   FittedGains fitted;
   std::size_t settle = 0, hold = 0;
@@ -143,7 +143,7 @@ FittedGains fit_on_patterns(const FitMotionGainOptions& options, dance::Performe
   const PatternReference reference(spec, real, window, hop, options.model);
   const std::vector<double> real_energy = metrics::motion_energy(real.view());
 
-  PatternFit fit{options, performer, {}, std::size_t(std::lround(double(options.mean_seconds) * fps)),
+  PatternFit fit{performer, {}, std::size_t(std::lround(double(options.mean_seconds) * fps)),
                  std::size_t(std::lround(options.seconds * fps))};
   if (fit.hold < fit.settle + window) throw Error("fit-motion-gain: --seconds must outlast the running mean (--mean-seconds) by a window");
   fit.fitted.gain.mean_seconds = options.mean_seconds;
