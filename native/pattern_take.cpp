@@ -3,8 +3,10 @@
 #include "audio/descriptor_config.hpp"
 #include "console_progress.hpp"
 #include "dance/pattern_clock.hpp"
+#include "metrics/motion_quality.hpp"
 #include "motion/kinematics.hpp"
 #include "util/error.hpp"
+#include "util/median.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -78,6 +80,27 @@ PositionClip take_positions(const dance::DanceTake& take, double units_per_metre
   for (Eigen::Index t = 0; t < p.cols(); ++t)
     for (Eigen::Index i = 0; i < p.rows(); ++i) clip.xyz[std::size_t(t * p.rows() + i)] = float(p(i, t) / units_per_metre);
   return clip;
+}
+
+PositionClip pattern_take_positions(const std::string& data, const PatternSpec& spec, const dance::Performer& performer,
+                                    const std::string& cache, const std::string& source) {
+  const LoadedTakes loaded = load_pattern_take(data, spec.take, cache);
+  PositionClip real = take_positions(loaded.train.front(), performer.motion_block().units_per_metre, performer.fps());
+  if (real.joints != performer.joint_count())
+    throw Error(source + ": its skeleton has " + std::to_string(performer.joint_count()) + " joints, " + spec.take + "'s " +
+                std::to_string(real.joints) + "; was it trained on this take?");
+  return real;
+}
+
+std::vector<double> part_median_speeds(const PositionClip& take, const PatternSpec& spec) {
+  const std::vector<double> energy = metrics::motion_energy(take.view());  // frame t to t + 1
+  std::vector<double> speeds;
+  for (const PatternSegment& part : spec.segments) {
+    if (part.first + part.frames > take.frames())
+      throw Error(spec.take + ": part '" + part.name + "' ends after the take's " + std::to_string(take.frames()) + " frames");
+    speeds.push_back(median(std::vector<double>(energy.begin() + long(part.first), energy.begin() + long(part.first + part.frames - 1))));
+  }
+  return speeds;
 }
 
 namespace {

@@ -2,6 +2,7 @@
 // The pattern experiment's data (train_patterns.cpp, eval_patterns.cpp): one Tang take cut into
 // labelled contiguous parts, and the description of those parts that a pattern model stores in
 // its header (provenance "patterns", and one name per label in "label_names").
+#include "dance/performer.hpp"
 #include "metrics/kinetic_features.hpp"
 #include "metrics/patterns.hpp"
 #include "model/model_file.hpp"
@@ -43,6 +44,16 @@ struct PositionClip {
   metrics::JointPositions view() const { return {xyz.data(), frames(), joints, fps}; }
 };
 PositionClip take_positions(const dance::DanceTake& take, double units_per_metre, double fps);
+
+// The model's take (spec.take) loaded as load_pattern_take does, in metres at the model's frame
+// rate: what eval-patterns and fit-motion-gain set a pattern model's dance against. Throws
+// groovenet::Error naming `source` when the take's skeleton has other joints than the model's.
+PositionClip pattern_take_positions(const std::string& data, const PatternSpec& spec, const dance::Performer& performer,
+                                    const std::string& cache, const std::string& source);
+
+// Each part's median joint speed (metrics::motion_energy, m/s) over its frames of `take`.
+// Throws groovenet::Error when a part lies outside it.
+std::vector<double> part_median_speeds(const PositionClip& take, const PatternSpec& spec);
 
 // The windows eval-patterns classifies, and that fit-motion-gain fits a pattern model's gains on.
 constexpr double kPatternWindowSeconds = 2.0, kPatternHopSeconds = 0.5;

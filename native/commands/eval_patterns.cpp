@@ -110,13 +110,7 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
   for (const PatternSegment& s : spec.segments) names.push_back(s.name);
 
   // The real parts, windowed, and the classifier built on them.
-  const LoadedTakes loaded = load_pattern_take(options.data, spec.take, options.no_cache ? "" : options.cache);
-  const dance::DanceTake& take = loaded.train.front();
-  const PositionClip real = take_positions(take, performer.motion_block().units_per_metre, fps);
-  if (real.joints != performer.joint_count()) {
-    throw Error(options.model + ": its skeleton has " + std::to_string(performer.joint_count()) + " joints, " + spec.take + "'s " +
-                std::to_string(real.joints) + "; was it trained on this take?");
-  }
+  const PositionClip real = pattern_take_positions(options.data, spec, performer, options.no_cache ? "" : options.cache, options.model);
   const auto window = std::size_t(std::lround(options.window_s * fps)), hop = std::max<std::size_t>(1, std::size_t(std::lround(options.hop_s * fps)));
   const auto confirm = std::size_t(std::lround(options.confirm_s * fps));
   const PatternReference reference(spec, real, window, hop, options.model);
@@ -138,14 +132,10 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
     real_distance += (classifier.centroids().rowwise() - real_features.row(i)).rowwise().norm().minCoeff();
   real_distance /= double(real_features.rows());
 
-  // Motion energy per frame (metrics::motion_energy: frame t to t + 1), gathered per label.
-  const std::vector<double> real_energy = metrics::motion_energy(real.view());
-  std::vector<std::vector<double>> real_energy_of(static_cast<std::size_t>(labels)),
-      generated_energy_of(static_cast<std::size_t>(labels));
-  for (int k = 0; k < labels; ++k) {
-    const PatternSegment& s = spec.segments[std::size_t(k)];
-    for (std::size_t t = s.first; t + 1 < s.first + s.frames && t < real_energy.size(); ++t) real_energy_of[std::size_t(k)].push_back(real_energy[t]);
-  }
+  // Motion energy per frame (metrics::motion_energy: frame t to t + 1): the real parts' medians,
+  // and the generated frames gathered per label held.
+  const std::vector<double> real_energy_median = part_median_speeds(real, spec);
+  std::vector<std::vector<double>> generated_energy_of(static_cast<std::size_t>(labels));
 
   // The model dances the schedules.
   std::vector<int> forward(static_cast<std::size_t>(labels)), reverse;
@@ -224,12 +214,11 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
   std::printf("  switch latency over all orders: %d changes, %zu confirmed, %d never; median %.2f s, mean %.2f s (window %.1f s, confirm %.1f s)\n",
               all_changes, all_latency.size(), all_never, median(all_latency), mean_latency, options.window_s, options.confirm_s);
   std::printf("  distance to the nearest centroid (z-scored features): real windows %.2f\n", real_distance);
-  std::vector<double> real_energy_median, generated_energy_median;
+  std::vector<double> generated_energy_median;
   std::printf("  motion energy, median joint speed (m/s), real part / generated while its label is held:");
   for (int k = 0; k < labels; ++k) {
-    real_energy_median.push_back(median(real_energy_of[std::size_t(k)]));
     generated_energy_median.push_back(median(generated_energy_of[std::size_t(k)]));
-    std::printf("%s %d: %.3f / %.3f", k ? "," : "", k + 1, real_energy_median.back(), generated_energy_median.back());
+    std::printf("%s %d: %.3f / %.3f", k ? "," : "", k + 1, real_energy_median[std::size_t(k)], generated_energy_median.back());
   }
   std::printf("\n");
 

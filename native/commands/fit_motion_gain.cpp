@@ -133,15 +133,10 @@ FittedGains fit_on_patterns(const FitMotionGainOptions& options, dance::Performe
   if (int(spec.segments.size()) != patterns)
     throw Error(options.model + ": " + std::to_string(spec.segments.size()) + " parts described, " + std::to_string(patterns) +
                 " patterns in the model");
-  const LoadedTakes loaded = load_pattern_take(options.data, spec.take, options.no_cache ? "" : options.cache);
   const double fps = performer.fps();
-  const PositionClip real = take_positions(loaded.train.front(), performer.motion_block().units_per_metre, fps);
-  if (real.joints != performer.joint_count())
-    throw Error(options.model + ": its skeleton has " + std::to_string(performer.joint_count()) + " joints, " + spec.take + "'s " +
-                std::to_string(real.joints) + "; was it trained on this take?");
+  const PositionClip real = pattern_take_positions(options.data, spec, performer, options.no_cache ? "" : options.cache, options.model);
   const auto window = std::size_t(std::lround(kPatternWindowSeconds * fps)), hop = std::size_t(std::lround(kPatternHopSeconds * fps));
   const PatternReference reference(spec, real, window, hop, options.model);
-  const std::vector<double> real_energy = metrics::motion_energy(real.view());
 
   PatternFit fit{performer, {}, std::size_t(std::lround(double(options.mean_seconds) * fps)),
                  std::size_t(std::lround(options.seconds * fps))};
@@ -155,10 +150,9 @@ FittedGains fit_on_patterns(const FitMotionGainOptions& options, dance::Performe
     return (features.rowwise() - reference.classifier.centroids().row(k)).rowwise().norm().mean();
   };
 
-  std::vector<double> real_speed, speed_before, speed_after, distance_before, distance_after;
+  const std::vector<double> real_speed = part_median_speeds(real, spec);
+  std::vector<double> speed_before, speed_after, distance_before, distance_after;
   for (int k = 0; k < patterns; ++k) {
-    const PatternSegment& part = spec.segments[std::size_t(k)];
-    real_speed.push_back(median(std::vector<double>(real_energy.begin() + long(part.first), real_energy.begin() + long(part.first + part.frames - 1))));
     const PositionClip ungained = fit.dance(k);
     speed_before.push_back(speed_of(ungained));
     distance_before.push_back(distance_of(ungained, k));

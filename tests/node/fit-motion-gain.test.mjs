@@ -18,6 +18,16 @@ const shipped = path.join(models, 'tang-beat-clock.gnm');
 const skip = !existsSync(nativeCli) ? `no native CLI at ${nativeCli}`
   : !existsSync(path.join(tang, 'DANCE_R_7')) ? `no Tang take DANCE_R_7 under ${tang}` : false;
 
+// Runs body(dir) in a fresh scratch folder, removed afterwards whatever happens.
+function inScratch(body) {
+  const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-fit-gain-'));
+  try {
+    body(dir);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+}
+
 function fit(args) {
   const run = spawnSync(nativeCli, ['fit-motion-gain', tang, '--only', 'DANCE_R_7', '--seconds', '10', ...args], { encoding: 'utf8' });
   return { status: run.status, stderr: run.stderr };
@@ -34,78 +44,63 @@ function tensorBytes(file) {
   return bytes.subarray(Math.ceil((16 + bytes.readUInt32LE(12)) / 64) * 64);
 }
 
-test('fit-motion-gain stores a gain per dimension and the smoothing it fitted at, and keeps the weights', { skip }, () => {
-  const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-fit-gain-'));
-  try {
-    const out = path.join(dir, 'gained.gnm');
-    const run = fit(['-m', shipped, '-o', out, '--max-gain', '2.5', '--smoothing', '0.4', '--smoothing-order', '3']);
-    assert.equal(run.status, 0, run.stderr);
-    assert.match(run.stderr, /frames of 1 training takes; gains/);
-    const h = header(out);
-    const gains = h.provenance.motion_gain.per_dimension;
+test('fit-motion-gain stores a gain per dimension and the smoothing it fitted at, and keeps the weights', { skip }, () => inScratch((dir) => {
+  const out = path.join(dir, 'gained.gnm');
+  const run = fit(['-m', shipped, '-o', out, '--max-gain', '2.5', '--smoothing', '0.4', '--smoothing-order', '3']);
+  assert.equal(run.status, 0, run.stderr);
+  assert.match(run.stderr, /frames of 1 training takes; gains/);
+  const h = header(out);
+  const gains = h.provenance.motion_gain.per_dimension;
+  assert.equal(gains.length, h.dims.visible);
+  for (const g of gains) assert.ok(g >= 0.25 && g <= 2.5, `gain ${g} outside [0.25, 2.5]`);
+  assert.ok(gains.some((g) => g > 1), 'the model moves less than the dancer somewhere');
+  assert.equal(h.provenance.motion_gain.gain, 1);
+  assert.equal(h.provenance.motion_gain.mean_seconds, 2);
+  assert.ok(Math.abs(h.provenance.output_smoothing - 0.4) < 1e-6);
+  assert.equal(h.provenance.output_smoothing_order, 3);
+  assert.equal(h.provenance.motion_gain_fit.takes, 1);
+  assert.deepEqual(tensorBytes(out), tensorBytes(shipped));
+  assert.equal(spawnSync(nativeCli, ['model-info', out], { encoding: 'utf8' }).status, 0);
+}));
+
+test('fit-motion-gain fits a pattern model one gain per pattern on its parts, and refuses --only for it', { skip }, () => inScratch((dir) => {
+  const patterns = path.join(models, 'tang-patterns-R_7.gnm');
+  const plain = path.join(dir, 'plain.gnm');
+  // The fit dances without the model's own gains, so the shipped model, which has them, is fitted afresh.
+  const out = path.join(dir, 'gained.gnm');
+  const run = spawnSync(nativeCli, ['fit-motion-gain', tang, '-m', patterns, '-o', out, '--seconds', '10'], { encoding: 'utf8' });
+  assert.equal(run.status, 0, run.stderr);
+  const h = header(out);
+  const parts = h.label_names.length;
+  assert.match(run.stderr, new RegExp(`${parts} patterns of DANCE_R_7, matched by speed`));
+  const perPattern = h.provenance.motion_gain.per_pattern;
+  assert.equal(perPattern.length, parts);
+  for (const gains of perPattern) {
     assert.equal(gains.length, h.dims.visible);
-    for (const g of gains) assert.ok(g >= 0.25 && g <= 2.5, `gain ${g} outside [0.25, 2.5]`);
-    assert.ok(gains.some((g) => g > 1), 'the model moves less than the dancer somewhere');
-    assert.equal(h.provenance.motion_gain.gain, 1);
-    assert.equal(h.provenance.motion_gain.mean_seconds, 2);
-    assert.ok(Math.abs(h.provenance.output_smoothing - 0.4) < 1e-6);
-    assert.equal(h.provenance.output_smoothing_order, 3);
-    assert.equal(h.provenance.motion_gain_fit.takes, 1);
-    assert.deepEqual(tensorBytes(out), tensorBytes(shipped));
-    assert.equal(spawnSync(nativeCli, ['model-info', out], { encoding: 'utf8' }).status, 0);
-  } finally {
-    rmSync(dir, { recursive: true, force: true });
+    assert.ok(gains.every((g) => g === gains[0]), 'one gain for every dimension of a pattern');
+    assert.ok(gains[0] >= 0.25 && gains[0] <= 3, `gain ${gains[0]} outside [0.25, 3]`);
   }
-});
+  const fit = h.provenance.motion_gain_fit;
+  assert.equal(fit.take, 'DANCE_R_7');
+  assert.equal(fit.real_speed_m_per_s.length, parts);
+  // Each pattern is danced nearer its real part's speed than without the gain, or held at the cap.
+  for (let k = 0; k < parts; k++) {
+    const real = fit.real_speed_m_per_s[k];
+    const before = Math.abs(Math.log(fit.speed_without_gain_m_per_s[k] / real));
+    const after = Math.abs(Math.log(fit.speed_with_gain_m_per_s[k] / real));
+    assert.ok(after <= before + 1e-9 || fit.gain_per_pattern[k] === 3, `pattern ${k + 1}: ${before} -> ${after}`);
+  }
+  assert.deepEqual(tensorBytes(out), tensorBytes(patterns));
+  const only = spawnSync(nativeCli, ['fit-motion-gain', tang, '-m', patterns, '-o', plain, '--only', 'DANCE_R_7'], { encoding: 'utf8' });
+  assert.notEqual(only.status, 0);
+  assert.match(only.stderr, /--only names training takes; a pattern model is fitted on its own take's parts/);
+  assert.ok(!existsSync(plain), 'no output after a refusal');
+}));
 
-test('fit-motion-gain fits a pattern model one gain per pattern on its parts, and refuses --only for it', { skip }, () => {
-  const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-fit-gain-'));
-  try {
-    const patterns = path.join(models, 'tang-patterns-R_7.gnm');
-    const plain = path.join(dir, 'plain.gnm');
-    // The fit dances without the model's own gains, so the shipped model, which has them, is fitted afresh.
-    const out = path.join(dir, 'gained.gnm');
-    const run = spawnSync(nativeCli, ['fit-motion-gain', tang, '-m', patterns, '-o', out, '--seconds', '10'], { encoding: 'utf8' });
-    assert.equal(run.status, 0, run.stderr);
-    const h = header(out);
-    const parts = h.label_names.length;
-    assert.match(run.stderr, new RegExp(`${parts} patterns of DANCE_R_7, matched by speed`));
-    const perPattern = h.provenance.motion_gain.per_pattern;
-    assert.equal(perPattern.length, parts);
-    for (const gains of perPattern) {
-      assert.equal(gains.length, h.dims.visible);
-      assert.ok(gains.every((g) => g === gains[0]), 'one gain for every dimension of a pattern');
-      assert.ok(gains[0] >= 0.25 && gains[0] <= 3, `gain ${gains[0]} outside [0.25, 3]`);
-    }
-    const fit = h.provenance.motion_gain_fit;
-    assert.equal(fit.take, 'DANCE_R_7');
-    assert.equal(fit.real_speed_m_per_s.length, parts);
-    // Each pattern is danced nearer its real part's speed than without the gain, or held at the cap.
-    for (let k = 0; k < parts; k++) {
-      const real = fit.real_speed_m_per_s[k];
-      const before = Math.abs(Math.log(fit.speed_without_gain_m_per_s[k] / real));
-      const after = Math.abs(Math.log(fit.speed_with_gain_m_per_s[k] / real));
-      assert.ok(after <= before + 1e-9 || fit.gain_per_pattern[k] === 3, `pattern ${k + 1}: ${before} -> ${after}`);
-    }
-    assert.deepEqual(tensorBytes(out), tensorBytes(patterns));
-    const only = spawnSync(nativeCli, ['fit-motion-gain', tang, '-m', patterns, '-o', plain, '--only', 'DANCE_R_7'], { encoding: 'utf8' });
-    assert.notEqual(only.status, 0);
-    assert.match(only.stderr, /--only names training takes; a pattern model is fitted on its own take's parts/);
-    assert.ok(!existsSync(plain), 'no output after a refusal');
-  } finally {
-    rmSync(dir, { recursive: true, force: true });
-  }
-});
-
-test('fit-motion-gain refuses a missing model, naming the file, and writes nothing', { skip }, () => {
-  const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-fit-gain-'));
-  try {
-    const out = path.join(dir, 'never.gnm');
-    const missing = fit(['-m', path.join(dir, 'absent.gnm'), '-o', out]);
-    assert.notEqual(missing.status, 0);
-    assert.match(missing.stderr, /absent\.gnm/);
-    assert.ok(!existsSync(out), 'no output after a refusal');
-  } finally {
-    rmSync(dir, { recursive: true, force: true });
-  }
-});
+test('fit-motion-gain refuses a missing model, naming the file, and writes nothing', { skip }, () => inScratch((dir) => {
+  const out = path.join(dir, 'never.gnm');
+  const missing = fit(['-m', path.join(dir, 'absent.gnm'), '-o', out]);
+  assert.notEqual(missing.status, 0);
+  assert.match(missing.stderr, /absent\.gnm/);
+  assert.ok(!existsSync(out), 'no output after a refusal');
+}));
