@@ -98,28 +98,33 @@ std::vector<Table> tables(const EvaluationReport& report) {
                       {{"real motion, its own song", std::to_string(c.own_matches) + " / " + std::to_string(c.takes), fixed(c.own_beat_align, 3)},
                        {"real motion, another take's song", std::to_string(c.other_matches) + " / " + std::to_string(c.takes), fixed(c.other_beat_align, 3)}}});
 
-  Table tempo{"Tempo following when the song is played faster or slower (peak rule: the motion's dominant period within 3% of the "
-              "unchanged one / factor; whole autocorrelation: the motion's fitted tempo ratio within 3% of the factor)",
-              {"song", "tempo factor", "music period (s)", "changed", "motion period (s)", "changed", "expected", "follows (peak rule)",
-               "motion tempo ratio (fit r)", "follows (whole autocorrelation)"},
-              {}};
-  int follows = 0, ratio_follows = 0, changes = 0;
-  for (const SongReport& song : report.songs) {
-    const double motion = song.conditions.at("model").motion_period.period_s;
-    for (const TempoChange& c : song.tempo_changes) {
-      const bool ok = follows_tempo(c.motion_period_s, motion, c.factor);
-      const bool ratio_ok = c.motion_ratio > 0 && std::abs(c.motion_ratio - c.factor) <= 0.03 * c.factor;
-      follows += ok ? 1 : 0;
-      ratio_follows += ratio_ok ? 1 : 0;
-      ++changes;
-      tempo.rows.push_back({song.name, fixed(c.factor, 2), fixed(song.music_period_s, 3), fixed(c.music_period_s, 3), fixed(motion, 3),
-                            fixed(c.motion_period_s, 3), fixed(motion / c.factor, 3), ok ? "yes" : "no",
-                            fixed(c.motion_ratio, 3) + " (" + fixed(c.motion_ratio_fit, 2) + ")", ratio_ok ? "yes" : "no"});
+  const auto tempo_table = [&](const std::string& title, bool control) {
+    Table tempo{title, {"song", "tempo factor", "music period (s)", "changed", "motion period (s)", "changed", "expected", "follows (peak rule)",
+                        "motion tempo ratio (fit r)", "follows (whole autocorrelation)"},
+                {}};
+    for (const SongReport& song : report.songs) {
+      const double motion = song.conditions.at("model").motion_period.period_s;
+      for (const TempoChange& c : control ? song.control_changes : song.tempo_changes) {
+        tempo.rows.push_back({song.name, fixed(c.factor, 2), fixed(song.music_period_s, 3), fixed(c.music_period_s, 3), fixed(motion, 3),
+                              fixed(c.motion_period_s, 3), fixed(motion / c.factor, 3),
+                              follows_tempo(c.motion_period_s, motion, c.factor) ? "yes" : "no",
+                              fixed(c.motion_ratio, 3) + " (" + fixed(c.motion_ratio_fit, 2) + ")",
+                              ratio_follows_tempo(c.motion_ratio, c.factor) ? "yes" : "no"});
+      }
     }
-  }
-  tempo.title += ": peak rule " + std::to_string(follows) + " of " + std::to_string(changes) + ", whole autocorrelation " +
-                 std::to_string(ratio_follows) + " of " + std::to_string(changes);
-  out.push_back(tempo);
+    const TempoFollowing counts = tempo_following(report, control);
+    tempo.title += ": peak rule " + std::to_string(counts.peak_rule) + " of " + std::to_string(counts.changes) + ", whole autocorrelation " +
+                   std::to_string(counts.whole_autocorrelation) + " of " + std::to_string(counts.changes);
+    out.push_back(tempo);
+  };
+  tempo_table("Tempo following when the song is played faster or slower (peak rule: the motion's dominant period within 3% of the "
+              "unchanged one / factor; whole autocorrelation: the motion's fitted tempo ratio within 3% of the factor)",
+              false);
+  if (report.control_stretch > 0)
+    tempo_table("Control of that test: the same with the song ±" + fixed(100 * report.control_stretch, 0) +
+                    "% faster or slower, nearly the same dance and within 3% even unchanged, so a miss here is the dominant peak "
+                    "jumping between near-equal peaks, not the dance failing to follow",
+                true);
 
   // The beat clock's own tempo, for a model that has one: whether a miss is the clock's or the dance's.
   Table clock{"Beat clock of the model's context: its median period against the music's (match: within 5% of 1/2, 1 or 2 times)",
@@ -206,7 +211,8 @@ std::string header(const EvaluationReport& report) {
                      : report.foot_cleanup.turns == dance::TurnHold::two_feet ? " holding turns on two feet"
                                                                               : "")
               : std::string()) + "; clips of up to " +
-         fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + fixed(100 * report.stretch, 0) + "%.\n\n";
+         fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + fixed(100 * report.stretch, 0) + "%" +
+         (report.control_stretch > 0 ? " (control ±" + fixed(100 * report.control_stretch, 0) + "%)" : std::string()) + ".\n\n";
 }
 }  // namespace
 
@@ -219,6 +225,24 @@ const std::vector<std::string>& evaluation_conditions() {
 bool follows_tempo(double changed_period, double unchanged_period, double factor, double tolerance) {
   if (!(changed_period > 0) || !(unchanged_period > 0) || !(factor > 0)) return false;
   return std::abs(changed_period * factor / unchanged_period - 1.0) <= tolerance;
+}
+
+bool ratio_follows_tempo(double motion_ratio, double factor, double tolerance) {
+  return motion_ratio > 0 && factor > 0 && std::abs(motion_ratio - factor) <= tolerance * factor;
+}
+
+TempoFollowing tempo_following(const EvaluationReport& report, bool control) {
+  TempoFollowing counts;
+  for (const SongReport& song : report.songs) {
+    const auto model = song.conditions.find("model");
+    const double motion = model == song.conditions.end() ? 0.0 : model->second.motion_period.period_s;
+    for (const TempoChange& c : control ? song.control_changes : song.tempo_changes) {
+      ++counts.changes;
+      counts.peak_rule += follows_tempo(c.motion_period_s, motion, c.factor) ? 1 : 0;
+      counts.whole_autocorrelation += ratio_follows_tempo(c.motion_ratio, c.factor) ? 1 : 0;
+    }
+  }
+  return counts;
 }
 
 std::string evaluation_summary_markdown(const EvaluationReport& report) {
@@ -236,7 +260,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
             {"motion_gain", report.motion_gain.gain}, {"motion_gain_seconds", report.motion_gain.mean_seconds},
             {"motion_gain_per_dimension", report.motion_gain.per_dimension},
             {"foot_cleanup", {{"contact_height_m", report.foot_cleanup.contact_height}, {"turns", dance::turn_hold_name(report.foot_cleanup.turns)}}}, {"seconds", report.seconds},
-            {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"real_foot_skating_m_per_s", report.real_foot_skating},
+            {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"control_stretch", report.control_stretch}, {"real_foot_skating_m_per_s", report.real_foot_skating},
             {"real_jerk_m_per_s3", report.real_jerk}, {"real_median_energy_m_per_s", report.real_median_energy},
             {"real_diversity", report.real_diversity},
             {"calibration", {{"takes", report.calibration.takes}, {"own_song_tempo_matches", report.calibration.own_matches},
@@ -250,10 +274,16 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
                             {"longest_freeze_s", song.long_run.longest_freeze_s}, {"median_energy_m_per_s", song.long_run_energy_median},
                             {"stable", song.long_run.stable()}}}};
     for (const auto& [name, m] : song.conditions) s["conditions"][name] = clip_json(m);
-    for (const TempoChange& c : song.tempo_changes)
-      s["tempo_changes"].push_back({{"factor", c.factor}, {"music_period_s", c.music_period_s}, {"motion_period_s", c.motion_period_s},
-                                    {"motion_tempo_ratio", c.motion_ratio}, {"motion_tempo_ratio_fit", c.motion_ratio_fit},
-                                     {"clock_period_s", c.clock_period_s}});
+    const auto changes_json = [](const std::vector<TempoChange>& changes) {
+      json out = json::array();
+      for (const TempoChange& c : changes)
+        out.push_back({{"factor", c.factor}, {"music_period_s", c.music_period_s}, {"motion_period_s", c.motion_period_s},
+                       {"motion_tempo_ratio", c.motion_ratio}, {"motion_tempo_ratio_fit", c.motion_ratio_fit},
+                       {"clock_period_s", c.clock_period_s}});
+      return out;
+    };
+    s["tempo_changes"] = changes_json(song.tempo_changes);
+    s["control_tempo_changes"] = changes_json(song.control_changes);
     j["songs"].push_back(s);
   }
   for (const DistributionRow& row : report.distributions)

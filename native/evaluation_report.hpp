@@ -31,6 +31,9 @@ struct SongReport {
   double long_run_energy_median = 0;
   double clock_period_s = 0;  // median period of the model's beat clock on the song (0: none)
   std::vector<TempoChange> tempo_changes;
+  // The same test with a change too small to move a dance that follows (EvaluationReport::
+  // control_stretch): a miss there is the dominant peak jumping, not the dance.
+  std::vector<TempoChange> control_changes;
   std::vector<ChartSeries> autocorrelations;
 };
 
@@ -49,6 +52,12 @@ struct TempoCalibration {
 struct EvaluationReport {
   std::string model;
   double fps = 0, seconds = 0, long_seconds = 0, stretch = 0;
+  // The control of the tempo-following test (0: none). A dance to a song 1% faster is nearly
+  // the same dance, and within 3% of the unchanged period even if it did not follow at all, so
+  // the peak rule can miss there only where the motion's autocorrelation has near-equal peaks
+  // and a small change of the input moves the highest to another one. That many misses at
+  // +-10% are the measurement's, not the dance's.
+  double control_stretch = 0;
   int gibbs = 0;
   dance::OutputSmoothing smoothing;
   dance::MotionGain motion_gain;
@@ -64,6 +73,15 @@ struct EvaluationReport {
 const std::vector<std::string>& evaluation_conditions();
 // A period that follows a tempo change: within 3% of the unchanged period / factor.
 bool follows_tempo(double changed_period, double unchanged_period, double factor, double tolerance = 0.03);
+// A tempo ratio fitted over the whole autocorrelation (metrics::tempo_ratio) that follows a
+// tempo change: within 3% of the factor.
+bool ratio_follows_tempo(double motion_ratio, double factor, double tolerance = 0.03);
+
+// How many of the report's tempo changes (the control's, with `control`) the dance follows.
+struct TempoFollowing {
+  int changes = 0, peak_rule = 0, whole_autocorrelation = 0;
+};
+TempoFollowing tempo_following(const EvaluationReport& report, bool control = false);
 
 std::string evaluation_summary_markdown(const EvaluationReport& report);
 // Writes report.md, report.json and report.html under folder (created), each atomically.

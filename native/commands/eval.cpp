@@ -41,7 +41,7 @@ using metrics::JointPositions;
 struct EvalOptions {
   std::string data, model, output;
   std::vector<std::string> songs;  // extra audio files
-  double seconds = 120, long_seconds = 600, stretch = 0.10, window_s = 10.0;
+  double seconds = 120, long_seconds = 600, stretch = 0.10, control_stretch = 0.01, window_s = 10.0;
   GenerationOptions generation;
   std::string cache = default_cache_folder();
   bool no_cache = false;
@@ -207,6 +207,7 @@ void run_eval(const EvalOptions& options) {
   report.seconds = options.seconds;
   report.long_seconds = options.long_seconds;
   report.stretch = options.stretch;
+  report.control_stretch = options.control_stretch;
   report.calibration = calibration;
   Eigen::MatrixXd model_windows, other_windows, zero_windows;
   auto append_rows = [](Eigen::MatrixXd& all, const Eigen::MatrixXd& rows) {
@@ -275,9 +276,8 @@ void run_eval(const EvalOptions& options) {
       row.long_run_energy_median = energy[energy.size() / 2];
     }
 
-    // Tempo following: the same song faster and slower.
-    for (const double factor : {1.0 + options.stretch, 1.0 - options.stretch}) {
-      if (options.stretch <= 0) break;
+    // Tempo following: the same song faster and slower, and the control (evaluation_report.hpp).
+    const auto tempo_change = [&](double factor) {
       const Song stretched = make_song(song.name, change_tempo(song.audio, song.sample_rate, factor), song.sample_rate, config);
       const Clip dance = perform(performer, clip_frames(stretched), looped(stretched));
       TempoChange change;
@@ -289,8 +289,13 @@ void run_eval(const EvalOptions& options) {
           metrics::tempo_ratio(model_envelope, metrics::kinematic_envelope(dance.view()), fps, metrics::kMinPeriodS, metrics::kMaxPeriodS);
       change.motion_ratio = ratio.ratio;
       change.motion_ratio_fit = ratio.correlation;
-      row.tempo_changes.push_back(change);
-    }
+      return change;
+    };
+    if (options.stretch > 0)
+      for (const double factor : {1.0 + options.stretch, 1.0 - options.stretch}) row.tempo_changes.push_back(tempo_change(factor));
+    if (options.control_stretch > 0)
+      for (const double factor : {1.0 + options.control_stretch, 1.0 - options.control_stretch})
+        row.control_changes.push_back(tempo_change(factor));
     report.songs.push_back(std::move(row));
   }
 
@@ -335,7 +340,14 @@ void register_eval(CLI::App& app) {
   command->add_option("--song", options->songs, "more songs to evaluate on (audio files)");
   command->add_option("--seconds", options->seconds, "clip length per song and condition, seconds")->capture_default_str();
   command->add_option("--long-seconds", options->long_seconds, "length of the stability run per song, seconds (0: none)")->capture_default_str();
-  command->add_option("--stretch", options->stretch, "tempo change for the tempo-following test (0.1 = +-10%; 0: none)")->capture_default_str();
+  command->add_option("--stretch", options->stretch, "tempo change for the tempo-following test (0.1 = +-10%; 0: none)")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
+  command->add_option("--control-stretch", options->control_stretch,
+                      "tempo change of the test's control, too small to matter (0.01 = +-1%; 0: none): a miss there is the "
+                      "measurement's, not the dance's")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
   command->add_option("--window", options->window_s, "window of the kinetic features for FID_k, seconds")->capture_default_str();
   add_generation_options(*command, options->generation);
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes and descriptors")->capture_default_str();

@@ -1,0 +1,111 @@
+// The tempo-following tables of `groovenet eval`: the test at +-10% and its control at +-1% are
+// counted by the same rules (the peak rule and the whole autocorrelation), each in its own table,
+// and the JSON report keeps both sets of changes.
+#include "evaluation_report.hpp"
+#include "text_files.hpp"
+
+#include <doctest/doctest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+using namespace groovenet;
+using namespace groovenet::cli;
+namespace fs = std::filesystem;
+
+namespace {
+TempoChange change(double factor, double motion_period_s, double motion_ratio) {
+  TempoChange c;
+  c.factor = factor;
+  c.music_period_s = 0.5 / factor;
+  c.motion_period_s = motion_period_s;
+  c.motion_ratio = motion_ratio;
+  c.motion_ratio_fit = 0.9;
+  return c;
+}
+
+SongReport song(const std::string& name, double motion_period_s) {
+  SongReport s;
+  s.name = name;
+  s.music_period_s = 0.5;
+  s.conditions["model"].motion_period.period_s = motion_period_s;
+  return s;
+}
+
+// Two songs whose dances are at 1.0 s and 2.0 s. At +-10%: A follows at 1.1 by both rules; at
+// 0.9 its peak jumps to the bar (2.2 s) while its whole autocorrelation follows; B follows at 1.1
+// and misses at 0.9 by both. The control: A's peak jumps at 0.99 (0.5 s), the rest follow.
+EvaluationReport report_with_control(double control_stretch) {
+  EvaluationReport report;
+  report.model = "m.gnm";
+  report.fps = 25;
+  report.stretch = 0.1;
+  report.control_stretch = control_stretch;
+  SongReport a = song("A", 1.0);
+  a.tempo_changes = {change(1.1, 1.0 / 1.1, 1.1), change(0.9, 2.2, 0.905)};
+  a.control_changes = {change(1.01, 0.99, 1.01), change(0.99, 0.5, 0.99)};
+  SongReport b = song("B", 2.0);
+  b.tempo_changes = {change(1.1, 1.83, 1.09), change(0.9, 2.0, 1.0)};
+  b.control_changes = {change(1.01, 1.985, 1.012), change(0.99, 2.01, 0.992)};
+  report.songs = {a, b};
+  return report;
+}
+}  // namespace
+
+TEST_CASE("the tempo-following rules count a follow within 3 percent of the changed tempo") {
+  CHECK(follows_tempo(1.0 / 1.1, 1.0, 1.1));
+  CHECK(follows_tempo(1.0 / 1.1 * 1.029, 1.0, 1.1));
+  CHECK_FALSE(follows_tempo(1.0 / 1.1 * 1.031, 1.0, 1.1));
+  CHECK_FALSE(follows_tempo(0.0, 1.0, 1.1));  // no peak found
+  CHECK(ratio_follows_tempo(0.9 * 1.029, 0.9));
+  CHECK_FALSE(ratio_follows_tempo(0.9 * 1.031, 0.9));
+  CHECK_FALSE(ratio_follows_tempo(0.0, 1.0));  // no fit
+}
+
+TEST_CASE("the test and its control are counted apart by both rules") {
+  const EvaluationReport report = report_with_control(0.01);
+  const TempoFollowing test = tempo_following(report);
+  CHECK(test.changes == 4);
+  CHECK(test.peak_rule == 2);
+  CHECK(test.whole_autocorrelation == 3);
+  const TempoFollowing control = tempo_following(report, true);
+  CHECK(control.changes == 4);
+  CHECK(control.peak_rule == 3);
+  CHECK(control.whole_autocorrelation == 4);
+}
+
+TEST_CASE("the report shows the control in its own table, and only when it was run") {
+  const std::string with = evaluation_summary_markdown(report_with_control(0.01));
+  CHECK(with.find("tempo changes of ±10% (control ±1%).") != std::string::npos);
+  CHECK(with.find("within 3% of the factor): peak rule 2 of 4, whole autocorrelation 3 of 4") != std::string::npos);
+  const std::size_t control = with.find("### Control of that test: the same with the song ±1% faster or slower");
+  REQUIRE(control != std::string::npos);
+  CHECK(with.find("not the dance failing to follow: peak rule 3 of 4, whole autocorrelation 4 of 4", control) != std::string::npos);
+  // A's jump at 0.99 is a row of the control's table: expected 1.010 s, found 0.500 s.
+  CHECK(with.find("| A | 0.99 | 0.500 | 0.505 | 1.000 | 0.500 | 1.010 | no | 0.990 (0.90) | yes |", control) != std::string::npos);
+
+  const std::string without = evaluation_summary_markdown(report_with_control(0.0));
+  CHECK(without.find("Control of that test") == std::string::npos);
+  CHECK(without.find("(control") == std::string::npos);
+}
+
+TEST_CASE("the JSON report keeps the control's changes beside the test's") {
+  char pattern[] = "/tmp/groovenet-eval-report-XXXXXX";
+  REQUIRE(mkdtemp(pattern) != nullptr);
+  const fs::path folder(pattern);
+  write_evaluation_report(folder.string(), report_with_control(0.01));
+  const nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  CHECK(j["stretch"].get<double>() == doctest::Approx(0.1));
+  CHECK(j["control_stretch"].get<double>() == doctest::Approx(0.01));
+  REQUIRE(j["songs"].size() == 2);
+  const nlohmann::json& a = j["songs"][0];
+  REQUIRE(a["tempo_changes"].size() == 2);
+  REQUIRE(a["control_tempo_changes"].size() == 2);
+  CHECK(a["control_tempo_changes"][1]["factor"].get<double>() == doctest::Approx(0.99));
+  CHECK(a["control_tempo_changes"][1]["motion_period_s"].get<double>() == doctest::Approx(0.5));
+  CHECK(a["tempo_changes"][1]["motion_period_s"].get<double>() == doctest::Approx(2.2));
+  fs::remove_all(folder);
+}
