@@ -2,7 +2,8 @@
 // Chromium through playwright-core. Collects every console error and uncaught page error.
 import { spawn } from 'node:child_process';
 import { once } from 'node:events';
-import { readFileSync, readdirSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -84,6 +85,25 @@ export async function startSession() {
 }
 
 // Waits until the page plays `name` (its status says so) and the model has stepped `frames` times.
+// startSession() with a scratch folder for the test's own files (songs, models), named
+// groovenet-<name>-*: close() removes it after the browser and the server are gone, and a session
+// that fails to start removes it at once.
+export async function startScratchSession(name) {
+  const scratch = mkdtempSync(path.join(tmpdir(), `groovenet-${name}-`));
+  const removeScratch = () => rmSync(scratch, { recursive: true, force: true });
+  let session;
+  try {
+    session = await startSession();
+  } catch (error) {
+    removeScratch();
+    throw error;
+  }
+  return {
+    ...session, scratch,
+    async close() { try { await session.close(); } finally { removeScratch(); } },
+  };
+}
+
 export async function waitForDance(page, name, frames, timeout = 30000) {
   await page.waitForFunction((n) => window.grooveNetDebug.state().status.startsWith(`Playing ${n}`), name, { timeout });
   await page.waitForFunction((n) => window.grooveNetDebug.danceFrames() >= n, frames, { timeout });

@@ -4,26 +4,21 @@
 // to first danced frame <= 1 s. (The size budget of the site is a node test: site-size.test.mjs.)
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { existsSync } from 'node:fs';
 import path from 'node:path';
-import { median, startSession, waitForDance } from './browser.mjs';
+import { median, startScratchSession, waitForDance } from './browser.mjs';
 import { songSample, writeWav } from './wav.mjs';
 
 const realSong = '/usr/share/games/etr/music/race1-jt.ogg';  // 3 min of Ogg Vorbis (extremetuxracer-data)
 let session, page, errors, scratch, generated;
 
 before(async () => {
-  scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-budgets-'));
+  session = await startScratchSession('budgets');
+  ({ page, errors, scratch } = session);
   generated = writeWav(path.join(scratch, 'generated-30s.wav'), { seconds: 30, sample: songSample(5) });
-  session = await startSession();
-  ({ page, errors } = session);
 });
 
-after(async () => {
-  await session?.close();
-  rmSync(scratch, { recursive: true, force: true });
-});
+after(() => session?.close());
 
 const debug = (name, ...args) => page.evaluate(([n, a]) => window.grooveNetDebug[n](...a), [name, args]);
 

@@ -5,10 +5,9 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { existsSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
-import { startSession } from './browser.mjs';
+import { startScratchSession } from './browser.mjs';
 
 const songs = ['/usr/share/games/etr/music/race1-jt.ogg', '/usr/share/games/etr/music/freezingpoint.ogg'];
 const nativeCli = path.join(process.env.GROOVENET_NATIVE_BUILD_DIR ?? 'build/native', 'bin', 'groovenet');
@@ -18,15 +17,11 @@ const skip = missing ? `${missing} is missing: install extremetuxracer-data (scr
 let session, page, errors, scratch;
 
 before(async () => {
-  scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-dance-'));
-  session = await startSession();
-  ({ page, errors } = session);
+  session = await startScratchSession('dance');
+  ({ page, errors, scratch } = session);
 });
 
-after(async () => {
-  await session?.close();
-  rmSync(scratch, { recursive: true, force: true });
-});
+after(() => session?.close());
 
 const debug = (name, ...args) => page.evaluate(([n, a]) => window.grooveNetDebug[n](...a), [name, args]);
 

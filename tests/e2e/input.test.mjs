@@ -4,23 +4,21 @@
 // stops drawing (the longest gap between animation frames is measured), and a song dances after.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, rmSync, statSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { statSync } from 'node:fs';
 import path from 'node:path';
-import { startSession, waitForDance } from './browser.mjs';
+import { startScratchSession, waitForDance } from './browser.mjs';
 import { songSample, writeWav } from './wav.mjs';
 
 let session, page, errors, scratch;
 const files = {};
 
 before(async () => {
-  scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-input-'));
+  session = await startScratchSession('input');
+  ({ page, errors, scratch } = session);
   files.silent = writeWav(path.join(scratch, 'silence.wav'), { seconds: 5 });
   files.oneSecond = writeWav(path.join(scratch, 'one-second.wav'), { seconds: 1, sample: songSample(1) });
   files.hour = writeWav(path.join(scratch, 'one-hour.wav'), { seconds: 3600, rate: 8000, sample: (t) => 0.3 * Math.sin(2 * Math.PI * 220 * t) });
   for (const seed of [2, 3, 4]) files[`song${seed}`] = writeWav(path.join(scratch, `song-${seed}.wav`), { seconds: 8, sample: songSample(seed) });
-  session = await startSession();
-  ({ page, errors } = session);
   // The longest wait between two animation frames since the last reset: a frozen page shows here.
   await page.evaluate(() => {
     window.frameGaps = { max: 0, last: performance.now() };
@@ -29,10 +27,7 @@ before(async () => {
   });
 });
 
-after(async () => {
-  await session?.close();
-  rmSync(scratch, { recursive: true, force: true });
-});
+after(() => session?.close());
 
 const state = () => page.evaluate(() => window.grooveNetDebug.state());
 const resetGaps = () => page.evaluate(() => { window.frameGaps.max = 0; window.frameGaps.last = performance.now(); });

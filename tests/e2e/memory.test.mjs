@@ -5,26 +5,20 @@
 // instances live in the renderer). It prints them and asserts no steady growth.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { browserRssMb, startSession, waitForDance } from './browser.mjs';
+import { browserRssMb, startScratchSession, waitForDance } from './browser.mjs';
 import { songSample, writeWav } from './wav.mjs';
 
 let session, page, errors, scratch, cdp;
 
 before(async () => {
-  scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-memory-'));
-  session = await startSession();
-  ({ page, errors } = session);
+  session = await startScratchSession('memory');
+  ({ page, errors, scratch } = session);
   cdp = await session.context.newCDPSession(page);
   await cdp.send('Performance.enable');
 });
 
-after(async () => {
-  await session?.close();
-  rmSync(scratch, { recursive: true, force: true });
-});
+after(() => session?.close());
 
 test('ten songs in a row: JS heap, WASM memory and browser memory stay steady', async () => {
   const rows = [];

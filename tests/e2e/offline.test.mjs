@@ -4,25 +4,19 @@
 // dances to a second song with the network cut and the server gone, and reloads offline.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { startSession, waitForDance } from './browser.mjs';
+import { startScratchSession, waitForDance } from './browser.mjs';
 import { songSample, writeWav } from './wav.mjs';
 
 let session, page, errors, scratch, songs;
 
 before(async () => {
-  scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-offline-'));
+  session = await startScratchSession('offline');
+  ({ page, errors, scratch } = session);
   songs = [1, 2].map((k) => writeWav(path.join(scratch, `private-song-${k}.wav`), { seconds: 6, sample: songSample(k + 6) }));
-  session = await startSession();
-  ({ page, errors } = session);
 });
 
-after(async () => {
-  await session?.close();
-  rmSync(scratch, { recursive: true, force: true });
-});
+after(() => session?.close());
 
 test('the page says that the music never leaves the machine', async () => {
   assert.match(await page.textContent('#privacy'), /Your music never leaves this machine/);

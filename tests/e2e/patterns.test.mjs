@@ -5,11 +5,10 @@
 // pose stream.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { readFileSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { startSession, waitForDance } from './browser.mjs';
+import { startScratchSession, waitForDance } from './browser.mjs';
 import { labelModelFrom } from '../node/label-model.mjs';
 import { songSample, writeWav } from './wav.mjs';
 
@@ -19,21 +18,17 @@ const shipped = path.join(root, 'models', 'tang-interim-small.gnm');
 let session, page, errors, scratch, named, unnamed, song;
 
 before(async () => {
-  scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-patterns-'));
+  session = await startScratchSession('patterns');
+  ({ page, errors, scratch } = session);
   const bytes = new Uint8Array(readFileSync(shipped));
   named = path.join(scratch, 'ballroom-patterns.gnm');
   writeFileSync(named, labelModelFrom(bytes, { labels: 3, names: ['cha-cha', 'rumba', 'waltz'] }));
   unnamed = path.join(scratch, 'four-patterns.gnm');
   writeFileSync(unnamed, labelModelFrom(bytes, { labels: 4, seed: 11 }));
   song = writeWav(path.join(scratch, 'generated-song.wav'), { seconds: 12, sample: songSample(3) });
-  session = await startSession();
-  ({ page, errors } = session);
 });
 
-after(async () => {
-  await session?.close();
-  rmSync(scratch, { recursive: true, force: true });
-});
+after(() => session?.close());
 
 const debug = (name, ...args) => page.evaluate(([n, a]) => window.grooveNetDebug[n](...a), [name, args]);
 const buttons = () => page.$$eval('#patterns button', (list) => list.map((b) => ({ text: b.textContent, pressed: b.getAttribute('aria-pressed') })));

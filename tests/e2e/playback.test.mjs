@@ -2,10 +2,9 @@
 // the browser cannot decode gets a clear message, and the page goes on working after it.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { existsSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
-import { startSession } from './browser.mjs';
+import { startScratchSession } from './browser.mjs';
 
 // Free music from Debian's extremetuxracer-data (scripts/setup installs it), read in place.
 const song = '/usr/share/games/etr/music/race1-jt.ogg';
@@ -14,15 +13,11 @@ const skip = existsSync(song) ? false : `${song} is missing: install extremetuxr
 let session, page, errors, scratch;
 
 before(async () => {
-  scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-e2e-'));
-  session = await startSession();
-  ({ page, errors } = session);
+  session = await startScratchSession('playback');
+  ({ page, errors, scratch } = session);
 });
 
-after(async () => {
-  await session?.close();
-  rmSync(scratch, { recursive: true, force: true });
-});
+after(() => session?.close());
 
 const state = () => page.evaluate(() => window.grooveNetDebug.state());
 
