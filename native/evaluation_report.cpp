@@ -25,6 +25,12 @@ std::string fixed(double value, int digits) {
   return buffer;
 }
 
+// A tempo change in percent: whole percents as they are (10), finer ones to a tenth (0.5).
+std::string percent(double fraction) {
+  const double value = 100 * fraction;
+  return fixed(value, std::abs(value - std::round(value)) < 1e-9 ? 0 : 1);
+}
+
 std::string markdown(const Table& table) {
   std::string out = "### " + table.title + "\n\n|";
   for (const auto& h : table.header) out += " " + h + " |";
@@ -121,7 +127,7 @@ std::vector<Table> tables(const EvaluationReport& report) {
               "unchanged one / factor; whole autocorrelation: the motion's fitted tempo ratio within 3% of the factor)",
               false);
   if (report.control_stretch > 0)
-    tempo_table("Control of that test: the same with the song ±" + fixed(100 * report.control_stretch, 0) +
+    tempo_table("Control of that test: the same with the song ±" + percent(report.control_stretch) +
                     "% faster or slower, nearly the same dance and within 3% even unchanged, so a miss here is the dominant peak "
                     "jumping between near-equal peaks, not the dance failing to follow",
                 true);
@@ -211,8 +217,8 @@ std::string header(const EvaluationReport& report) {
                      : report.foot_cleanup.turns == dance::TurnHold::two_feet ? " holding turns on two feet"
                                                                               : "")
               : std::string()) + "; clips of up to " +
-         fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + fixed(100 * report.stretch, 0) + "%" +
-         (report.control_stretch > 0 ? " (control ±" + fixed(100 * report.control_stretch, 0) + "%)" : std::string()) + ".\n\n";
+         fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + percent(report.stretch) + "%" +
+         (report.control_stretch > 0 ? " (control ±" + percent(report.control_stretch) + "%)" : std::string()) + ".\n\n";
 }
 }  // namespace
 

@@ -87,6 +87,9 @@ TEST_CASE("the report shows the control in its own table, and only when it was r
   // A's jump at 0.99 is a row of the control's table: expected 1.010 s, found 0.500 s.
   CHECK(with.find("| A | 0.99 | 0.500 | 0.505 | 1.000 | 0.500 | 1.010 | no | 0.990 (0.90) | yes |", control) != std::string::npos);
 
+  // A change finer than a whole percent is named to a tenth.
+  CHECK(evaluation_summary_markdown(report_with_control(0.005)).find("tempo changes of ±10% (control ±0.5%).") != std::string::npos);
+
   const std::string without = evaluation_summary_markdown(report_with_control(0.0));
   CHECK(without.find("Control of that test") == std::string::npos);
   CHECK(without.find("(control") == std::string::npos);
