@@ -2,6 +2,7 @@
 
 #include "motion/kinematics.hpp"
 #include "util/error.hpp"
+#include "util/median.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Geometry>
@@ -113,13 +114,6 @@ void direct_frames(const Locators& l, Eigen::Matrix3d* F) {
     const Eigen::Vector3d secondary = s.secondary_a == kParentX ? parent_x : Eigen::Vector3d(l.at[s.secondary_a] - l.at[s.secondary_b]);
     F[j] = frame_from(primary, secondary, parent_x);
   }
-}
-
-double median(std::vector<double>& values) {
-  if (values.empty()) return 0;
-  const std::size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(mid), values.end());
-  return values[mid];
 }
 
 const char* const kRootChannels[] = {"Xposition", "Yposition", "Zposition", "Zrotation", "Xrotation", "Yrotation"};
@@ -259,9 +253,9 @@ motion::Skeleton make_skeleton(FrameStatistics& st, const std::vector<Eigen::Qua
     const int p = joint.parent;
     Eigen::Vector3d offset;
     if (kSpecs[p].primary_to == s.locator) {
-      offset = Eigen::Vector3d(0, median(st.lengths[j]), 0);  // along the bone, the median length
+      offset = Eigen::Vector3d(0, upper_median(st.lengths[j], 0.0), 0);  // along the bone, the median length
     } else {
-      for (int a = 0; a < 3; ++a) offset[a] = median(st.samples[a][j]);
+      for (int a = 0; a < 3; ++a) offset[a] = upper_median(st.samples[a][j], 0.0);
     }
     joint.offset = correction[p].conjugate() * offset;  // into the corrected frame G_p = F_p K_p
   }

@@ -1,5 +1,7 @@
 #include "metrics/motion_quality.hpp"
 
+#include "util/median.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -72,8 +74,7 @@ StabilityReference stability_reference(const std::vector<JointPositions>& real_c
     }
   }
   if (energies.empty()) throw Error("stability reference: no real clips");
-  std::nth_element(energies.begin(), energies.begin() + energies.size() / 2, energies.end());
-  reference.median_energy = energies[energies.size() / 2];
+  reference.median_energy = upper_median(std::move(energies));
   return reference;
 }
 

@@ -10,6 +10,7 @@
 #include "model/model_file.hpp"
 #include "model_io.hpp"
 #include "util/error.hpp"
+#include "util/median.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -41,11 +42,6 @@ struct BenchOptions {
 float history_value(int d, int n) { return 0.5f * std::sin(0.37f * float(d) + 0.11f * float(n)); }
 float context_value(int k, int t) { return std::sin(0.1f * float(t) + 0.5f * float(k)); }
 
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  return values[values.size() / 2];
-}
-
 // Wall-clock and CPU time: on a shared machine the CPU time (std::clock, this process) is the
 // fairer figure for a single-threaded loop; both are printed.
 struct Timing {
@@ -74,7 +70,7 @@ Timing time_frames(D& dancer, const FcrbmDims& dims, int frames, int rounds, Eig
     if (r > 0) per_frame.push_back(elapsed.count() / frames);
     if (r > 0) per_frame_cpu.push_back(cpu / frames);
   }
-  return {median(per_frame), median(per_frame_cpu)};
+  return {upper_median(per_frame), upper_median(per_frame_cpu)};
 }
 
 double time_training(const Fcrbm& source, int batches, int threads, std::uint32_t seed) {

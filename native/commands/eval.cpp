@@ -25,6 +25,7 @@
 #include "tang_takes.hpp"
 #include "time_stretch.hpp"
 #include "util/error.hpp"
+#include "util/median.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -78,8 +79,7 @@ Clip perform(dance::Performer& performer, std::size_t frames, const std::functio
     if (performer.beat_clock()) clock_periods.push_back(performer.beat_clock()->period_seconds());
   }
   if (!clock_periods.empty()) {
-    std::nth_element(clock_periods.begin(), clock_periods.begin() + std::ptrdiff_t(clock_periods.size() / 2), clock_periods.end());
-    clip.clock_period_s = clock_periods[clock_periods.size() / 2];
+    clip.clock_period_s = upper_median(std::move(clock_periods));
   }
   return clip;
 }
@@ -271,9 +271,7 @@ void run_eval(const EvalOptions& options) {
     if (options.long_seconds > 0) {
       const Clip long_run = perform(performer, std::size_t(std::lround(options.long_seconds * fps)), looped(song));
       row.long_run = metrics::stability(long_run.view(), reference);
-      std::vector<double> energy = metrics::motion_energy(long_run.view());
-      std::nth_element(energy.begin(), energy.begin() + std::ptrdiff_t(energy.size() / 2), energy.end());
-      row.long_run_energy_median = energy[energy.size() / 2];
+      row.long_run_energy_median = upper_median(metrics::motion_energy(long_run.view()));
     }
 
     // Tempo following: the same song faster and slower, and the control (evaluation_report.hpp).

@@ -30,6 +30,7 @@
 #include "tang_take_cache.hpp"
 #include "text_files.hpp"
 #include "util/error.hpp"
+#include "util/median.hpp"
 #include "util/version.hpp"
 
 #include <algorithm>
@@ -148,8 +149,7 @@ void run_train_patterns(const TrainPatternsOptions& options) {
       periods.push_back(clock.period_seconds());
       bins[t] = dance::phase_bin(clock.phase(), options.phase_bins);
     }
-    std::nth_element(periods.begin(), periods.begin() + std::ptrdiff_t(periods.size() / 2), periods.end());
-    pattern_clock.period_s = periods[periods.size() / 2];
+    pattern_clock.period_s = upper_median(std::move(periods));
     std::fprintf(stderr, "train-patterns: pattern clock, %d phase bins of a %.3f s beat (the median of the song's beat clock)\n",
                  options.phase_bins, pattern_clock.period_s);
   }
