@@ -106,21 +106,24 @@ std::vector<Table> tables(const EvaluationReport& report) {
 
   const auto tempo_table = [&](const std::string& title, bool control) {
     Table tempo{title, {"song", "tempo factor", "music period (s)", "changed", "motion period (s)", "changed", "expected", "follows (peak rule)",
-                        "motion tempo ratio (fit r)", "follows (whole autocorrelation)"},
+                        "motion tempo ratio (fit r)", "follows (whole autocorrelation)", "the unchanged dance takes the music's period"},
                 {}};
     for (const SongReport& song : report.songs) {
-      const double motion = song.conditions.at("model").motion_period.period_s;
+      const metrics::ClipMetrics& model = song.conditions.at("model");
+      const double motion = model.motion_period.period_s;
       for (const TempoChange& c : control ? song.control_changes : song.tempo_changes) {
         tempo.rows.push_back({song.name, fixed(c.factor, 2), fixed(song.music_period_s, 3), fixed(c.music_period_s, 3), fixed(motion, 3),
                               fixed(c.motion_period_s, 3), fixed(motion / c.factor, 3),
                               follows_tempo(c.motion_period_s, motion, c.factor) ? "yes" : "no",
                               fixed(c.motion_ratio, 3) + " (" + fixed(c.motion_ratio_fit, 2) + ")",
-                              ratio_follows_tempo(c.motion_ratio, c.factor) ? "yes" : "no"});
+                              ratio_follows_tempo(c.motion_ratio, c.factor) ? "yes" : "no", model.tempo_match ? "yes" : "no"});
       }
     }
     const TempoFollowing counts = tempo_following(report, control);
     tempo.title += ": peak rule " + std::to_string(counts.peak_rule) + " of " + std::to_string(counts.changes) + ", whole autocorrelation " +
-                   std::to_string(counts.whole_autocorrelation) + " of " + std::to_string(counts.changes);
+                   std::to_string(counts.whole_autocorrelation) + " of " + std::to_string(counts.changes) +
+                   "; on the songs whose unchanged dance takes the music's period, peak rule " + std::to_string(counts.matched_peak_rule) +
+                   " of " + std::to_string(counts.matched_changes);
     out.push_back(tempo);
   };
   tempo_table("Tempo following when the song is played faster or slower (peak rule: the motion's dominant period within 3% of the "
@@ -241,11 +244,16 @@ TempoFollowing tempo_following(const EvaluationReport& report, bool control) {
   TempoFollowing counts;
   for (const SongReport& song : report.songs) {
     const auto model = song.conditions.find("model");
-    const double motion = model == song.conditions.end() ? 0.0 : model->second.motion_period.period_s;
+    const bool found = model != song.conditions.end();
+    const double motion = found ? model->second.motion_period.period_s : 0.0;
+    const bool matched = found && model->second.tempo_match;
     for (const TempoChange& c : control ? song.control_changes : song.tempo_changes) {
+      const bool follows = follows_tempo(c.motion_period_s, motion, c.factor);
       ++counts.changes;
-      counts.peak_rule += follows_tempo(c.motion_period_s, motion, c.factor) ? 1 : 0;
+      counts.peak_rule += follows ? 1 : 0;
       counts.whole_autocorrelation += ratio_follows_tempo(c.motion_ratio, c.factor) ? 1 : 0;
+      counts.matched_changes += matched ? 1 : 0;
+      counts.matched_peak_rule += matched && follows ? 1 : 0;
     }
   }
   return counts;

@@ -77,9 +77,13 @@ bool follows_tempo(double changed_period, double unchanged_period, double factor
 // tempo change: within 3% of the factor.
 bool ratio_follows_tempo(double motion_ratio, double factor, double tolerance = 0.03);
 
-// How many of the report's tempo changes (the control's, with `control`) the dance follows.
+// How many of the report's tempo changes (the control's, with `control`) the dance follows; and
+// of those on songs whose unchanged dance takes the music's period (ClipMetrics::tempo_match),
+// how many by the peak rule. A dance with a period of its own has no stable dominant peak to
+// follow, and the peak rule's misses gather there.
 struct TempoFollowing {
   int changes = 0, peak_rule = 0, whole_autocorrelation = 0;
+  int matched_changes = 0, matched_peak_rule = 0;
 };
 TempoFollowing tempo_following(const EvaluationReport& report, bool control = false);
 

@@ -27,27 +27,29 @@ TempoChange change(double factor, double motion_period_s, double motion_ratio) {
   return c;
 }
 
-SongReport song(const std::string& name, double motion_period_s) {
+SongReport song(const std::string& name, double motion_period_s, bool takes_music_period) {
   SongReport s;
   s.name = name;
   s.music_period_s = 0.5;
   s.conditions["model"].motion_period.period_s = motion_period_s;
+  s.conditions["model"].tempo_match = takes_music_period;
   return s;
 }
 
-// Two songs whose dances are at 1.0 s and 2.0 s. At +-10%: A follows at 1.1 by both rules; at
-// 0.9 its peak jumps to the bar (2.2 s) while its whole autocorrelation follows; B follows at 1.1
-// and misses at 0.9 by both. The control: A's peak jumps at 0.99 (0.5 s), the rest follow.
+// Two songs whose dances are at 1.0 s and 2.0 s; only B's takes the music's period. At +-10%: A
+// follows at 1.1 by both rules; at 0.9 its peak jumps to the bar (2.2 s) while its whole
+// autocorrelation follows; B follows at 1.1 and misses at 0.9 by both. The control: A's peak
+// jumps at 0.99 (0.5 s), the rest follow.
 EvaluationReport report_with_control(double control_stretch) {
   EvaluationReport report;
   report.model = "m.gnm";
   report.fps = 25;
   report.stretch = 0.1;
   report.control_stretch = control_stretch;
-  SongReport a = song("A", 1.0);
+  SongReport a = song("A", 1.0, false);
   a.tempo_changes = {change(1.1, 1.0 / 1.1, 1.1), change(0.9, 2.2, 0.905)};
   a.control_changes = {change(1.01, 0.99, 1.01), change(0.99, 0.5, 0.99)};
-  SongReport b = song("B", 2.0);
+  SongReport b = song("B", 2.0, true);
   b.tempo_changes = {change(1.1, 1.83, 1.09), change(0.9, 2.0, 1.0)};
   b.control_changes = {change(1.01, 1.985, 1.012), change(0.99, 2.01, 0.992)};
   report.songs = {a, b};
@@ -71,21 +73,27 @@ TEST_CASE("the test and its control are counted apart by both rules") {
   CHECK(test.changes == 4);
   CHECK(test.peak_rule == 2);
   CHECK(test.whole_autocorrelation == 3);
+  CHECK(test.matched_changes == 2);  // B's
+  CHECK(test.matched_peak_rule == 1);
   const TempoFollowing control = tempo_following(report, true);
   CHECK(control.changes == 4);
   CHECK(control.peak_rule == 3);
   CHECK(control.whole_autocorrelation == 4);
+  CHECK(control.matched_changes == 2);
+  CHECK(control.matched_peak_rule == 2);
 }
 
 TEST_CASE("the report shows the control in its own table, and only when it was run") {
   const std::string with = evaluation_summary_markdown(report_with_control(0.01));
   CHECK(with.find("tempo changes of ±10% (control ±1%).") != std::string::npos);
-  CHECK(with.find("within 3% of the factor): peak rule 2 of 4, whole autocorrelation 3 of 4") != std::string::npos);
+  CHECK(with.find("within 3% of the factor): peak rule 2 of 4, whole autocorrelation 3 of 4; on the songs whose unchanged dance "
+                  "takes the music's period, peak rule 1 of 2") != std::string::npos);
   const std::size_t control = with.find("### Control of that test: the same with the song ±1% faster or slower");
   REQUIRE(control != std::string::npos);
-  CHECK(with.find("not the dance failing to follow: peak rule 3 of 4, whole autocorrelation 4 of 4", control) != std::string::npos);
+  CHECK(with.find("not the dance failing to follow: peak rule 3 of 4, whole autocorrelation 4 of 4; on the songs whose unchanged "
+                  "dance takes the music's period, peak rule 2 of 2", control) != std::string::npos);
   // A's jump at 0.99 is a row of the control's table: expected 1.010 s, found 0.500 s.
-  CHECK(with.find("| A | 0.99 | 0.500 | 0.505 | 1.000 | 0.500 | 1.010 | no | 0.990 (0.90) | yes |", control) != std::string::npos);
+  CHECK(with.find("| A | 0.99 | 0.500 | 0.505 | 1.000 | 0.500 | 1.010 | no | 0.990 (0.90) | yes | no |", control) != std::string::npos);
 
   // A change finer than a whole percent is named to a tenth.
   CHECK(evaluation_summary_markdown(report_with_control(0.005)).find("tempo changes of ±10% (control ±0.5%).") != std::string::npos);
