@@ -55,8 +55,9 @@ struct EvaluationReport {
   // The control of the tempo-following test (0: none). A dance to a song 1% faster is nearly
   // the same dance, and within 3% of the unchanged period even if it did not follow at all, so
   // the peak rule can miss there only where the motion's autocorrelation has near-equal peaks
-  // and a small change of the input moves the highest to another one. As many misses at
-  // +-10% as there are here are the measurement's, not the dance's.
+  // and a small change of the input moves the highest to another one. Where it misses here,
+  // a miss at +-10% says that the dance has no stable dominant period, not that it ignored
+  // the change.
   double control_stretch = 0;
   int gibbs = 0;
   dance::OutputSmoothing smoothing;
