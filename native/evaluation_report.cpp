@@ -219,7 +219,8 @@ std::string header(const EvaluationReport& report) {
                     (report.foot_cleanup.turns == dance::TurnHold::always     ? " holding turns"
                      : report.foot_cleanup.turns == dance::TurnHold::two_feet ? " holding turns on two feet"
                                                                               : "")
-              : std::string()) + "; clips of up to " +
+              : std::string()) +
+         (report.tempo_lock ? ", tempo lock (the dance retimed onto the beat clock)" : "") + "; clips of up to " +
          fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + percent(report.stretch) + "%" +
          (report.control_stretch > 0 ? " (control ±" + percent(report.control_stretch) + "%)" : std::string()) + ".\n\n";
 }
@@ -273,7 +274,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
   json j = {{"model", report.model}, {"fps", report.fps}, {"gibbs", report.gibbs}, {"output_smoothing", report.smoothing.amount}, {"output_smoothing_order", report.smoothing.order},
             {"motion_gain", report.motion_gain.gain}, {"motion_gain_seconds", report.motion_gain.mean_seconds},
             {"motion_gain_per_dimension", report.motion_gain.per_dimension},
-            {"foot_cleanup", {{"contact_height_m", report.foot_cleanup.contact_height}, {"turns", dance::turn_hold_name(report.foot_cleanup.turns)}}}, {"seconds", report.seconds},
+            {"foot_cleanup", {{"contact_height_m", report.foot_cleanup.contact_height}, {"turns", dance::turn_hold_name(report.foot_cleanup.turns)}}}, {"tempo_lock", report.tempo_lock}, {"seconds", report.seconds},
             {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"control_stretch", report.control_stretch}, {"real_foot_skating_m_per_s", report.real_foot_skating},
             {"real_jerk_m_per_s3", report.real_jerk}, {"real_median_energy_m_per_s", report.real_median_energy},
             {"real_diversity", report.real_diversity},

@@ -63,6 +63,7 @@ struct EvaluationReport {
   dance::OutputSmoothing smoothing;
   dance::MotionGain motion_gain;
   dance::FootCleanupSettings foot_cleanup;  // contact height in metres (0: off)
+  bool tempo_lock = false;                  // the dance retimed onto the beat clock (dance/tempo_lock.hpp)
   std::vector<SongReport> songs;
   std::vector<DistributionRow> distributions;
   double real_diversity = 0, real_foot_skating = 0, real_jerk = 0, real_median_energy = 0;

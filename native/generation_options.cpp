@@ -41,6 +41,10 @@ void add_generation_options(CLI::App& command, GenerationOptions& options) {
   command.add_option("--foot-cleanup-turns", options.foot_cleanup_turns,
                      "which turns the clean-up holds: none, two-feet (only while both feet are down) or always (default: the model's)")
       ->check(CLI::IsMember(turn_hold_names()));
+  command.add_option("--tempo-lock", options.tempo_lock,
+                     "retime the dance onto the beat clock's period while it dances: on or off (default: the model's; "
+                     "dance/tempo_lock.hpp)")
+      ->check(CLI::IsMember({"on", "off"}));
 }
 
 std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const std::string& source, const GenerationOptions& options) {
@@ -71,6 +75,12 @@ std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const st
     cleanup.turns = dance::turn_hold_from_name(options.foot_cleanup_turns);
   }
   if (options.foot_cleanup_m >= 0 || !options.foot_cleanup_turns.empty()) performer->set_foot_cleanup(cleanup);
+  if (options.tempo_lock == "off") performer->set_tempo_lock(std::nullopt);
+  if (options.tempo_lock == "on" && !performer->tempo_lock()) {
+    if (!performer->beat_clock()) throw Error("--tempo-lock: " + source + " has no beat clock to lock the dance to");
+    if (performer->tempo_warp()) throw Error("--tempo-lock: " + source + " is tempo-warped; it already sets its own rate");
+    performer->set_tempo_lock(dance::TempoLockSettings{});
+  }
   return performer;
 }
 

@@ -25,6 +25,7 @@ struct GenerationOptions {
   bool no_fitted_gains = false;    // drop the model's per-dimension (or per-pattern) gains
   double foot_cleanup_m = -1;  // < 0: the model's own
   std::string foot_cleanup_turns;  // empty: the model's own (dance::turn_hold_name otherwise)
+  std::string tempo_lock;          // empty: the model's own; "on" or "off" (dance/tempo_lock.hpp)
 };
 
 // The clean-up's turn settings by their names (dance::turn_hold_name), for the options that take

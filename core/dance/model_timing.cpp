@@ -10,6 +10,7 @@ namespace groovenet::dance {
 namespace {
 constexpr const char* kClock = "beat_clock";
 constexpr const char* kWarp = "tempo_warp";
+constexpr const char* kLock = "tempo_lock";
 
 // A number from an object entry of the provenance, with the entry named in the error.
 double number(const nlohmann::json& object, const char* entry, const char* key, double fallback) {
@@ -65,6 +66,26 @@ void store_tempo_warp(const TempoWarpSettings& settings, ModelFile& file) {
                                      {"min_rate", settings.min_rate},
                                      {"max_rate", settings.max_rate},
                                      {"smoothing_seconds", settings.smoothing_seconds}};
+}
+
+std::optional<TempoLockSettings> tempo_lock_for(const ModelFile& file) {
+  const nlohmann::json* lock = entry(file, kLock);
+  if (!lock) return std::nullopt;
+  TempoLockSettings settings;
+  settings.window_seconds = number(*lock, kLock, "window_seconds", settings.window_seconds);
+  settings.smoothing_seconds = number(*lock, kLock, "smoothing_seconds", settings.smoothing_seconds);
+  if (const std::string problem = tempo_lock_problem(settings); !problem.empty())
+    throw Error(std::string("model: provenance.") + kLock + ": " + problem);
+  return settings;
+}
+
+void store_tempo_lock(const std::optional<TempoLockSettings>& settings, ModelFile& file) {
+  if (!settings) {
+    if (file.metadata.provenance.is_object()) file.metadata.provenance.erase(kLock);
+    return;
+  }
+  if (const std::string problem = tempo_lock_problem(*settings); !problem.empty()) throw Error("tempo lock: " + problem);
+  file.metadata.provenance[kLock] = {{"window_seconds", settings->window_seconds}, {"smoothing_seconds", settings->smoothing_seconds}};
 }
 
 }  // namespace groovenet::dance

@@ -74,12 +74,12 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   if (const std::optional<TempoWarpSettings> warp = tempo_warp_for(file)) {
     if (!beat_clock_) throw Error(source + ": a tempo-warped model needs the beat clock in its context");
     warp_.emplace(fps_, *warp);
-    const std::vector<std::string> names = block_.representation.names();
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (names[i].rfind("root.", 0) == 0 && names[i].find("velocity") != std::string::npos) velocity_dims_.push_back(Eigen::Index(i));
-    model_previous_.resize(dims.visible);
-    model_current_.resize(dims.visible);
   }
+  const std::vector<std::string> names = block_.representation.names();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i].rfind("root.", 0) == 0 && names[i].find("velocity") != std::string::npos) velocity_dims_.push_back(Eigen::Index(i));
+  model_previous_.resize(dims.visible);
+  model_current_.resize(dims.visible);
   features_.resize(dims.visible);
   smoother_.resize(dims.visible);
   gain_.resize(dims.visible);
@@ -87,6 +87,7 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   set_output_smoothing(output_smoothing_for(file));
   set_floor_radius(kFloorRadiusMetres);
   set_foot_cleanup(foot_cleanup_for(file));
+  set_tempo_lock(tempo_lock_for(file));
   channels_.resize(Eigen::Index(skeleton().channel_count()));
   positions_.resize(3, Eigen::Index(joint_count()));
   positions_out_.resize(Eigen::Index(3 * joint_count()));
@@ -104,14 +105,23 @@ void Performer::reset() {
   smoother_.reset();
   gain_.reset();
   foot_cleanup_.reset();
-  if (warp_) {
-    warp_->reset();
-    warp_phase_ = 0;
-    warp_started_ = false;
-    denormalise(history.data() + (order - 1) * history.rows(), model_current_);
-    model_previous_ = model_current_;
-  }
+  if (warp_) warp_->reset();
+  if (lock_) lock_->reset();
+  warp_phase_ = 0;
+  warp_started_ = false;
+  denormalise(history.data() + (order - 1) * history.rows(), model_current_);
+  model_previous_ = model_current_;
   rate_ = 1;
+}
+
+void Performer::set_tempo_lock(const std::optional<TempoLockSettings>& settings) {
+  if (!settings) {
+    lock_.reset();
+    return;
+  }
+  if (!beat_clock_) throw Error("performer: the tempo lock needs a model with the beat clock in its context");
+  if (warp_) throw Error("performer: a tempo-warped model already sets its own rate; it cannot also be tempo-locked");
+  lock_.emplace(fps_, std::size_t(dancer_.dims().visible), *settings);
 }
 
 void Performer::set_floor_radius(double metres) {
@@ -152,10 +162,17 @@ const float* Performer::step(const float* descriptors) {
     // The model knows the period in model time (tempo_warp.hpp), as warped_take gave it.
     float& period = raw_context_[Eigen::Index(descriptor_dimension_ + BeatClock::kPeriodOutput)];
     period = float(double(period) * rate);
+  } else if (lock_) {
+    rate = lock_->advance(beat_clock_->period_seconds());
+    // The beat the model hears then has the period it dances at, in its own frames.
+    float& period = raw_context_[Eigen::Index(descriptor_dimension_ + BeatClock::kPeriodOutput)];
+    period = float(double(period) * rate);
   }
   context_normaliser_.apply(raw, context_.data(), kPerformerLimit);
   context_[context_normaliser_.dimension()] = 1.0f;
-  advance(rate, false, 0);
+  // A locked model is retimed once it has measured its own period; until then, and without
+  // music, it plays at its own speed exactly as unlocked.
+  advance(rate, warp_ || (lock_ && lock_->engaged()), false, 0);
   return show();
 }
 
@@ -163,7 +180,7 @@ const float* Performer::step_without_music() {
   if (labels_ > 0) throw Error("performer: this model is driven by labels, not descriptors");
   context_.setZero();
   context_[context_.size() - 1] = 1.0f;
-  advance(1.0, false, 0);
+  advance(1.0, warp_.has_value(), false, 0);
   return show();
 }
 
@@ -172,14 +189,27 @@ const float* Performer::step_label(int label) {
     throw Error("performer: label " + std::to_string(label) + " is not one of the model's " + std::to_string(labels_));
   }
   if (!gain_.settings().per_pattern.empty()) gain_.select_pattern(label);
-  advance(1.0, true, pattern_phase_ ? pattern_phase_->step(label) : label);
+  advance(1.0, warp_.has_value(), true, pattern_phase_ ? pattern_phase_->step(label) : label);
   return show();
 }
 
-void Performer::advance(double rate, bool step_label_mode, int label) {
-  auto model_step = [&] { return step_label_mode ? dancer_.step_label(label) : dancer_.step(context_.data()); };
-  if (!warp_) {
+void Performer::advance(double rate, bool retimed, bool step_label_mode, int label) {
+  auto model_step = [&] {
+    const float* pose = step_label_mode ? dancer_.step_label(label) : dancer_.step(context_.data());
+    if (lock_) lock_->observe(pose);
+    return pose;
+  };
+  if (!retimed) {
     denormalise(model_step(), features_);
+    rate_ = 1;
+    if (lock_) {
+      // Shown as the retiming loop shows its newest frame (phase 1), so that when the lock
+      // engages the dance goes on from here without a step back.
+      warp_started_ = true;
+      warp_phase_ = 1;
+      model_previous_ = model_current_;
+      model_current_ = features_;
+    }
     return;
   }
   // The same loop as warp_frames (tempo_warp.cpp), which made the training takes.

@@ -11,6 +11,7 @@
 #include "dance/motion_gain.hpp"
 #include "dance/output_smoother.hpp"
 #include "dance/pattern_clock.hpp"
+#include "dance/tempo_lock.hpp"
 #include "dance/tempo_warp.hpp"
 #include "model/dancer.hpp"
 #include "model/model_file.hpp"
@@ -59,6 +60,13 @@ class Performer {
   // its last two frames, so it runs one model frame behind the newest.
   const TempoWarp* tempo_warp() const { return warp_ ? &*warp_ : nullptr; }
   double tempo_rate() const { return rate_; }
+  // Tempo lock (tempo_lock.hpp): the dance retimed onto the beat clock's period; nullopt is off.
+  // Needs a model with the beat clock and not tempo-warped. The model file may carry settings
+  // (tempo_lock_for); the constructor applies them. Once the lock has measured the dance (after
+  // 6 s), a locked model, like a warped one, runs one model frame behind the newest, and
+  // tempo_rate() is the lock's.
+  void set_tempo_lock(const std::optional<TempoLockSettings>& settings);
+  const TempoLock* tempo_lock() const { return lock_ ? &*lock_ : nullptr; }
 
   // Starts again from the model's seed history, at the origin, facing +z.
   void reset();
@@ -107,8 +115,9 @@ class Performer {
 
  private:
   // The model's step for one output frame: one Dancer step, or for a warped model as many as
-  // the rate asks (0 to 2) and the interpolation between the last two.
-  void advance(double rate, bool step_label_mode, int label);
+  // the rate asks (0 to 2) and the interpolation between the last two (`retimed`: a warped model,
+  // or a locked one once the lock has measured the dance).
+  void advance(double rate, bool retimed, bool step_label_mode, int label);
   void denormalise(const float* pose, Eigen::VectorXd& features) const;
   const float* show();  // features_ -> smoothing, gain, decoding, kinematics, foot-contact clean-up
   void apply_floor_move(const FloorMove& move);  // to the positions, the root's channels and the decoder
@@ -127,10 +136,11 @@ class Performer {
   OutputSmoother smoother_;
   MotionGainStage gain_;
   std::optional<TempoWarp> warp_;
+  std::optional<TempoLock> lock_;
   std::optional<PatternPhase> pattern_phase_;  // a pattern model's beat (pattern_clock.hpp)
   double warp_phase_ = 0, rate_ = 1;
   bool warp_started_ = false;
-  Eigen::VectorXd model_previous_, model_current_;  // the warped model's last two frames, denormalised
+  Eigen::VectorXd model_previous_, model_current_;  // a warped or locked model's last two frames, denormalised
   std::vector<Eigen::Index> velocity_dims_;          // per-second root velocities: scaled by the rate
   FootContactCleanup foot_cleanup_;
   Eigen::Matrix3Xd positions_;

@@ -204,6 +204,7 @@ void run_eval(const EvalOptions& options) {
   report.smoothing = performer.output_smoothing();
   report.motion_gain = performer.motion_gain();
   report.foot_cleanup = performer.foot_cleanup();
+  report.tempo_lock = performer.tempo_lock() != nullptr;
   report.seconds = options.seconds;
   report.long_seconds = options.long_seconds;
   report.stretch = options.stretch;

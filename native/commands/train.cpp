@@ -48,6 +48,7 @@ struct TrainCommandOptions {
   bool beat_clock = false;
   dance::BeatClockSettings clock;
   double tempo_warp_reference_s = 0;  // 0: the model dances in seconds
+  bool tempo_lock = false;             // shown retimed onto the beat clock (dance/tempo_lock.hpp)
   bool init_autoregressive = false;
   AutoregressiveOptions autoregressive;
   double running_context_seconds = 0;
@@ -79,6 +80,7 @@ void run_train(const TrainCommandOptions& options) {
   };
   // Options that contradict each other are refused before minutes of loading.
   if (options.tempo_warp_reference_s > 0 && !options.beat_clock) throw Error("train: --tempo-warp needs --beat-clock");
+  if (options.tempo_lock && !options.beat_clock) throw Error("train: --tempo-lock needs --beat-clock");
   if (options.foot_cleanup.turns != dance::TurnHold::none && !(options.foot_cleanup.contact_height > 0))
     throw Error("train: --foot-cleanup-turns needs --foot-cleanup");
   if (options.per_song_context && options.running_context_seconds > 0) throw Error("train: --per-song-context and --running-context exclude each other");
@@ -147,6 +149,7 @@ void run_train(const TrainCommandOptions& options) {
   dance::store_descriptor_config(descriptors, file, options.beat_clock);
   if (options.beat_clock) dance::store_beat_clock_settings(options.clock, file);
   if (options.tempo_warp_reference_s > 0) dance::store_tempo_warp(warp, file);
+  if (options.tempo_lock) dance::store_tempo_lock(dance::TempoLockSettings{}, file);
   dance::store_context_running_seconds(options.running_context_seconds, file);
   dance::store_output_smoothing(options.output_smoothing, file);
   dance::store_foot_cleanup(options.foot_cleanup, file);
@@ -324,6 +327,11 @@ void register_train(CLI::App& app) {
                       "train and dance in model time where a beat lasts this many seconds (dance/tempo_warp.hpp; 0: off)")
       ->check(CLI::Range(0.0, 3.0))
       ->capture_default_str();
+  command
+      ->add_flag("--tempo-lock", options->tempo_lock,
+                 "show the model retimed onto the beat clock: its own period measured as it dances, its rate set to put that "
+                 "period on the beat (dance/tempo_lock.hpp)")
+      ->excludes("--tempo-warp");
   command->add_option("--context-pca", options->context_pca,
                       "reduce the descriptors to this many whitened principal components (dance/context_pca.hpp; -1: all)")
       ->check(CLI::Range(-1, int(DescriptorConfig::size())))

@@ -414,6 +414,54 @@ TEST_CASE("performer: a tempo-warped model dances 10% faster to the same clicks 
   CHECK_THROWS_WITH(dance::Performer(no_clock, "bad.gnm"), doctest::Contains("bad.gnm: a tempo-warped model needs the beat clock"));
 }
 
+TEST_CASE("performer: a tempo-locked model plays at its own period over the clock's, allocating nothing") {
+  const int order = 4;
+  ModelFile file = beat_clock_model(order, {});
+  dance::TempoLockSettings instant;
+  instant.smoothing_seconds = 0;
+  dance::store_tempo_lock(instant, file);
+  dance::Performer performer(file, "lock.gnm");
+  REQUIRE(performer.tempo_lock() != nullptr);
+  const std::size_t dimension = DescriptorConfig::size(), frames = 400;
+  const std::vector<float> d = groovenet::testing::click_descriptors(frames, 0.5 * 25, 2.0);
+  std::size_t allocations = 0, locked = 0;
+  for (std::size_t f = 0; f < frames; ++f) {
+    const std::size_t before = groovenet::testing::allocation_count();
+    const float* positions = performer.step(d.data() + f * dimension);
+    allocations += groovenet::testing::allocation_count() - before;
+    CHECK(std::isfinite(positions[0]));
+    const double rate = performer.tempo_rate();
+    CHECK(rate >= std::sqrt(0.5));
+    CHECK(rate < std::sqrt(2.0));
+    // With no smoothing the rate is the dance's period over the clock's, folded.
+    const dance::TempoLock& lock = *performer.tempo_lock();
+    if (lock.engaged()) {
+      ++locked;
+      CHECK(rate == doctest::Approx(dance::folded_ratio(lock.dance_period_seconds(), performer.beat_clock()->period_seconds())));
+    } else {
+      CHECK(rate == 1.0);
+    }
+  }
+  CHECK(allocations == 0);
+  CHECK(locked > 200);  // measured from 6 s on
+  // Without music it plays at the model's own speed.
+  performer.step_without_music();
+  CHECK(performer.tempo_rate() == 1.0);
+  performer.set_tempo_lock(std::nullopt);
+  CHECK(performer.tempo_lock() == nullptr);
+
+  // The lock needs the clock, and a warped model sets its own rate.
+  ModelFile no_clock = model_for(dance::build_training_set({take("a", 120, 1.0)}, {}, order), order);
+  dance::Performer plain(no_clock, "plain.gnm");
+  CHECK_THROWS_WITH(plain.set_tempo_lock(dance::TempoLockSettings{}), doctest::Contains("the tempo lock needs a model with the beat clock"));
+  dance::store_tempo_lock(dance::TempoLockSettings{}, no_clock);
+  CHECK_THROWS_WITH(dance::Performer(no_clock, "bad.gnm"), doctest::Contains("the tempo lock needs a model with the beat clock"));
+  ModelFile warped = beat_clock_model(order, {});
+  dance::store_tempo_warp(dance::TempoWarpSettings{}, warped);
+  dance::Performer warped_performer(warped, "warp.gnm");
+  CHECK_THROWS_WITH(warped_performer.set_tempo_lock(dance::TempoLockSettings{}), doctest::Contains("cannot also be tempo-locked"));
+}
+
 TEST_CASE("performer: a pattern model with a pattern clock is chosen by pattern, and its beat picks the label") {
   const int order = 4, patterns = 2, bins = 4;
   const dance::TrainingSet set = dance::build_training_set({take("a", 60, 1.0)}, {}, order);

@@ -103,6 +103,13 @@ TEST_CASE("the report shows the control in its own table, and only when it was r
   CHECK(without.find("(control") == std::string::npos);
 }
 
+TEST_CASE("the report's first line says when the dance was tempo-locked") {
+  EvaluationReport report = report_with_control(0.01);
+  CHECK(evaluation_summary_markdown(report).find("tempo lock") == std::string::npos);
+  report.tempo_lock = true;
+  CHECK(evaluation_summary_markdown(report).find(", tempo lock (the dance retimed onto the beat clock); clips of up to") != std::string::npos);
+}
+
 TEST_CASE("the JSON report keeps the control's changes beside the test's") {
   char pattern[] = "/tmp/groovenet-eval-report-XXXXXX";
   REQUIRE(mkdtemp(pattern) != nullptr);
@@ -111,6 +118,7 @@ TEST_CASE("the JSON report keeps the control's changes beside the test's") {
   const nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
   CHECK(j["stretch"].get<double>() == doctest::Approx(0.1));
   CHECK(j["control_stretch"].get<double>() == doctest::Approx(0.01));
+  CHECK(j["tempo_lock"].get<bool>() == false);
   REQUIRE(j["songs"].size() == 2);
   const nlohmann::json& a = j["songs"][0];
   REQUIRE(a["tempo_changes"].size() == 2);
