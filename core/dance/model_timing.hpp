@@ -1,7 +1,8 @@
 #pragma once
 // How a model keeps time, from its header: the beat clock's settings and, for a tempo-warped
-// model, the warp (tempo_warp.hpp), or for a tempo-locked one the lock (tempo_lock.hpp). They live in the provenance entry; a model without them
-// uses the clock's defaults and dances in seconds, as the models before them did.
+// model, the warp (tempo_warp.hpp), or for a tempo-locked one the lock (tempo_lock.hpp). They
+// live in the provenance entry; a model without them uses the clock's defaults and dances in
+// seconds, as the models before them did.
 #include "dance/beat_clock.hpp"
 #include "dance/tempo_lock.hpp"
 #include "dance/tempo_warp.hpp"

@@ -422,14 +422,23 @@ TEST_CASE("performer: a tempo-locked model plays at its own period over the cloc
   dance::store_tempo_lock(instant, file);
   dance::Performer performer(file, "lock.gnm");
   REQUIRE(performer.tempo_lock() != nullptr);
-  const std::size_t dimension = DescriptorConfig::size(), frames = 400;
+  ModelFile unlocked_file = file;
+  dance::store_tempo_lock(std::nullopt, unlocked_file);
+  dance::Performer unlocked(unlocked_file, "unlocked.gnm");
+  REQUIRE(unlocked.tempo_lock() == nullptr);
+  const std::size_t dimension = DescriptorConfig::size(), frames = 400, joints = performer.joint_count();
   const std::vector<float> d = groovenet::testing::click_descriptors(frames, 0.5 * 25, 2.0);
-  std::size_t allocations = 0, locked = 0;
+  std::size_t allocations = 0, locked = 0, same_before = 0, differ_after = 0;
   for (std::size_t f = 0; f < frames; ++f) {
     const std::size_t before = groovenet::testing::allocation_count();
     const float* positions = performer.step(d.data() + f * dimension);
     allocations += groovenet::testing::allocation_count() - before;
     CHECK(std::isfinite(positions[0]));
+    // Until the lock has measured the dance it plays exactly as unlocked; then it is retimed.
+    const float* plain_positions = unlocked.step(d.data() + f * dimension);
+    const bool same = std::equal(positions, positions + 3 * joints, plain_positions);
+    if (!performer.tempo_lock()->engaged()) same_before += same ? 1 : 0;
+    else differ_after += same ? 0 : 1;
     const double rate = performer.tempo_rate();
     CHECK(rate >= std::sqrt(0.5));
     CHECK(rate < std::sqrt(2.0));
@@ -444,6 +453,8 @@ TEST_CASE("performer: a tempo-locked model plays at its own period over the cloc
   }
   CHECK(allocations == 0);
   CHECK(locked > 200);  // measured from 6 s on
+  CHECK(same_before == frames - locked);
+  CHECK(differ_after > locked / 2);
   // Without music it plays at the model's own speed.
   performer.step_without_music();
   CHECK(performer.tempo_rate() == 1.0);
