@@ -43,7 +43,7 @@ struct LockedDance {
 };
 }  // namespace
 
-TEST_CASE("the tempo lock's ratio is folded by octaves into [1/sqrt 2, sqrt 2)") {
+TEST_CASE("the tempo lock's ratio is folded by octaves to at least 1/sqrt 2 and under sqrt 2") {
   CHECK(dance::folded_ratio(0.31, 0.349) == doctest::Approx(0.31 / 0.349));  // W_28: the dance 11% fast
   CHECK(dance::folded_ratio(1.12, 0.86) == doctest::Approx(1.12 / 0.86));    // R_1: 30% slow
   CHECK(dance::folded_ratio(1.12, 1.72) == doctest::Approx(2 * 1.12 / 1.72)); // the clock at the bar: same rate
