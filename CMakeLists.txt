@@ -20,6 +20,9 @@ include(ThirdParty)   # groovenet::eigen, groovenet::json, groovenet::doctest_he
 # this list.
 file(GLOB_RECURSE GROOVENET_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
 file(GLOB_RECURSE GROOVENET_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests/core/*.cpp)
+file(GLOB GROOVENET_NATIVE_TEST_SOURCES_TO_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/tests/native/*.cpp)
+include(TestNameCheck)
+groovenet_check_test_names(${GROOVENET_CORE_TEST_SOURCES} ${GROOVENET_NATIVE_TEST_SOURCES_TO_CHECK})
 
 add_library(groovenet_core STATIC ${GROOVENET_CORE_SOURCES})
 target_include_directories(groovenet_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/core)
