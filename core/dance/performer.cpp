@@ -157,14 +157,10 @@ const float* Performer::step(const float* descriptors) {
     raw = raw_context_.data();
   }
   double rate = 1.0;
-  if (warp_) {
-    rate = warp_->advance(beat_clock_->period_seconds());
-    // The model knows the period in model time (tempo_warp.hpp), as warped_take gave it.
-    float& period = raw_context_[Eigen::Index(descriptor_dimension_ + BeatClock::kPeriodOutput)];
-    period = float(double(period) * rate);
-  } else if (lock_) {
-    rate = lock_->advance(beat_clock_->period_seconds());
-    // The beat the model hears then has the period it dances at, in its own frames.
+  if (warp_ || lock_) {
+    rate = warp_ ? warp_->advance(beat_clock_->period_seconds()) : lock_->advance(beat_clock_->period_seconds());
+    // A warped or locked model hears the clock's period in model time, so the beat it hears has
+    // the period it dances at (tempo_warp.hpp: as warped_take gave it in training).
     float& period = raw_context_[Eigen::Index(descriptor_dimension_ + BeatClock::kPeriodOutput)];
     period = float(double(period) * rate);
   }
