@@ -84,7 +84,6 @@ export async function startSession() {
   };
 }
 
-// Waits until the page plays `name` (its status says so) and the model has stepped `frames` times.
 // startSession() with a scratch folder for the test's own files (songs, models), named
 // groovenet-<name>-*: close() removes it after the browser and the server are gone, and a session
 // that fails to start removes it at once.
@@ -104,6 +103,7 @@ export async function startScratchSession(name) {
   };
 }
 
+// Waits until the page plays `name` (its status says so) and the model has stepped `frames` times.
 export async function waitForDance(page, name, frames, timeout = 30000) {
   await page.waitForFunction((n) => window.grooveNetDebug.state().status.startsWith(`Playing ${n}`), name, { timeout });
   await page.waitForFunction((n) => window.grooveNetDebug.danceFrames() >= n, frames, { timeout });
