@@ -106,7 +106,8 @@ std::vector<Table> tables(const EvaluationReport& report) {
 
   const auto tempo_table = [&](const std::string& title, bool control) {
     Table tempo{title, {"song", "tempo factor", "music period (s)", "changed", "motion period (s)", "changed", "expected", "follows (peak rule)",
-                        "motion tempo ratio (fit r)", "follows (whole autocorrelation)", "the unchanged dance takes the music's period"},
+                        "motion tempo ratio (fit r)", "follows (whole autocorrelation)", "the unchanged dance takes the music's period",
+                        "the unchanged dance time-scaled: period (s)", "time-scaled: follows (peak rule)"},
                 {}};
     for (const SongReport& song : report.songs) {
       const metrics::ClipMetrics& model = song.conditions.at("model");
@@ -116,14 +117,17 @@ std::vector<Table> tables(const EvaluationReport& report) {
                               fixed(c.motion_period_s, 3), fixed(motion / c.factor, 3),
                               follows_tempo(c.motion_period_s, motion, c.factor) ? "yes" : "no",
                               fixed(c.motion_ratio, 3) + " (" + fixed(c.motion_ratio_fit, 2) + ")",
-                              ratio_follows_tempo(c.motion_ratio, c.factor) ? "yes" : "no", model.tempo_match ? "yes" : "no"});
+                              ratio_follows_tempo(c.motion_ratio, c.factor) ? "yes" : "no", model.tempo_match ? "yes" : "no",
+                              fixed(c.exact_motion_period_s, 3), follows_tempo(c.exact_motion_period_s, motion, c.factor) ? "yes" : "no"});
       }
     }
     const TempoFollowing counts = tempo_following(report, control);
     tempo.title += ": peak rule " + std::to_string(counts.peak_rule) + " of " + std::to_string(counts.changes) + ", whole autocorrelation " +
                    std::to_string(counts.whole_autocorrelation) + " of " + std::to_string(counts.changes) +
                    "; on the songs whose unchanged dance takes the music's period, peak rule " + std::to_string(counts.matched_peak_rule) +
-                   " of " + std::to_string(counts.matched_changes);
+                   " of " + std::to_string(counts.matched_changes) +
+                   "; the unchanged dance time-scaled by the factor (a dance that follows exactly), peak rule " +
+                   std::to_string(counts.exact_peak_rule) + " of " + std::to_string(counts.changes);
     out.push_back(tempo);
   };
   tempo_table("Tempo following when the song is played faster or slower (peak rule: the motion's dominant period within 3% of the "
@@ -255,6 +259,7 @@ TempoFollowing tempo_following(const EvaluationReport& report, bool control) {
       counts.whole_autocorrelation += ratio_follows_tempo(c.motion_ratio, c.factor) ? 1 : 0;
       counts.matched_changes += matched ? 1 : 0;
       counts.matched_peak_rule += matched && follows ? 1 : 0;
+      counts.exact_peak_rule += follows_tempo(c.exact_motion_period_s, motion, c.factor) ? 1 : 0;
     }
   }
   return counts;
@@ -294,7 +299,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
       for (const TempoChange& c : changes)
         out.push_back({{"factor", c.factor}, {"music_period_s", c.music_period_s}, {"motion_period_s", c.motion_period_s},
                        {"motion_tempo_ratio", c.motion_ratio}, {"motion_tempo_ratio_fit", c.motion_ratio_fit},
-                       {"clock_period_s", c.clock_period_s}});
+                       {"clock_period_s", c.clock_period_s}, {"exact_motion_period_s", c.exact_motion_period_s}});
       return out;
     };
     s["tempo_changes"] = changes_json(song.tempo_changes);

@@ -21,6 +21,10 @@ struct TempoChange {
   // How much faster the dance moved than to the unchanged song, from the whole autocorrelation
   // of its kinematic envelope (metrics::tempo_ratio), and how well that fit.
   double motion_ratio = 0, motion_ratio_fit = 0;
+  // The dominant period of the unchanged dance played `factor` times as fast (metrics::
+  // time_scaled_positions): a dance that follows exactly, the test's positive control. Where
+  // the peak rule misses it, the rule cannot tell on that song whether the dance followed.
+  double exact_motion_period_s = 0;
 };
 
 struct SongReport {
@@ -86,6 +90,7 @@ bool ratio_follows_tempo(double motion_ratio, double factor, double tolerance = 
 struct TempoFollowing {
   int changes = 0, peak_rule = 0, whole_autocorrelation = 0;
   int matched_changes = 0, matched_peak_rule = 0;
+  int exact_peak_rule = 0;  // of the dance that follows exactly (TempoChange::exact_motion_period_s)
 };
 TempoFollowing tempo_following(const EvaluationReport& report, bool control = false);
 

@@ -19,6 +19,7 @@
 #include "metrics/beat_alignment.hpp"
 #include "metrics/periodicity.hpp"
 #include "metrics/kinetic_features.hpp"
+#include "metrics/time_scaling.hpp"
 #include "model_io.hpp"
 #include "motion/kinematics.hpp"
 #include "tang_take_cache.hpp"
@@ -288,6 +289,10 @@ void run_eval(const EvalOptions& options) {
           metrics::tempo_ratio(model_envelope, metrics::kinematic_envelope(dance.view()), fps, metrics::kMinPeriodS, metrics::kMaxPeriodS);
       change.motion_ratio = ratio.ratio;
       change.motion_ratio_fit = ratio.correlation;
+      const std::vector<float> exact = metrics::time_scaled_positions(model.view(), factor);
+      const JointPositions exact_view{exact.data(), exact.size() / (3 * model.joints), model.joints, fps};
+      change.exact_motion_period_s =
+          metrics::dominant_period(metrics::kinematic_envelope(exact_view), fps, metrics::kMinPeriodS, metrics::kMaxPeriodS).period_s;
       return change;
     };
     if (options.stretch > 0)

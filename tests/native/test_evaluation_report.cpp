@@ -1,6 +1,7 @@
 // The tempo-following tables of `groovenet eval`: the test at +-10% and its control at +-1% are
 // counted by the same rules (the peak rule and the whole autocorrelation), each in its own table,
-// and the JSON report keeps both sets of changes.
+// and the JSON report keeps both sets of changes, with the unchanged dance time-scaled by each
+// factor (the positive control) counted beside them.
 #include "evaluation_report.hpp"
 #include "text_files.hpp"
 
@@ -17,8 +18,10 @@ using namespace groovenet::cli;
 namespace fs = std::filesystem;
 
 namespace {
-TempoChange change(double factor, double motion_period_s, double motion_ratio) {
+// exact_period_s: the unchanged dance time-scaled by the factor, the test's positive control.
+TempoChange change(double factor, double motion_period_s, double motion_ratio, double exact_period_s) {
   TempoChange c;
+  c.exact_motion_period_s = exact_period_s;
   c.factor = factor;
   c.music_period_s = 0.5 / factor;
   c.motion_period_s = motion_period_s;
@@ -39,7 +42,8 @@ SongReport song(const std::string& name, double motion_period_s, bool takes_musi
 // Two songs whose dances are at 1.0 s and 2.0 s; only B's takes the music's period. At +-10%: A
 // follows at 1.1 by both rules; at 0.9 its peak jumps to the bar (2.2 s) while its whole
 // autocorrelation follows; B follows at 1.1 and misses at 0.9 by both. The control: A's peak
-// jumps at 0.99 (0.5 s), the rest follow.
+// jumps at 0.99 (0.5 s), the rest follow. The unchanged dances time-scaled follow, except A's at
+// 0.9, whose peak jumps to the bar as well.
 EvaluationReport report_with_control(double control_stretch) {
   EvaluationReport report;
   report.model = "m.gnm";
@@ -47,11 +51,11 @@ EvaluationReport report_with_control(double control_stretch) {
   report.stretch = 0.1;
   report.control_stretch = control_stretch;
   SongReport a = song("A", 1.0, false);
-  a.tempo_changes = {change(1.1, 1.0 / 1.1, 1.1), change(0.9, 2.2, 0.905)};
-  a.control_changes = {change(1.01, 0.99, 1.01), change(0.99, 0.5, 0.99)};
+  a.tempo_changes = {change(1.1, 1.0 / 1.1, 1.1, 1.0 / 1.1), change(0.9, 2.2, 0.905, 2.2)};
+  a.control_changes = {change(1.01, 0.99, 1.01, 1.0 / 1.01), change(0.99, 0.5, 0.99, 1.0 / 0.99)};
   SongReport b = song("B", 2.0, true);
-  b.tempo_changes = {change(1.1, 1.83, 1.09), change(0.9, 2.0, 1.0)};
-  b.control_changes = {change(1.01, 1.985, 1.012), change(0.99, 2.01, 0.992)};
+  b.tempo_changes = {change(1.1, 1.83, 1.09, 2.0 / 1.1), change(0.9, 2.0, 1.0, 2.0 / 0.9)};
+  b.control_changes = {change(1.01, 1.985, 1.012, 2.0 / 1.01), change(0.99, 2.01, 0.992, 2.0 / 0.99)};
   report.songs = {a, b};
   return report;
 }
@@ -75,25 +79,33 @@ TEST_CASE("the test and its control are counted apart by both rules") {
   CHECK(test.whole_autocorrelation == 3);
   CHECK(test.matched_changes == 2);  // B's
   CHECK(test.matched_peak_rule == 1);
+  CHECK(test.exact_peak_rule == 3);  // all but A's at 0.9
   const TempoFollowing control = tempo_following(report, true);
   CHECK(control.changes == 4);
   CHECK(control.peak_rule == 3);
   CHECK(control.whole_autocorrelation == 4);
   CHECK(control.matched_changes == 2);
   CHECK(control.matched_peak_rule == 2);
+  CHECK(control.exact_peak_rule == 4);
 }
 
 TEST_CASE("the report shows the control in its own table, and only when it was run") {
   const std::string with = evaluation_summary_markdown(report_with_control(0.01));
   CHECK(with.find("tempo changes of ±10% (control ±1%).") != std::string::npos);
   CHECK(with.find("within 3% of the factor): peak rule 2 of 4, whole autocorrelation 3 of 4; on the songs whose unchanged dance "
-                  "takes the music's period, peak rule 1 of 2") != std::string::npos);
+                  "takes the music's period, peak rule 1 of 2; the unchanged dance time-scaled by the factor (a dance that follows "
+                  "exactly), peak rule 3 of 4") != std::string::npos);
   const std::size_t control = with.find("### Control of that test: the same with the song ±1% faster or slower");
   REQUIRE(control != std::string::npos);
   CHECK(with.find("not the dance failing to follow: peak rule 3 of 4, whole autocorrelation 4 of 4; on the songs whose unchanged "
-                  "dance takes the music's period, peak rule 2 of 2", control) != std::string::npos);
-  // A's jump at 0.99 is a row of the control's table: expected 1.010 s, found 0.500 s.
-  CHECK(with.find("| A | 0.99 | 0.500 | 0.505 | 1.000 | 0.500 | 1.010 | no | 0.990 (0.90) | yes | no |", control) != std::string::npos);
+                  "dance takes the music's period, peak rule 2 of 2; the unchanged dance time-scaled by the factor (a dance that "
+                  "follows exactly), peak rule 4 of 4", control) != std::string::npos);
+  // A's jump at 0.99 is a row of the control's table: expected 1.010 s, found 0.500 s; the
+  // unchanged dance time-scaled peaks at 1.010 s and follows.
+  CHECK(with.find("| A | 0.99 | 0.500 | 0.505 | 1.000 | 0.500 | 1.010 | no | 0.990 (0.90) | yes | no | 1.010 | yes |", control) !=
+        std::string::npos);
+  // A's time-scaled dance at 0.9 misses with it: a row of the test's table.
+  CHECK(with.find("| A | 0.90 | 0.500 | 0.556 | 1.000 | 2.200 | 1.111 | no | 0.905 (0.90) | yes | no | 2.200 | no |") < control);
 
   // A change finer than a whole percent is named to a tenth.
   CHECK(evaluation_summary_markdown(report_with_control(0.005)).find("tempo changes of ±10% (control ±0.5%).") != std::string::npos);
@@ -126,5 +138,7 @@ TEST_CASE("the JSON report keeps the control's changes beside the test's") {
   CHECK(a["control_tempo_changes"][1]["factor"].get<double>() == doctest::Approx(0.99));
   CHECK(a["control_tempo_changes"][1]["motion_period_s"].get<double>() == doctest::Approx(0.5));
   CHECK(a["tempo_changes"][1]["motion_period_s"].get<double>() == doctest::Approx(2.2));
+  CHECK(a["tempo_changes"][1]["exact_motion_period_s"].get<double>() == doctest::Approx(2.2));
+  CHECK(a["control_tempo_changes"][1]["exact_motion_period_s"].get<double>() == doctest::Approx(1.0 / 0.99));
   fs::remove_all(folder);
 }

@@ -1,0 +1,39 @@
+#include "metrics/time_scaling.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace groovenet::metrics {
+
+std::vector<float> time_scaled_positions(const JointPositions& motion, double factor) {
+  motion.require(2, "time scaling");
+  if (!(factor >= 1.0 / 16 && factor <= 16.0)) throw Error("time scaling: factor " + std::to_string(factor) + " is outside [1/16, 16]");
+  const std::size_t values = 3 * motion.joints;
+  const double last = double(motion.frames - 1);
+  // The last output frame is the last whose time stays within the motion (a small epsilon
+  // keeps a factor that lands exactly on the last frame from losing it to rounding).
+  const std::size_t frames = std::size_t(std::floor(last / factor + 1e-9)) + 1;
+  std::vector<float> out(frames * values);
+  for (std::size_t t = 0; t < frames; ++t) {
+    const double time = std::min(double(t) * factor, last);
+    const std::size_t i = std::min(std::size_t(time), motion.frames - 2);
+    const double w = time - double(i);
+    // Catmull-Rom between frames i and i + 1; past either end the neighbour is extrapolated
+    // linearly, so a motion along a straight line at constant speed stays exactly that.
+    const float* p1 = motion.xyz + i * values;
+    const float* p2 = p1 + values;
+    const float* p0 = i > 0 ? p1 - values : nullptr;
+    const float* p3 = i + 2 < motion.frames ? p2 + values : nullptr;
+    float* y = out.data() + t * values;
+    for (std::size_t k = 0; k < values; ++k) {
+      const double b = p1[k], c = p2[k];
+      const double a = p0 ? double(p0[k]) : 2 * b - c;
+      const double d = p3 ? double(p3[k]) : 2 * c - b;
+      y[k] = float(b + 0.5 * w * (c - a) + w * w * (a - 2.5 * b + 2 * c - 0.5 * d) + w * w * w * (1.5 * (b - c) + 0.5 * (d - a)));
+    }
+  }
+  return out;
+}
+
+}  // namespace groovenet::metrics
