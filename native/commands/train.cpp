@@ -48,6 +48,7 @@ struct TrainCommandOptions {
   bool beat_clock = false;
   dance::BeatClockSettings clock;
   double tempo_warp_reference_s = 0;  // 0: the model dances in seconds
+  double tempo_warp_smoothing_s = dance::TempoWarpSettings{}.smoothing_seconds;
   bool tempo_lock = false;             // shown retimed onto the beat clock (dance/tempo_lock.hpp)
   bool init_autoregressive = false;
   AutoregressiveOptions autoregressive;
@@ -89,6 +90,7 @@ void run_train(const TrainCommandOptions& options) {
                                       options.speed_factors.empty());
   dance::TempoWarpSettings warp;
   warp.reference_period_s = options.tempo_warp_reference_s;
+  warp.smoothing_seconds = options.tempo_warp_smoothing_s;
   if (options.beat_clock) {
     // The clock runs over each take from its first frame, as the Performer runs it over a song.
     for (auto* list : {&takes.train, &takes.validation})
@@ -326,6 +328,10 @@ void register_train(CLI::App& app) {
   command->add_option("--tempo-warp", options->tempo_warp_reference_s,
                       "train and dance in model time where a beat lasts this many seconds (dance/tempo_warp.hpp; 0: off)")
       ->check(CLI::Range(0.0, 3.0))
+      ->capture_default_str();
+  command->add_option("--tempo-warp-smoothing", options->tempo_warp_smoothing_s,
+                      "with --tempo-warp: time constant of the warp rate's smoother, seconds (longer: a steadier rate)")
+      ->check(CLI::Range(0.04, 120.0))
       ->capture_default_str();
   command
       ->add_flag("--tempo-lock", options->tempo_lock,
