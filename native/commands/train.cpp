@@ -325,13 +325,14 @@ void register_train(CLI::App& app) {
                       "fold the beat clock's period into [S, 2 S) seconds, so that it holds its octave (0: off)")
       ->check(CLI::Range(0.0, 1.5))
       ->capture_default_str();
-  command->add_option("--tempo-warp", options->tempo_warp_reference_s,
+  CLI::Option* tempo_warp = command->add_option("--tempo-warp", options->tempo_warp_reference_s,
                       "train and dance in model time where a beat lasts this many seconds (dance/tempo_warp.hpp; 0: off)")
       ->check(CLI::Range(0.0, 3.0))
       ->capture_default_str();
   command->add_option("--tempo-warp-smoothing", options->tempo_warp_smoothing_s,
                       "with --tempo-warp: time constant of the warp rate's smoother, seconds (longer: a steadier rate)")
       ->check(CLI::Range(0.04, 120.0))
+      ->needs(tempo_warp)
       ->capture_default_str();
   command
       ->add_flag("--tempo-lock", options->tempo_lock,
