@@ -171,15 +171,20 @@ std::vector<Table> tables(const EvaluationReport& report) {
     out.push_back(clock);
   }
 
-  Table stability{"Stability over " + fixed(report.long_seconds / 60, 0) + " minutes of generation per song (freezing: energy under 10% of the real median for over 2 s)",
-                  {"song", "finite", "joint-frames out of the real range", "longest freeze (s)", "median energy (m/s)", "stable"},
-                  {}};
-  for (const SongReport& song : report.songs) {
-    stability.rows.push_back({song.name, song.long_run.finite ? "yes" : "NO", fixed(100 * song.long_run.out_of_range_fraction, 2) + "%",
-                              fixed(song.long_run.longest_freeze_s, 2), fixed(song.long_run_energy_median, 3),
-                              song.long_run.stable() ? "yes" : "NO"});
+  // Without long runs (--long-seconds 0) there is no stability to report: a table of songs that
+  // "stayed stable" over no generation at all would pass a test that was never run.
+  if (report.long_seconds > 0) {
+    Table stability{"Stability over " + fixed(report.long_seconds / 60, 0) +
+                        " minutes of generation per song (freezing: energy under 10% of the real median for over 2 s)",
+                    {"song", "finite", "joint-frames out of the real range", "longest freeze (s)", "median energy (m/s)", "stable"},
+                    {}};
+    for (const SongReport& song : report.songs) {
+      stability.rows.push_back({song.name, song.long_run.finite ? "yes" : "NO", fixed(100 * song.long_run.out_of_range_fraction, 2) + "%",
+                                fixed(song.long_run.longest_freeze_s, 2), fixed(song.long_run_energy_median, 3),
+                                song.long_run.stable() ? "yes" : "NO"});
+    }
+    out.push_back(stability);
   }
-  out.push_back(stability);
 
   Table distribution{"FID_k and Div_k of kinetic features (" + std::to_string(report.real_windows) + " windows of the real data; Div_k of the real data " +
                          fixed(report.real_diversity, 2) + ")",
@@ -289,10 +294,13 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
                              {"other_song_beat_align", report.calibration.other_beat_align}}}, {"real_windows", report.real_windows}, {"songs", json::array()}, {"distributions", json::array()}};
   for (const SongReport& song : report.songs) {
     json s = {{"name", song.name}, {"seconds", song.seconds}, {"music_period_s", song.music_period_s}, {"music_bpm", song.music_bpm},
-              {"clock_period_s", song.clock_period_s}, {"conditions", json::object()}, {"tempo_changes", json::array()},
-              {"long_run", {{"finite", song.long_run.finite}, {"out_of_range_fraction", song.long_run.out_of_range_fraction},
-                            {"longest_freeze_s", song.long_run.longest_freeze_s}, {"median_energy_m_per_s", song.long_run_energy_median},
-                            {"stable", song.long_run.stable()}}}};
+              {"clock_period_s", song.clock_period_s}, {"conditions", json::object()}, {"tempo_changes", json::array()}};
+    // null when no long run was made (--long-seconds 0), as the Markdown leaves out its table.
+    s["long_run"] = nullptr;
+    if (report.long_seconds > 0)
+      s["long_run"] = {{"finite", song.long_run.finite}, {"out_of_range_fraction", song.long_run.out_of_range_fraction},
+                       {"longest_freeze_s", song.long_run.longest_freeze_s}, {"median_energy_m_per_s", song.long_run_energy_median},
+                       {"stable", song.long_run.stable()}};
     for (const auto& [name, m] : song.conditions) s["conditions"][name] = clip_json(m);
     const auto changes_json = [](const std::vector<TempoChange>& changes) {
       json out = json::array();

@@ -142,3 +142,28 @@ TEST_CASE("the JSON report keeps the control's changes beside the test's") {
   CHECK(a["control_tempo_changes"][1]["exact_motion_period_s"].get<double>() == doctest::Approx(1.0 / 0.99));
   fs::remove_all(folder);
 }
+
+TEST_CASE("stability is reported only when long runs were made") {
+  EvaluationReport report = report_with_control(0.01);
+  report.long_seconds = 0;
+  CHECK(evaluation_summary_markdown(report).find("Stability over") == std::string::npos);
+  report.long_seconds = 600;
+  report.songs[0].long_run.longest_freeze_s = 2.5;  // A froze: not stable
+  const std::string with = evaluation_summary_markdown(report);
+  CHECK(with.find("### Stability over 10 minutes of generation per song") != std::string::npos);
+  CHECK(with.find("| A | yes | 0.00% | 2.50 | 0.000 | NO |") != std::string::npos);
+  CHECK(with.find("| B | yes | 0.00% | 0.00 | 0.000 | yes |") != std::string::npos);
+
+  char pattern[] = "/tmp/groovenet-eval-stability-XXXXXX";
+  REQUIRE(mkdtemp(pattern) != nullptr);
+  const fs::path folder(pattern);
+  write_evaluation_report(folder.string(), report);
+  nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  CHECK(j["songs"][0]["long_run"]["stable"].get<bool>() == false);
+  CHECK(j["songs"][0]["long_run"]["longest_freeze_s"].get<double>() == doctest::Approx(2.5));
+  report.long_seconds = 0;
+  write_evaluation_report(folder.string(), report);
+  j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  CHECK(j["songs"][0]["long_run"].is_null());
+  fs::remove_all(folder);
+}
