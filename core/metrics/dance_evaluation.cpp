@@ -18,6 +18,10 @@ MusicAnalysis analyse_music(const float* samples, std::size_t count, double samp
   return music;
 }
 
+Periodicity motion_periodicity(const JointPositions& motion) {
+  return dominant_period(kinematic_envelope(motion), motion.fps, kMinPeriodS, kMaxPeriodS);
+}
+
 ClipMetrics measure_clip(const JointPositions& motion, const MusicAnalysis& music, const std::vector<std::size_t>& foot_joints,
                          const StabilityReference& reference) {
   motion.require(8, "clip metrics");
@@ -26,7 +30,7 @@ ClipMetrics measure_clip(const JointPositions& motion, const MusicAnalysis& musi
   m.stability = stability(motion, reference);
   if (!m.stability.finite) return m;  // nothing else means anything on NaN poses
   m.beat_align = beat_align_score(motion_beats(motion), music.beats.beats_s);
-  m.motion_period = dominant_period(kinematic_envelope(motion), motion.fps, kMinPeriodS, kMaxPeriodS);
+  m.motion_period = motion_periodicity(motion);
   m.tempo_match = period_matches(m.motion_period.period_s, music.period.period_s);
   m.foot_skating = foot_skating(motion, foot_joints);
   m.jerk = mean_jerk(motion);

@@ -24,6 +24,9 @@ namespace groovenet::metrics {
 constexpr double kMinPeriodS = 0.25;
 constexpr double kMaxPeriodS = 3.0;
 
+// The motion's dominant period: of its kinematic envelope, between the bounds above.
+Periodicity motion_periodicity(const JointPositions& motion);
+
 struct MusicAnalysis {
   std::vector<double> onset;  // onset envelope (onset_envelope.hpp)
   double onset_fps = 0;

@@ -289,10 +289,8 @@ void run_eval(const EvalOptions& options) {
           metrics::tempo_ratio(model_envelope, metrics::kinematic_envelope(dance.view()), fps, metrics::kMinPeriodS, metrics::kMaxPeriodS);
       change.motion_ratio = ratio.ratio;
       change.motion_ratio_fit = ratio.correlation;
-      const std::vector<float> exact = metrics::time_scaled_positions(model.view(), factor);
-      const JointPositions exact_view{exact.data(), exact.size() / (3 * model.joints), model.joints, fps};
-      change.exact_motion_period_s =
-          metrics::dominant_period(metrics::kinematic_envelope(exact_view), fps, metrics::kMinPeriodS, metrics::kMaxPeriodS).period_s;
+      const Clip exact{metrics::time_scaled_positions(model.view(), factor), model.joints, fps};
+      change.exact_motion_period_s = metrics::motion_periodicity(exact.view()).period_s;
       return change;
     };
     if (options.stretch > 0)
