@@ -41,6 +41,8 @@ std::string beat_clock_timing_problem(const BeatClockSettings& settings) {
   if (!(settings.tempo_prior_seconds >= 0) || !(settings.tempo_prior_octaves > 0))
     return "the tempo prior's period must be >= 0 and its width positive, got " + shown(settings.tempo_prior_seconds) + " s and " +
            shown(settings.tempo_prior_octaves) + " octaves";
+  if (!(settings.period_memory_seconds >= 0) || !std::isfinite(settings.period_memory_seconds))
+    return "the period memory must be 0 or a positive number of seconds, got " + shown(settings.period_memory_seconds);
   if (!valid_octave_floor(settings.octave_floor_seconds))
     return "the octave floor must be 0 or in [" + shown(metrics::kMinPeriodS) + ", " + shown(metrics::kMaxPeriodS / 2) + "] s, got " +
            shown(settings.octave_floor_seconds);
@@ -66,6 +68,8 @@ BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSett
   detrend_.assign(std::max<std::size_t>(1, std::size_t(std::lround(settings.detrend_seconds * fps))), 0.0);
   window_.assign(window, 0.0);
   correlation_.assign(max_lag_ + 2, 0.0);
+  lag_products_.assign(max_lag_ + 2, 0.0);
+  decay_ = settings.period_memory_seconds > 0 ? std::exp(-1.0 / (settings.period_memory_seconds * fps)) : 1.0;
   reset();
 }
 
@@ -75,6 +79,8 @@ void BeatClock::reset() {
   head_ = filled_ = detrend_head_ = detrend_filled_ = 0;
   detrend_sum_ = 0;
   has_previous_ = false;
+  std::fill(lag_products_.begin(), lag_products_.end(), 0.0);
+  weighted_sum_ = weight_ = 0;
   period_frames_ = settings_.default_period_seconds * fps_;
   phase_ = 0;
 }
@@ -127,6 +133,14 @@ double BeatClock::measured_phase() const {
   return phase - std::floor(phase);
 }
 
+void BeatClock::accumulate_lag_products() {
+  const double x = history(0);
+  for (std::size_t lag = 0; lag < lag_products_.size(); ++lag)
+    lag_products_[lag] = decay_ * lag_products_[lag] + (lag < filled_ ? x * history(double(lag)) : 0.0);
+  weighted_sum_ = decay_ * weighted_sum_ + x;
+  weight_ = decay_ * weight_ + 1.0;
+}
+
 void BeatClock::step(const float* descriptors, float* out) {
   const double onset = onset_strength(descriptors);
   // The mean of the last second is taken off, as the evaluation's envelope does, so that a
@@ -139,10 +153,22 @@ void BeatClock::step(const float* descriptors, float* out) {
   head_ = (head_ + 1) % ring_.size();
   filled_ = std::min(filled_ + 1, ring_.size());
 
+  const bool remembers = settings_.period_memory_seconds > 0;
+  if (remembers) accumulate_lag_products();
+
   // The period, once the window holds two of the longest.
   if (filled_ >= max_lag_ + 2) {
-    for (std::size_t i = 0; i < filled_; ++i) window_[i] = history(double(filled_ - 1 - i));
-    metrics::autocorrelation(window_.data(), filled_, max_lag_ + 1, correlation_.data());
+    if (remembers) {
+      // The biased autocorrelation of the mean-removed signal, as metrics::autocorrelation gives
+      // over a window, from the decayed sums: every lag loses the same weight x mean^2.
+      const double mean = weighted_sum_ / weight_, offset = weight_ * mean * mean;
+      const double energy = lag_products_[0] - offset;
+      for (std::size_t lag = 0; lag < correlation_.size(); ++lag)
+        correlation_[lag] = energy > 1e-300 ? (lag_products_[lag] - offset) / energy : 0.0;
+    } else {
+      for (std::size_t i = 0; i < filled_; ++i) window_[i] = history(double(filled_ - 1 - i));
+      metrics::autocorrelation(window_.data(), filled_, max_lag_ + 1, correlation_.data());
+    }
     const metrics::Periodicity peak =
         settings_.tempo_prior_seconds > 0
             ? metrics::preferred_peak(correlation_.data(), min_lag_, max_lag_, fps_, settings_.tempo_prior_seconds,

@@ -38,6 +38,14 @@ struct BeatClockSettings {
   // sees the tempo change rather than an octave jump. Must lie in [kMinPeriodS, kMaxPeriodS / 2].
   // Stored in the model.
   double octave_floor_seconds = 0.0;
+  // 0: the period is measured over the last window_seconds. Otherwise over everything heard since
+  // the song began, each frame weighted by exp(-age / period_memory_seconds). A 12-s window's
+  // dominant peak moves between the beat, the bar and periods that are neither as the music
+  // changes (R_1: 0.44 to 3.0 s), and a tempo-warped model then dances at a wandering rate that a
+  // stretched song does not reproduce. A long memory settles on the song's period, and on a song
+  // played f times faster it settles on that period / f at the same point of the music. Stored in
+  // the model.
+  double period_memory_seconds = 0.0;
 };
 
 // A period folded by powers of two into [floor, 2 floor); unchanged when floor is 0.
@@ -76,7 +84,13 @@ class BeatClock {
   double fps_;
   BeatClockSettings settings_;
   std::size_t min_lag_, max_lag_;
+  void accumulate_lag_products();  // the running sums of a long period memory, one frame on
+
   std::vector<double> previous_log_bark_, ring_, detrend_, window_, correlation_;
+  // With a period memory: decayed sums of x(t) x(t - lag) for lag 0..max_lag + 1, of x and of the
+  // weights, and the per-frame decay.
+  std::vector<double> lag_products_;
+  double weighted_sum_ = 0, weight_ = 0, decay_ = 1;
   std::size_t head_ = 0, filled_ = 0, detrend_head_ = 0, detrend_filled_ = 0;
   double detrend_sum_ = 0;
   bool has_previous_ = false;

@@ -3,6 +3,7 @@
 #include "dance/model_descriptors.hpp"
 #include "dance/model_timing.hpp"
 #include "motion/kinematics.hpp"
+#include "util/catmull_rom.hpp"
 #include "util/error.hpp"
 
 #include <algorithm>
@@ -57,6 +58,8 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   motion_std_ = statistics(file.metadata.motion.std, visible, "motion normaliser std", source, 1.0f);
   if ((motion_std_.array() <= 0).any()) throw Error(source + ": a motion normaliser std is not positive");
   context_.resize(dims.label_mode() ? 0 : Eigen::Index(dims.context));
+  previous_context_.resize(context_.size());
+  step_context_.resize(context_.size());
   raw_context_.resize(context_normaliser_.dimension());
   descriptor_dimension_ = std::size_t(context_normaliser_.dimension());
   if (const std::optional<PatternClock> clock = pattern_clock_for(file, source)) {
@@ -80,6 +83,8 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
     if (names[i].rfind("root.", 0) == 0 && names[i].find("velocity") != std::string::npos) velocity_dims_.push_back(Eigen::Index(i));
   model_previous_.resize(dims.visible);
   model_current_.resize(dims.visible);
+  model_older_.resize(dims.visible);
+  model_old_.resize(dims.visible);
   features_.resize(dims.visible);
   smoother_.resize(dims.visible);
   gain_.resize(dims.visible);
@@ -109,8 +114,9 @@ void Performer::reset() {
   if (lock_) lock_->reset();
   warp_phase_ = 0;
   warp_started_ = false;
+  has_previous_context_ = heard_a_frame_ = false;
   denormalise(history.data() + (order - 1) * history.rows(), model_current_);
-  model_previous_ = model_current_;
+  model_older_ = model_old_ = model_previous_ = model_current_;
   rate_ = 1;
 }
 
@@ -156,6 +162,11 @@ const float* Performer::step(const float* descriptors) {
     beat_clock_->step(descriptors, raw_context_.data() + descriptor_dimension_);
     raw = raw_context_.data();
   }
+  // The frame before this one, for a model step that lies between the two (advance); none yet
+  // after a reset.
+  has_previous_context_ = heard_a_frame_;
+  previous_context_ = context_;
+  heard_a_frame_ = true;
   double rate = 1.0;
   if (warp_ || lock_) {
     rate = warp_ ? warp_->advance(beat_clock_->period_seconds()) : lock_->advance(beat_clock_->period_seconds());
@@ -174,6 +185,9 @@ const float* Performer::step(const float* descriptors) {
 
 const float* Performer::step_without_music() {
   if (labels_ > 0) throw Error("performer: this model is driven by labels, not descriptors");
+  has_previous_context_ = heard_a_frame_;
+  previous_context_ = context_;
+  heard_a_frame_ = true;
   context_.setZero();
   context_[context_.size() - 1] = 1.0f;
   advance(1.0, warp_.has_value(), false, 0);
@@ -190,8 +204,17 @@ const float* Performer::step_label(int label) {
 }
 
 void Performer::advance(double rate, bool retimed, bool step_label_mode, int label) {
+  const bool between_frames = warp_ && warp_->settings().context_between_frames && has_previous_context_ && !step_label_mode;
   auto model_step = [&] {
-    const float* pose = step_label_mode ? dancer_.step_label(label) : dancer_.step(context_.data());
+    const float* heard = context_.data();
+    if (between_frames && warp_phase_ > 0) {
+      // This model frame lies warp_phase_ / rate of a frame before the current one (the same
+      // position warp_frames gives it in training): it hears the context there.
+      const float back = float(std::min(1.0, warp_phase_ / rate));
+      step_context_ = context_ + back * (previous_context_ - context_);
+      heard = step_context_.data();
+    }
+    const float* pose = step_label_mode ? dancer_.step_label(label) : dancer_.step(heard);
     if (lock_) lock_->observe(pose);
     return pose;
   };
@@ -210,19 +233,28 @@ void Performer::advance(double rate, bool retimed, bool step_label_mode, int lab
   }
   // The same loop as warp_frames (tempo_warp.cpp), which made the training takes.
   rate_ = rate;
-  if (!warp_started_) {
-    warp_started_ = true;
+  auto next_model_frame = [&] {
+    model_older_ = model_old_;
+    model_old_ = model_previous_;
     model_previous_ = model_current_;
     denormalise(model_step(), model_current_);
+  };
+  if (!warp_started_) {
+    warp_started_ = true;
+    next_model_frame();
   } else {
     warp_phase_ += rate;
     while (warp_phase_ >= 1) {
       warp_phase_ -= 1;
-      model_previous_ = model_current_;
-      denormalise(model_step(), model_current_);
+      next_model_frame();
     }
   }
-  features_ = model_previous_ + warp_phase_ * (model_current_ - model_previous_);
+  if (warp_ && warp_->settings().cubic_display) {
+    for (Eigen::Index i = 0; i < features_.size(); ++i)
+      features_[i] = catmull_rom(model_older_[i], model_old_[i], model_previous_[i], model_current_[i], warp_phase_);
+  } else {
+    features_ = model_previous_ + warp_phase_ * (model_current_ - model_previous_);
+  }
   // The model's velocities are per second of model time; the output's, per second of music.
   for (const Eigen::Index i : velocity_dims_) features_[i] *= rate;
 }

@@ -132,6 +132,10 @@ class Performer {
   std::unique_ptr<BeatClock> beat_clock_;  // null for a model without it
   std::size_t descriptor_dimension_ = 0;
   Eigen::VectorXf raw_context_, context_;
+  // A warped model that hears each model frame's context at its own time (tempo_warp.hpp): the
+  // last output frame's normalised context, and the one interpolated for a model step.
+  Eigen::VectorXf previous_context_, step_context_;
+  bool has_previous_context_ = false, heard_a_frame_ = false;
   Eigen::VectorXd features_, channels_;
   OutputSmoother smoother_;
   MotionGainStage gain_;
@@ -141,6 +145,7 @@ class Performer {
   double warp_phase_ = 0, rate_ = 1;
   bool warp_started_ = false;
   Eigen::VectorXd model_previous_, model_current_;  // a warped or locked model's last two frames, denormalised
+  Eigen::VectorXd model_older_, model_old_;          // and the two before them, for the cubic display (tempo_warp.hpp)
   std::vector<Eigen::Index> velocity_dims_;          // per-second root velocities: scaled by the rate
   FootContactCleanup foot_cleanup_;
   Eigen::Matrix3Xd positions_;

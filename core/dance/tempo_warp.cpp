@@ -47,13 +47,16 @@ WarpedFrames warp_frames(const float* clock_periods, std::size_t stride, std::si
   out.positions.reserve(std::size_t(double(frames) * settings.max_rate) + 2);
   out.made_at.reserve(out.positions.capacity());
   out.rates.reserve(out.positions.capacity());
+  out.frame_rates.reserve(frames);
   double rate = warp.advance(double(clock_periods[0]));  // real frame 0 makes model frame 0
+  out.frame_rates.push_back(rate);
   out.positions.push_back(0.0);
   out.made_at.push_back(0);
   out.rates.push_back(rate);
   double phase = 0;
   for (std::size_t t = 1; t < frames; ++t) {
     rate = warp.advance(double(clock_periods[t * stride]));
+    out.frame_rates.push_back(rate);
     phase += rate;
     while (phase >= 1) {
       phase -= 1;

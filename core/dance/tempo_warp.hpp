@@ -21,6 +21,20 @@ struct TempoWarpSettings {
   double reference_period_s = 0.55;  // one beat of model time (109 BPM, mid-range for ballroom)
   double min_rate = 0.5, max_rate = 2.0;
   double smoothing_seconds = 1.0;  // time constant of the log-rate's one-pole smoother
+  // false: each model frame hears the context of the output frame that made it. Above a rate of
+  // 1 two model frames then hear one context every 1 / (rate - 1) frames, the beat clock's phase
+  // stalls for a model frame, and the dance takes that beat of rates as a period of its own
+  // (0.22-0.28 s on the evaluation's songs played 10% faster), which does not scale with the
+  // song. true: each model frame hears the context at its own time, interpolated between the two
+  // output frames around it. Models from before the setting read as false.
+  bool context_between_frames = false;
+  // false: each shown frame is the linear interpolation of the model's last two frames. Its speed
+  // then has a kink at every model frame, and how the kinks fall between shown frames cycles
+  // every 1 / |rate - 1| frames: another period of the rate's, not the song's. true: the
+  // Catmull-Rom cubic (util/catmull_rom.hpp) through the last four, one model frame behind (40 ms
+  // at the reference tempo), whose speed is continuous. Models from before the setting read as
+  // false.
+  bool cubic_display = false;
 };
 
 class TempoWarp {
@@ -49,6 +63,7 @@ struct WarpedFrames {
   std::vector<double> positions;     // real frame index of each model frame (fractional)
   std::vector<std::size_t> made_at;  // the real frame whose step made it
   std::vector<double> rates;         // the rate at that frame
+  std::vector<double> frame_rates;   // the rate at each real frame
 };
 // clock_periods[t * stride] is the beat clock's period at real frame t, for t < frames.
 WarpedFrames warp_frames(const float* clock_periods, std::size_t stride, std::size_t frames, double fps,

@@ -1,5 +1,7 @@
 #include "metrics/time_scaling.hpp"
 
+#include "util/catmull_rom.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -30,7 +32,7 @@ std::vector<float> time_scaled_positions(const JointPositions& motion, double fa
       const double b = p1[k], c = p2[k];
       const double a = p0 ? double(p0[k]) : 2 * b - c;
       const double d = p3 ? double(p3[k]) : 2 * c - b;
-      y[k] = float(b + 0.5 * w * (c - a) + w * w * (a - 2.5 * b + 2 * c - 0.5 * d) + w * w * w * (1.5 * (b - c) + 0.5 * (d - a)));
+      y[k] = float(catmull_rom(a, b, c, d, w));
     }
   }
   return out;

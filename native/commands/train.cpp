@@ -91,6 +91,9 @@ void run_train(const TrainCommandOptions& options) {
   dance::TempoWarpSettings warp;
   warp.reference_period_s = options.tempo_warp_reference_s;
   warp.smoothing_seconds = options.tempo_warp_smoothing_s;
+  // Models trained before these two settings read as false (tempo_warp.hpp).
+  warp.context_between_frames = true;
+  warp.cubic_display = true;
   if (options.beat_clock) {
     // The clock runs over each take from its first frame, as the Performer runs it over a song.
     for (auto* list : {&takes.train, &takes.validation})
@@ -324,6 +327,11 @@ void register_train(CLI::App& app) {
   command->add_option("--clock-octave", options->clock.octave_floor_seconds,
                       "fold the beat clock's period into [S, 2 S) seconds, so that it holds its octave (0: off)")
       ->check(CLI::Range(0.0, 1.5))
+      ->capture_default_str();
+  command->add_option("--clock-memory", options->clock.period_memory_seconds,
+                      "measure the beat clock's period over the whole song so far, older frames fading with this time "
+                      "constant, seconds (0: over its last 12 s only)")
+      ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
   CLI::Option* tempo_warp = command->add_option("--tempo-warp", options->tempo_warp_reference_s,
                       "train and dance in model time where a beat lasts this many seconds (dance/tempo_warp.hpp; 0: off)")

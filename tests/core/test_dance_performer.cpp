@@ -374,40 +374,79 @@ TEST_CASE("a warped take is the take in model time: more frames for a fast beat,
   CHECK_THROWS_AS(dance::warped_take(t, t.descriptor_dimension, 25.0, settings), Error);
 }
 
+TEST_CASE("a warped take's model frames hear the context at their own time between two output frames") {
+  dance::DanceTake t = take("a", 120, 1.0);
+  const std::size_t width = t.descriptor_dimension + dance::BeatClock::kOutputs, period_column = t.descriptor_dimension + 1;
+  std::vector<float> rows(120 * width, 0.0f);
+  for (std::size_t f = 0; f < 120; ++f) {
+    std::copy_n(t.descriptors.data() + f * t.descriptor_dimension, t.descriptor_dimension, rows.data() + f * width);
+    rows[f * width] = float(f);                        // a ramp: interpolation between frames is exact on it
+    rows[f * width + period_column] = f < 60 ? 0.44f : 0.5f;  // the beat slows halfway
+  }
+  t.descriptors = rows;
+  t.descriptor_dimension = width;
+  dance::TempoWarpSettings settings;  // reference 0.55 s: 1.25 then 1.1 model frames per frame
+  settings.smoothing_seconds = 0;
+  const dance::WarpedFrames frames = dance::warp_frames(t.descriptors.data() + period_column, width, 120, 25.0, settings);
+  const dance::DanceTake made_at = dance::warped_take(t, period_column, 25.0, settings);
+  settings.context_between_frames = true;
+  const dance::DanceTake between = dance::warped_take(t, period_column, 25.0, settings);
+  REQUIRE(between.descriptors.size() == made_at.descriptors.size());
+  std::size_t moved = 0;
+  for (std::size_t k = 0; k < frames.positions.size(); ++k) {
+    CAPTURE(k);
+    CHECK(made_at.descriptors[k * width] == doctest::Approx(double(frames.made_at[k])));
+    CHECK(between.descriptors[k * width] == doctest::Approx(frames.positions[k]).epsilon(1e-5));
+    if (double(frames.made_at[k]) - frames.positions[k] > 0.05) ++moved;
+    // The clock's period in model time, each output frame's own rate: the reference, but for the
+    // model frame that lies across the change of beat.
+    const double period = double(between.descriptors[k * width + period_column]);
+    if (frames.made_at[k] != 60) CHECK(period == doctest::Approx(0.55).epsilon(1e-5));
+  }
+  CHECK(moved > frames.positions.size() / 2);  // at 1.25 and 1.1 most model frames lie between two
+}
+
 TEST_CASE("performer: a tempo-warped model dances 10% faster to the same clicks 10% faster, allocating nothing") {
   const int order = 4;
   dance::BeatClockSettings clock;
   clock.tempo_prior_seconds = 0.55;
   ModelFile file = beat_clock_model(order, clock);
   dance::store_beat_clock_settings(clock, file);
-  dance::store_tempo_warp(dance::TempoWarpSettings{}, file);
-  dance::Performer performer(file, "warp.gnm");
-  REQUIRE(performer.tempo_warp() != nullptr);
+  // Both ways of hearing and showing the model's frames (tempo_warp.hpp).
+  for (const bool timed_between_frames : {false, true}) {
+    CAPTURE(timed_between_frames);
+    dance::TempoWarpSettings warp;
+    warp.context_between_frames = warp.cubic_display = timed_between_frames;
+    dance::store_tempo_warp(warp, file);
+    dance::Performer performer(file, "warp.gnm");
+    REQUIRE(performer.tempo_warp() != nullptr);
+    CHECK(performer.tempo_warp()->settings().cubic_display == timed_between_frames);
 
-  // Clicks every 0.5 s, then the same 10% faster: the median rate follows by 1.1.
-  auto median_rate = [&](double period_s) {
-    const std::size_t dimension = DescriptorConfig::size(), frames = 750;
-    const std::vector<float> d = groovenet::testing::click_descriptors(frames, period_s * 25, 2.0);
-    performer.reset();
-    std::vector<double> rates;
-    std::size_t allocations = 0;
-    for (std::size_t f = 0; f < frames; ++f) {
-      const std::size_t before = groovenet::testing::allocation_count();
-      const float* positions = performer.step(d.data() + f * dimension);
-      allocations += groovenet::testing::allocation_count() - before;
-      CHECK(std::isfinite(positions[0]));
-      if (f > 400) rates.push_back(performer.tempo_rate());
-    }
-    CHECK(allocations == 0);
-    std::nth_element(rates.begin(), rates.begin() + std::ptrdiff_t(rates.size() / 2), rates.end());
-    return rates[rates.size() / 2];
-  };
-  const double normal = median_rate(0.5), fast = median_rate(0.5 / 1.1);
-  CHECK(normal == doctest::Approx(0.55 / 0.5).epsilon(0.03));
-  CHECK(fast / normal == doctest::Approx(1.1).epsilon(0.02));
-  // Without music it keeps the reference tempo.
-  performer.step_without_music();
-  CHECK(performer.tempo_rate() == 1.0);
+    // Clicks every 0.5 s, then the same 10% faster: the median rate follows by 1.1.
+    auto median_rate = [&](double period_s) {
+      const std::size_t dimension = DescriptorConfig::size(), frames = 750;
+      const std::vector<float> d = groovenet::testing::click_descriptors(frames, period_s * 25, 2.0);
+      performer.reset();
+      std::vector<double> rates;
+      std::size_t allocations = 0;
+      for (std::size_t f = 0; f < frames; ++f) {
+        const std::size_t before = groovenet::testing::allocation_count();
+        const float* positions = performer.step(d.data() + f * dimension);
+        allocations += groovenet::testing::allocation_count() - before;
+        CHECK(std::isfinite(positions[0]));
+        if (f > 400) rates.push_back(performer.tempo_rate());
+      }
+      CHECK(allocations == 0);
+      std::nth_element(rates.begin(), rates.begin() + std::ptrdiff_t(rates.size() / 2), rates.end());
+      return rates[rates.size() / 2];
+    };
+    const double normal = median_rate(0.5), fast = median_rate(0.5 / 1.1);
+    CHECK(normal == doctest::Approx(0.55 / 0.5).epsilon(0.03));
+    CHECK(fast / normal == doctest::Approx(1.1).epsilon(0.02));
+    // Without music it keeps the reference tempo.
+    performer.step_without_music();
+    CHECK(performer.tempo_rate() == 1.0);
+  }
   // A warped model without the clock cannot keep time and is refused.
   ModelFile no_clock = model_for(dance::build_training_set({take("a", 120, 1.0)}, {}, order), order);
   dance::store_tempo_warp(dance::TempoWarpSettings{}, no_clock);

@@ -123,15 +123,32 @@ TEST_CASE("a tempo-warped model's settings round-trip through its header, and ba
   CHECK(dance::beat_clock_settings_for(file).tempo_prior_seconds == 0.0);
   dance::TempoWarpSettings warp;
   warp.reference_period_s = 0.6;
+  warp.cubic_display = true;
   dance::store_tempo_warp(warp, file);
   dance::BeatClockSettings clock;
   clock.tempo_prior_seconds = 0.55;
   clock.octave_floor_seconds = 0.4;
+  clock.period_memory_seconds = 60;
   dance::store_beat_clock_settings(clock, file);
   REQUIRE(dance::tempo_warp_for(file).has_value());
   CHECK(dance::tempo_warp_for(file)->reference_period_s == 0.6);
+  CHECK(dance::tempo_warp_for(file)->cubic_display);
+  CHECK_FALSE(dance::tempo_warp_for(file)->context_between_frames);
+  file.metadata.provenance["tempo_warp"].erase("cubic_display");  // a model from before the setting
+  CHECK_FALSE(dance::tempo_warp_for(file)->cubic_display);
+  file.metadata.provenance["tempo_warp"]["context_between_frames"] = 1;
+  CHECK_THROWS_WITH(dance::tempo_warp_for(file), "model: provenance.tempo_warp.context_between_frames must be true or false");
+  file.metadata.provenance["tempo_warp"]["context_between_frames"] = true;
+  CHECK(dance::tempo_warp_for(file)->context_between_frames);
   CHECK(dance::beat_clock_settings_for(file).tempo_prior_seconds == 0.55);
   CHECK(dance::beat_clock_settings_for(file).octave_floor_seconds == 0.4);
+  CHECK(dance::beat_clock_settings_for(file).period_memory_seconds == 60);
+  file.metadata.provenance["beat_clock"].erase("period_memory_seconds");  // a model from before the memory
+  CHECK(dance::beat_clock_settings_for(file).period_memory_seconds == 0.0);
+  file.metadata.provenance["beat_clock"]["period_memory_seconds"] = -3.0;
+  CHECK_THROWS_WITH(dance::beat_clock_settings_for(file),
+                    "model: provenance.beat_clock: the period memory must be 0 or a positive number of seconds, got -3");
+  file.metadata.provenance["beat_clock"]["period_memory_seconds"] = 60;
   file.metadata.provenance["beat_clock"].erase("octave_floor_seconds");  // a model from before the octave floor
   CHECK(dance::beat_clock_settings_for(file).octave_floor_seconds == 0.0);
   file.metadata.provenance["beat_clock"]["octave_floor_seconds"] = 2.0;  // [2, 4) s leaves the clock's range
