@@ -32,17 +32,18 @@ include(doctest)
 doctest_discover_tests(groovenet_core_tests TEST_PREFIX "native:" ADD_LABELS 1
   PROPERTIES LABELS native)
 
-# Tier 1 too: doctest cases for the CLI's own pieces that need native libraries (the plots), the
-# cache of fitted takes and the evaluation report's tables.
+# Tier 1 too: doctest cases for the CLI's own pieces that need native libraries (the plots, the
+# tempo change), the cache of fitted takes and the evaluation report's tables.
 file(GLOB GROOVENET_NATIVE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/native/*.cpp)
 add_executable(groovenet_native_tests ${GROOVENET_NATIVE_TEST_SOURCES}
   ${CMAKE_SOURCE_DIR}/native/descriptor_chart.cpp ${CMAKE_SOURCE_DIR}/native/png_plot.cpp
   ${CMAKE_SOURCE_DIR}/native/svg_plot.cpp ${CMAKE_SOURCE_DIR}/native/text_files.cpp
   ${CMAKE_SOURCE_DIR}/native/generation_options.cpp ${CMAKE_SOURCE_DIR}/native/model_io.cpp
   ${CMAKE_SOURCE_DIR}/native/tang_take_cache.cpp ${CMAKE_SOURCE_DIR}/native/evaluation_report.cpp
-  ${CMAKE_SOURCE_DIR}/native/line_chart_svg.cpp)
+  ${CMAKE_SOURCE_DIR}/native/line_chart_svg.cpp ${CMAKE_SOURCE_DIR}/native/time_stretch.cpp)
 target_include_directories(groovenet_native_tests PRIVATE ${CMAKE_SOURCE_DIR}/native)
-target_link_libraries(groovenet_native_tests PRIVATE groovenet_core groovenet::doctest_headers PkgConfig::CAIRO CLI11::CLI11)
+target_link_libraries(groovenet_native_tests PRIVATE groovenet_core groovenet::doctest_headers PkgConfig::CAIRO CLI11::CLI11
+  PkgConfig::RUBBERBAND PkgConfig::SAMPLERATE)
 # The generation-option tests read the shipped model.
 target_compile_definitions(groovenet_native_tests PRIVATE GROOVENET_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 set(native_test_properties LABELS native)

@@ -6,6 +6,7 @@
 #include <samplerate.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace groovenet::cli {
@@ -39,6 +40,20 @@ std::vector<float> change_tempo(const std::vector<float>& mono, double sample_ra
     drain();
   }
   drain();
+  // Rubber Band's phase vocoder loses level on dense music: T_2 played 10% faster or slower comes
+  // out 17-18% lower in RMS (1.6 dB), 1.9% at 1%, 0.2% at 0.01%. The test asks about a tempo
+  // change alone, and a quieter song is a second change that the model hears in its energy
+  // descriptors, so the output is given back the input's RMS.
+  const auto mean_square = [](const std::vector<float>& v) {
+    double sum = 0;
+    for (float x : v) sum += double(x) * double(x);
+    return v.empty() ? 0.0 : sum / double(v.size());
+  };
+  const double in = mean_square(mono), got = mean_square(out);
+  if (got > 0 && in > 0) {
+    const auto gain = float(std::sqrt(in / got));
+    for (float& x : out) x *= gain;
+  }
   return out;
 }
 

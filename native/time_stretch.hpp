@@ -6,7 +6,7 @@
 
 namespace groovenet::cli {
 
-// tempo_factor 1.1 plays the song 10% faster (the output is 1/1.1 as long).
+// tempo_factor 1.1 plays the song 10% faster (the output is 1/1.1 as long), at the input's RMS.
 std::vector<float> change_tempo(const std::vector<float>& mono, double sample_rate, double tempo_factor);
 
 // The song played faster like a record: tempo and pitch change together (libsamplerate's
