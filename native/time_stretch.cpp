@@ -40,10 +40,10 @@ std::vector<float> change_tempo(const std::vector<float>& mono, double sample_ra
     drain();
   }
   drain();
-  // Rubber Band's phase vocoder loses level on dense music: T_2 played 10% faster or slower comes
-  // out 17-18% lower in RMS (1.6 dB), 1.9% at 1%, 0.2% at 0.01%. The test asks about a tempo
-  // change alone, and a quieter song is a second change that the model hears in its energy
-  // descriptors, so the output is given back the input's RMS.
+  // Rubber Band's phase vocoder loses level on dense music: the 7 evaluation songs played 10%
+  // faster or slower come out 13-24% lower in RMS (up to 2.3 dB), 2-5% at 1%, T_2 0.2% at 0.01%.
+  // The test asks about a tempo change alone, and a quieter song is a second change that the
+  // model hears in its energy descriptors, so the output is given back the input's RMS.
   const auto mean_square = [](const std::vector<float>& v) {
     double sum = 0;
     for (float x : v) sum += double(x) * double(x);

@@ -13,7 +13,7 @@ namespace {
 constexpr double kRate = 22050;
 
 // Dense music stands in: many partials plus noise bursts on a beat, where a phase vocoder loses
-// level (Rubber Band takes 17-18% off the RMS of T_2 at +-10%).
+// level (Rubber Band takes 13-24% off the RMS of the evaluation's songs at +-10%).
 std::vector<float> dense_mix(double seconds) {
   std::vector<float> out(std::size_t(seconds * kRate));
   std::uint32_t state = 12345;
