@@ -1,0 +1,64 @@
+// Tier 3: every model in models/ is one the page can offer: a card beside it, and it dances
+// through the page's Performer (the WASM core) with finite, moving poses. The tempo-warped one
+// carries its warp and clock settings in its header, so the page dances it as `eval` measured it.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import path from 'node:path';
+import { loadGrooveNet, projectRoot, using } from './wasm-module.mjs';
+import { readModelHeader } from './label-model.mjs';
+
+const gn = await loadGrooveNet();
+const models = path.join(projectRoot, 'models');
+const shipped = readdirSync(models).filter((file) => file.endsWith('.gnm')).sort();
+
+// Ten seconds of a steady beat: every descriptor swells on each 0.5-s beat, so the beat clock
+// has onsets to follow and the normaliser sees values around the training range's middle.
+function danceTenSeconds(performer) {
+  const frames = 10 * performer.fps, joints = performer.positionsView().length / 3;
+  const first = [], last = [];
+  let finite = true, travelled = 0;
+  for (let t = 0; t < frames; ++t) {
+    if (performer.labelCount > 0) {
+      performer.stepLabel(0);
+    } else {
+      const input = performer.inputView();
+      const swell = Math.exp(-((t % (performer.fps / 2)) / 2));
+      for (let i = 0; i < input.length; ++i) input[i] = 0.02 * swell * (1 + (i % 7));
+      performer.step();
+    }
+    const positions = performer.positionsView();
+    finite = finite && positions.every(Number.isFinite);
+    if (t === 0) first.push(...positions);
+    if (t === frames - 1) last.push(...positions);
+  }
+  for (let j = 0; j < joints; ++j) {
+    travelled = Math.max(travelled, Math.hypot(last[3 * j] - first[3 * j], last[3 * j + 1] - first[3 * j + 1], last[3 * j + 2] - first[3 * j + 2]));
+  }
+  return { finite, travelled };
+}
+
+test('every shipped model has its card and dances in the page\'s Performer', () => {
+  assert.ok(shipped.includes('tang-beat-clock.gnm') && shipped.includes('tang-beat-warp.gnm'), shipped.join(', '));
+  for (const file of shipped) {
+    const card = path.join(models, file.replace(/\.gnm$/, '.md'));
+    assert.ok(existsSync(card), `${file} has no model card (${path.basename(card)})`);
+    const bytes = new Uint8Array(readFileSync(path.join(models, file)));
+    assert.ok(bytes.length <= 8 * 1024 * 1024, `${file} is over 8 MB`);
+    using(new gn.Performer(bytes, 5, 1), (performer) => {
+      const { finite, travelled } = danceTenSeconds(performer);
+      assert.ok(finite, `${file}: a pose is not finite`);
+      assert.ok(travelled > 0.01, `${file}: no joint moved 1 cm in 10 s (${travelled})`);
+    });
+  }
+});
+
+test('the tempo-warped model\'s header holds the settings it was measured with', () => {
+  const { header } = readModelHeader(new Uint8Array(readFileSync(path.join(models, 'tang-beat-warp.gnm'))));
+  const { tempo_warp: warp, beat_clock: clock } = header.provenance;
+  assert.equal(warp.reference_period_s, 0.55);
+  assert.equal(warp.context_between_frames, true);
+  assert.equal(warp.cubic_display, true);
+  assert.equal(clock.octave_floor_seconds, 0.389);
+  assert.equal(clock.period_memory_seconds, 1000000);
+});
