@@ -80,12 +80,11 @@ class BeatClock {
   double onset_strength(const float* descriptors);
   double measured_phase() const;  // of the comb that best fits the window, in [0, 1)
   double history(double frames_ago) const;  // onset strength, linearly interpolated
+  void accumulate_lag_products();  // the running sums of a long period memory, one frame on
 
   double fps_;
   BeatClockSettings settings_;
   std::size_t min_lag_, max_lag_;
-  void accumulate_lag_products();  // the running sums of a long period memory, one frame on
-
   std::vector<double> previous_log_bark_, ring_, detrend_, window_, correlation_;
   // With a period memory: decayed sums of x(t) x(t - lag) for lag 0..max_lag + 1, of x and of the
   // weights, and the per-frame decay.

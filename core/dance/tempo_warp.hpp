@@ -22,18 +22,16 @@ struct TempoWarpSettings {
   double min_rate = 0.5, max_rate = 2.0;
   double smoothing_seconds = 1.0;  // time constant of the log-rate's one-pole smoother
   // false: each model frame hears the context of the output frame that made it. Above a rate of
-  // 1 two model frames then hear one context every 1 / (rate - 1) frames, the beat clock's phase
-  // stalls for a model frame, and the dance takes that beat of rates as a period of its own
-  // (0.22-0.28 s on the evaluation's songs played 10% faster), which does not scale with the
-  // song. true: each model frame hears the context at its own time, interpolated between the two
-  // output frames around it. Models from before the setting read as false.
+  // 1 two model frames then hear one context every 1 / (rate - 1) frames and the beat clock's
+  // phase stands still for a model frame, at a rhythm set by the rate, not by the song. true:
+  // each model frame hears the context at its own time, interpolated between the two output
+  // frames around it (a warped model's +-10% test: 5 -> 8 of 14, models/tang-beat-clock.md).
+  // Models from before the setting read as false.
   bool context_between_frames = false;
-  // false: each shown frame is the linear interpolation of the model's last two frames. Its speed
-  // then has a kink at every model frame, and how the kinks fall between shown frames cycles
-  // every 1 / |rate - 1| frames: another period of the rate's, not the song's. true: the
-  // Catmull-Rom cubic (util/catmull_rom.hpp) through the last four, one model frame behind (40 ms
-  // at the reference tempo), whose speed is continuous. Models from before the setting read as
-  // false.
+  // false: each shown frame is the linear interpolation of the model's last two frames, whose
+  // speed has a kink at every model frame. true: the Catmull-Rom cubic (util/catmull_rom.hpp)
+  // through the last four, one model frame behind (40 ms at the reference tempo), whose speed is
+  // continuous. (Measured: 8 -> 9 of 14.) Models from before the setting read as false.
   bool cubic_display = false;
 };
 

@@ -1,8 +1,8 @@
 #pragma once
 // The Catmull-Rom cubic between b (w = 0) and c (w = 1), with a before b and d after c: it passes
 // through every sample and its slope is continuous across them. Motion resampled by it keeps its
-// short swings and its speed; linear interpolation low-passes the motion and puts a kink in its
-// speed at every sample, which a resampling at a rate other than 1 turns into a period of its own.
+// short swings and a continuous speed; linear interpolation low-passes the motion (a 0.3-s swing
+// loses 5%) and puts a kink in its speed at every sample.
 namespace groovenet {
 
 inline double catmull_rom(double a, double b, double c, double d, double w) {
