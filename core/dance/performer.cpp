@@ -115,6 +115,7 @@ void Performer::reset() {
   warp_phase_ = 0;
   warp_started_ = false;
   has_previous_context_ = heard_a_frame_ = false;
+  heard_ = nullptr;
   denormalise(history.data() + (order - 1) * history.rows(), model_current_);
   model_older_ = model_old_ = model_previous_ = model_current_;
   rate_ = 1;
@@ -214,6 +215,7 @@ void Performer::advance(double rate, bool retimed, bool step_label_mode, int lab
       step_context_ = context_ + back * (previous_context_ - context_);
       heard = step_context_.data();
     }
+    if (!step_label_mode) heard_ = heard;
     const float* pose = step_label_mode ? dancer_.step_label(label) : dancer_.step(heard);
     if (lock_) lock_->observe(pose);
     return pose;

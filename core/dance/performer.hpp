@@ -60,6 +60,10 @@ class Performer {
   // its last two frames, so it runs one model frame behind the newest.
   const TempoWarp* tempo_warp() const { return warp_ ? &*warp_ : nullptr; }
   double tempo_rate() const { return rate_; }
+  // The normalised context the model heard at its latest step (the FCRBM's K values): the
+  // output frame's own, or for a warped model with context_between_frames the one interpolated
+  // at that model frame's time. Null before the first step with music.
+  const float* model_context() const { return heard_; }
   // Tempo lock (tempo_lock.hpp): the dance retimed onto the beat clock's period; nullopt is off.
   // Needs a model with the beat clock and not tempo-warped. The model file may carry settings
   // (tempo_lock_for); the constructor applies them. Once the lock has measured the dance (after
@@ -136,6 +140,7 @@ class Performer {
   // last output frame's normalised context, and the one interpolated for a model step.
   Eigen::VectorXf previous_context_, step_context_;
   bool has_previous_context_ = false, heard_a_frame_ = false;
+  const float* heard_ = nullptr;  // model_context()
   Eigen::VectorXd features_, channels_;
   OutputSmoother smoother_;
   MotionGainStage gain_;

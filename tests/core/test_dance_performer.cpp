@@ -453,6 +453,51 @@ TEST_CASE("performer: a tempo-warped model dances 10% faster to the same clicks 
   CHECK_THROWS_WITH(dance::Performer(no_clock, "bad.gnm"), doctest::Contains("bad.gnm: a tempo-warped model needs the beat clock"));
 }
 
+TEST_CASE("performer: a warped model's frames hear the context where warp_frames puts them between output frames") {
+  ModelFile file = beat_clock_model(4, {});
+  dance::TempoWarpSettings warp;  // reference 0.55 s
+  warp.context_between_frames = true;
+  dance::store_tempo_warp(warp, file);
+  dance::Performer performer(file, "warp.gnm");
+  CHECK(performer.model_context() == nullptr);
+  // Clicks every 0.44 s (about 1.25 model frames per frame once the clock has them), and the
+  // first descriptor a ramp from -2 to +2 training standard deviations, so that the context it
+  // gives is linear in time and its value tells where in time the model frame was heard.
+  const std::size_t dimension = DescriptorConfig::size(), frames = 400;
+  std::vector<float> d = groovenet::testing::click_descriptors(frames, 0.44 * 25, 2.0);
+  const double mean = file.metadata.audio.mean[0], std = file.metadata.audio.std[0];
+  auto z = [&](std::size_t t) { return -2.0 + 4.0 * double(t) / double(frames); };
+  for (std::size_t t = 0; t < frames; ++t) d[t * dimension] = float(mean + std * z(t));
+  // The stepping loop of warp_frames, replayed from the rates the Performer reports: the last
+  // model frame made in output frame t lies phase / rate of a frame before it.
+  double phase = 0;
+  std::size_t checked = 0, between = 0;
+  for (std::size_t t = 0; t < frames; ++t) {
+    performer.step(d.data() + t * dimension);
+    const double rate = performer.tempo_rate();
+    int made = 1;
+    if (t > 0) {
+      phase += rate;
+      for (made = 0; phase >= 1; ++made) phase -= 1;
+    }
+    if (made == 0 || t == 0) continue;
+    const double back = phase / rate;
+    CAPTURE(t);
+    CHECK(double(performer.model_context()[0]) == doctest::Approx(z(t) - back * (z(t) - z(t - 1))).epsilon(1e-4));
+    ++checked;
+    if (back > 0.05) ++between;
+  }
+  CHECK(checked > 350);
+  CHECK(between > checked / 2);  // most model frames fall between two output frames
+  // Without the setting every model frame hears its output frame's own context.
+  dance::store_tempo_warp(dance::TempoWarpSettings{}, file);
+  dance::Performer plain(file, "warp.gnm");
+  for (std::size_t t = 0; t < 100; ++t) {
+    plain.step(d.data() + t * dimension);
+    CHECK(double(plain.model_context()[0]) == doctest::Approx(z(t)).epsilon(1e-4));
+  }
+}
+
 TEST_CASE("performer: a tempo-locked model plays at its own period over the clock's, allocating nothing") {
   const int order = 4;
   ModelFile file = beat_clock_model(order, {});
