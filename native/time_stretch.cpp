@@ -1,12 +1,12 @@
 #include "time_stretch.hpp"
 
+#include "audio/rms.hpp"
 #include "util/error.hpp"
 
 #include <rubberband/RubberBandStretcher.h>
 #include <samplerate.h>
 
 #include <algorithm>
-#include <cmath>
 #include <string>
 
 namespace groovenet::cli {
@@ -44,14 +44,9 @@ std::vector<float> change_tempo(const std::vector<float>& mono, double sample_ra
   // faster or slower come out 13-24% lower in RMS (up to 2.3 dB), 2-5% at 1%, T_2 0.2% at 0.01%.
   // The test asks about a tempo change alone, and a quieter song is a second change that the
   // model hears in its energy descriptors, so the output is given back the input's RMS.
-  const auto mean_square = [](const std::vector<float>& v) {
-    double sum = 0;
-    for (float x : v) sum += double(x) * double(x);
-    return v.empty() ? 0.0 : sum / double(v.size());
-  };
-  const double in = mean_square(mono), got = mean_square(out);
+  const float in = rms(mono.data(), mono.size()), got = rms(out.data(), out.size());
   if (got > 0 && in > 0) {
-    const auto gain = float(std::sqrt(in / got));
+    const float gain = in / got;
     for (float& x : out) x *= gain;
   }
   return out;

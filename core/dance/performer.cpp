@@ -77,6 +77,7 @@ Performer::Performer(const ModelFile& file, const std::string& source, DancerOpt
   if (const std::optional<TempoWarpSettings> warp = tempo_warp_for(file)) {
     if (!beat_clock_) throw Error(source + ": a tempo-warped model needs the beat clock in its context");
     warp_.emplace(fps_, *warp);
+    interpolates_context_ = warp->context_between_frames;
   }
   const std::vector<std::string> names = block_.representation.names();
   for (std::size_t i = 0; i < names.size(); ++i)
@@ -114,7 +115,7 @@ void Performer::reset() {
   if (lock_) lock_->reset();
   warp_phase_ = 0;
   warp_started_ = false;
-  has_previous_context_ = heard_a_frame_ = false;
+  has_previous_context_ = false;
   heard_ = nullptr;
   denormalise(history.data() + (order - 1) * history.rows(), model_current_);
   model_older_ = model_old_ = model_previous_ = model_current_;
@@ -163,11 +164,8 @@ const float* Performer::step(const float* descriptors) {
     beat_clock_->step(descriptors, raw_context_.data() + descriptor_dimension_);
     raw = raw_context_.data();
   }
-  // The frame before this one, for a model step that lies between the two (advance); none yet
-  // after a reset.
-  has_previous_context_ = heard_a_frame_;
-  previous_context_ = context_;
-  heard_a_frame_ = true;
+  // The frame before this one, for a model step that lies between the two (advance).
+  if (interpolates_context_) previous_context_ = context_;
   double rate = 1.0;
   if (warp_ || lock_) {
     rate = warp_ ? warp_->advance(beat_clock_->period_seconds()) : lock_->advance(beat_clock_->period_seconds());
@@ -181,17 +179,17 @@ const float* Performer::step(const float* descriptors) {
   // A locked model is retimed once it has measured its own period; until then, and without
   // music, it plays at its own speed exactly as unlocked.
   advance(rate, warp_ || (lock_ && lock_->engaged()), false, 0);
+  has_previous_context_ = true;
   return show();
 }
 
 const float* Performer::step_without_music() {
   if (labels_ > 0) throw Error("performer: this model is driven by labels, not descriptors");
-  has_previous_context_ = heard_a_frame_;
-  previous_context_ = context_;
-  heard_a_frame_ = true;
+  if (interpolates_context_) previous_context_ = context_;
   context_.setZero();
   context_[context_.size() - 1] = 1.0f;
   advance(1.0, warp_.has_value(), false, 0);
+  has_previous_context_ = true;
   return show();
 }
 
@@ -205,7 +203,7 @@ const float* Performer::step_label(int label) {
 }
 
 void Performer::advance(double rate, bool retimed, bool step_label_mode, int label) {
-  const bool between_frames = warp_ && warp_->settings().context_between_frames && has_previous_context_ && !step_label_mode;
+  const bool between_frames = interpolates_context_ && has_previous_context_ && !step_label_mode;
   auto model_step = [&] {
     const float* heard = context_.data();
     if (between_frames && warp_phase_ > 0) {

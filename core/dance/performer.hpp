@@ -137,9 +137,10 @@ class Performer {
   std::size_t descriptor_dimension_ = 0;
   Eigen::VectorXf raw_context_, context_;
   // A warped model that hears each model frame's context at its own time (tempo_warp.hpp): the
-  // last output frame's normalised context, and the one interpolated for a model step.
+  // last output frame's normalised context, and the one interpolated for a model step. Only such
+  // a model keeps the previous frame; has_previous_context_ says one was heard since the reset.
+  bool interpolates_context_ = false, has_previous_context_ = false;
   Eigen::VectorXf previous_context_, step_context_;
-  bool has_previous_context_ = false, heard_a_frame_ = false;
   const float* heard_ = nullptr;  // model_context()
   Eigen::VectorXd features_, channels_;
   OutputSmoother smoother_;
