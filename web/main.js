@@ -387,20 +387,34 @@ window.grooveNetDebug = {
   },
   setAvatarVisible: (visible) => { stage.avatar.group.visible = visible; trails.group.visible = visible; },
   // Plays a tone through the descriptor worklet and resolves with the RMS frames it posted.
-  async probeWorklet({ frequency = 440, amplitude = 0.5, seconds = 0.5 } = {}) {
+  // Plays a tone through a fresh descriptor worklet for `seconds`, then stops it. With
+  // fedAfterStop > 0 the tone stays connected that many seconds after the stop message, as when
+  // the message reaches the audio thread before a disconnect does: Chrome then calls process()
+  // again although it returned false. Returns the RMS frames, the 'stopped' messages and any
+  // processor errors.
+  async probeWorklet({ frequency = 440, amplitude = 0.5, seconds = 0.5, fedAfterStop = 0 } = {}) {
     await engine.start();
     await engine.context.resume();
     const frames = [];
-    const node = await engine.createDescriptorNode((message) => { if (message.type === 'frame') frames.push(message.values[0]); });
+    let stopped = 0;
+    const node = await engine.createDescriptorNode((message) => {
+      if (message.type === 'frame') frames.push(message.values[0]);
+      if (message.type === 'stopped') stopped += 1;
+    });
+    const errors = [];
+    node.onprocessorerror = (event) => errors.push(event.message ?? 'processor error');
     const gain = new GainNode(engine.context, { gain: amplitude });
     const tone = new OscillatorNode(engine.context, { frequency });
     tone.connect(gain).connect(node);
     tone.start();
-    await new Promise((resolve) => setTimeout(resolve, seconds * 1000));
+    const wait = (s) => new Promise((resolve) => setTimeout(resolve, s * 1000));
+    await wait(seconds);
+    node.port.postMessage({ type: 'stop' });
+    await wait(fedAfterStop);
     tone.stop();
     tone.disconnect();
-    node.port.postMessage({ type: 'stop' });
     node.disconnect();
-    return { frames, sampleRate: engine.context.sampleRate };
+    await wait(0.1);  // the last messages from the audio thread
+    return { frames, stopped, errors, sampleRate: engine.context.sampleRate };
   },
 };

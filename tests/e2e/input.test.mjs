@@ -46,7 +46,8 @@ async function dropExpectingError(file, pattern) {
 async function expectDancing(file) {
   await page.setInputFiles('#file-input', file);
   await waitForDance(page, path.basename(file), 10);
-  assert.equal((await state()).error, false);
+  const s = await state();
+  assert.equal(s.error, false, `an error while ${path.basename(file)} dances: ${s.status}`);
 }
 
 test('a silent file is refused with a message', async () => {

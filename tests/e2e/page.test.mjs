@@ -45,6 +45,15 @@ test('an AudioWorklet running the WASM module posts descriptor frames: the RMS o
   assert.ok(steady.length >= 15, `frames within 1% of ${expected.toFixed(4)}: ${steady.length} of ${frames.length}: ${frames.map((v) => v.toFixed(3)).join(' ')}`);
 });
 
+test('a stopped worklet that is still fed frees its extractor once and fails nothing', async () => {
+  // Chrome keeps calling process() after it returned false while an input is connected, and the
+  // stop message can reach the audio thread before the song's disconnect does.
+  const { frames, stopped, errors } = await page.evaluate(() => window.grooveNetDebug.probeWorklet({ seconds: 0.5, fedAfterStop: 0.3 }));
+  assert.ok(frames.length >= 5, `${frames.length} frames before the stop`);
+  assert.deepEqual(errors, []);
+  assert.equal(stopped, 1);
+});
+
 test('the page logged no errors', () => {
   assert.deepEqual(errors, []);
 });

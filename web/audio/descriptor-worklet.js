@@ -3,7 +3,8 @@
 // over in processorOptions, then instantiated synchronously here. Chrome's
 // AudioWorkletGlobalScope has no URL, fetch, TextDecoder or performance: the loader gets a
 // locateFile that needs none. process() allocates nothing in WASM and no views in steady state;
-// each completed frame is posted as a copy. A {type: 'stop'} message lets process() return false.
+// each completed frame is posted as a copy. A {type: 'stop'} message frees the extractor and lets
+// process() return false.
 import createGrooveNetWorklet from '../wasm/groovenet-worklet.mjs';
 
 class DescriptorProcessor extends AudioWorkletProcessor {
@@ -36,8 +37,13 @@ class DescriptorProcessor extends AudioWorkletProcessor {
 
   process(inputs) {
     if (this.stopped) {
-      this.extractor.delete();
-      this.port.postMessage({ type: 'stopped', frames: this.frame });
+      // Chrome calls process() again after it returned false while an input is still connected,
+      // and the stop message can arrive before the song's disconnect: free the extractor once.
+      if (this.extractor) {
+        this.extractor.delete();
+        this.extractor = null;
+        this.port.postMessage({ type: 'stopped', frames: this.frame });
+      }
       return false;
     }
     const channels = inputs[0];

@@ -127,6 +127,9 @@ export class AudioEngine {
     stream?.getTracks().forEach((track) => track.stop());
     node.port.postMessage({ type: 'stop' });
     node.port.onmessage = null;  // frames still queued from this song must not reach the next
+    // A failure of a stopped song's worklet is not the next song's: it must not take over the
+    // status line while the next song dances, but it is a defect and is logged.
+    node.onprocessorerror = (event) => console.error(`a stopped descriptor worklet failed: ${event.message ?? 'processor error'}`);
     node.disconnect();
     this.onStopped();
   }
