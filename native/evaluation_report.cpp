@@ -231,7 +231,8 @@ std::string header(const EvaluationReport& report) {
               : std::string()) +
          (report.tempo_lock ? ", tempo lock (the dance retimed onto the beat clock)" : "") + "; clips of up to " +
          fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + percent(report.stretch) + "%" +
-         (report.control_stretch > 0 ? " (control ±" + percent(report.control_stretch) + "%)" : std::string()) + ".\n\n";
+         (report.control_stretch > 0 ? " (control ±" + percent(report.control_stretch) + "%)" : std::string()) +
+         ", each danced over the span of music that the unchanged clip covers.\n\n";
 }
 }  // namespace
 
@@ -239,6 +240,11 @@ const std::vector<std::string>& evaluation_conditions() {
   static const std::vector<std::string> names = {"real motion", "real motion of another take", "model", "model, another song's descriptors",
                                                  "model, context zeroed"};
   return names;
+}
+
+std::size_t changed_clip_frames(std::size_t unchanged_frames, std::size_t changed_song_frames, double factor) {
+  if (!(factor > 0)) throw Error("tempo change: factor " + std::to_string(factor) + " is not positive");
+  return std::min(changed_song_frames, std::size_t(std::lround(double(unchanged_frames) / factor)));
 }
 
 bool follows_tempo(double changed_period, double unchanged_period, double factor, double tolerance) {

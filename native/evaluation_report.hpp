@@ -77,6 +77,11 @@ struct EvaluationReport {
 
 // The condition names, in table order.
 const std::vector<std::string>& evaluation_conditions();
+// The frames of the dance to a song played `factor` times faster: the span of music that the
+// unchanged dance covered (unchanged_frames / factor), or the whole changed song when it is
+// shorter. A fixed clip length would hear 10% more of a song at 1.1x and 10% less at 0.9x, so
+// the test would also compare the dance to other parts of the music.
+std::size_t changed_clip_frames(std::size_t unchanged_frames, std::size_t changed_song_frames, double factor);
 // A period that follows a tempo change: within 3% of the unchanged period / factor.
 bool follows_tempo(double changed_period, double unchanged_period, double factor, double tolerance = 0.03);
 // A tempo ratio fitted over the whole autocorrelation (metrics::tempo_ratio) that follows a

@@ -279,7 +279,7 @@ void run_eval(const EvalOptions& options) {
     // Tempo following: the same song faster and slower, and the control (evaluation_report.hpp).
     const auto tempo_change = [&](double factor) {
       const Song stretched = make_song(song.name, change_tempo(song.audio, song.sample_rate, factor), song.sample_rate, config);
-      const Clip dance = perform(performer, clip_frames(stretched), looped(stretched));
+      const Clip dance = perform(performer, changed_clip_frames(frames, stretched.frames, factor), looped(stretched));
       TempoChange change;
       change.factor = factor;
       change.music_period_s = stretched.music.period.period_s;

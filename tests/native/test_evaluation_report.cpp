@@ -71,6 +71,14 @@ TEST_CASE("the tempo-following rules count a follow within 3 percent of the chan
   CHECK_FALSE(ratio_follows_tempo(0.0, 1.0));  // no fit
 }
 
+TEST_CASE("the dance to a changed song covers the music that the unchanged dance covered") {
+  CHECK(changed_clip_frames(3000, 4000, 1.1) == 2727);  // 120 s at 25 fps: 109.1 s at 1.1x
+  CHECK(changed_clip_frames(3000, 4000, 0.9) == 3333);  // 133.3 s at 0.9x
+  CHECK(changed_clip_frames(3000, 3100, 0.9) == 3100);  // a song shorter than that: all of it
+  CHECK(changed_clip_frames(2075, 1886, 1.1) == 1886);  // a whole 83-s song, played faster
+  CHECK_THROWS_WITH(changed_clip_frames(3000, 4000, 0.0), "tempo change: factor 0.000000 is not positive");
+}
+
 TEST_CASE("the test and its control are counted apart by both rules") {
   const EvaluationReport report = report_with_control(0.01);
   const TempoFollowing test = tempo_following(report);
@@ -91,7 +99,7 @@ TEST_CASE("the test and its control are counted apart by both rules") {
 
 TEST_CASE("the report shows the control in its own table, and only when it was run") {
   const std::string with = evaluation_summary_markdown(report_with_control(0.01));
-  CHECK(with.find("tempo changes of ±10% (control ±1%).") != std::string::npos);
+  CHECK(with.find("tempo changes of ±10% (control ±1%), each danced over the span of music that the unchanged clip covers.") != std::string::npos);
   CHECK(with.find("within 3% of the factor): peak rule 2 of 4, whole autocorrelation 3 of 4; on the songs whose unchanged dance "
                   "takes the music's period, peak rule 1 of 2; the unchanged dance time-scaled by the factor (a dance that follows "
                   "exactly), peak rule 3 of 4") != std::string::npos);
@@ -108,7 +116,7 @@ TEST_CASE("the report shows the control in its own table, and only when it was r
   CHECK(with.find("| A | 0.90 | 0.500 | 0.556 | 1.000 | 2.200 | 1.111 | no | 0.905 (0.90) | yes | no | 2.200 | no |") < control);
 
   // A change finer than a whole percent is named to a tenth.
-  CHECK(evaluation_summary_markdown(report_with_control(0.005)).find("tempo changes of ±10% (control ±0.5%).") != std::string::npos);
+  CHECK(evaluation_summary_markdown(report_with_control(0.005)).find("tempo changes of ±10% (control ±0.5%), each danced over") != std::string::npos);
 
   const std::string without = evaluation_summary_markdown(report_with_control(0.0));
   CHECK(without.find("Control of that test") == std::string::npos);
