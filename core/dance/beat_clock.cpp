@@ -66,9 +66,12 @@ BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSett
   previous_log_bark_.assign(descriptor_index::kBarkBands, 0.0);
   ring_.assign(window, 0.0);
   detrend_.assign(std::max<std::size_t>(1, std::size_t(std::lround(settings.detrend_seconds * fps))), 0.0);
-  window_.assign(window, 0.0);
+  // A clock with a period memory reads its autocorrelation from running sums, not from a copy of
+  // the window; a clock without one needs no sums.
+  const bool remembers = settings.period_memory_seconds > 0;
+  window_.assign(remembers ? 0 : window, 0.0);
   correlation_.assign(max_lag_ + 2, 0.0);
-  lag_products_.assign(max_lag_ + 2, 0.0);
+  lag_products_.assign(remembers ? max_lag_ + 2 : 0, 0.0);
   decay_ = settings.period_memory_seconds > 0 ? std::exp(-1.0 / (settings.period_memory_seconds * fps)) : 1.0;
   reset();
 }

@@ -283,10 +283,12 @@ void run_eval(const EvalOptions& options) {
       TempoChange change;
       change.factor = factor;
       change.music_period_s = stretched.music.period.period_s;
-      change.motion_period_s = metrics::measure_clip(dance.view(), stretched.music, feet, reference).motion_period.period_s;
+      // The dance's period by the same rule as measure_clip's (metrics::motion_periodicity), from
+      // the one envelope that the tempo ratio reads too.
+      const std::vector<double> envelope = metrics::kinematic_envelope(dance.view());
+      change.motion_period_s = metrics::dominant_period(envelope, fps, metrics::kMinPeriodS, metrics::kMaxPeriodS).period_s;
       change.clock_period_s = dance.clock_period_s;
-      const metrics::TempoRatio ratio =
-          metrics::tempo_ratio(model_envelope, metrics::kinematic_envelope(dance.view()), fps, metrics::kMinPeriodS, metrics::kMaxPeriodS);
+      const metrics::TempoRatio ratio = metrics::tempo_ratio(model_envelope, envelope, fps, metrics::kMinPeriodS, metrics::kMaxPeriodS);
       change.motion_ratio = ratio.ratio;
       change.motion_ratio_fit = ratio.correlation;
       const Clip exact{metrics::time_scaled_positions(model.view(), factor), model.joints, fps};
