@@ -386,7 +386,6 @@ window.grooveNetDebug = {
     return { sampleRate: rate, blocks, renderMs: best, baselineMs: baseline, msPerBlock, budgetPercent: 100 * msPerBlock / (1000 * 128 / rate), frames: withIt[0].frames };
   },
   setAvatarVisible: (visible) => { stage.avatar.group.visible = visible; trails.group.visible = visible; },
-  // Plays a tone through the descriptor worklet and resolves with the RMS frames it posted.
   // Plays a tone through a fresh descriptor worklet for `seconds`, then stops it. With
   // fedAfterStop > 0 the tone stays connected that many seconds after the stop message, as when
   // the message reaches the audio thread before a disconnect does: Chrome then calls process()
