@@ -85,6 +85,12 @@ void run_train(const TrainCommandOptions& options) {
   if (options.foot_cleanup.turns != dance::TurnHold::none && !(options.foot_cleanup.contact_height > 0))
     throw Error("train: --foot-cleanup-turns needs --foot-cleanup");
   if (options.per_song_context && options.running_context_seconds > 0) throw Error("train: --per-song-context and --running-context exclude each other");
+  // A warped take's frames are model frames, so the running normaliser's time constant would
+  // count model frames in training and output frames in the Performer, which runs it before the
+  // warp: the model would hear a context normalised otherwise than it learnt.
+  if (options.tempo_warp_reference_s > 0 && options.running_context_seconds > 0)
+    throw Error("train: --tempo-warp and --running-context exclude each other (the running normaliser would count model "
+                "frames in training and output frames in the page)");
   LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress, options.no_cache ? "" : options.cache,
                                       options.speed_factors.empty() ? options.tempo_factors : options.speed_factors,
                                       options.speed_factors.empty());

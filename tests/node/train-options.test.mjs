@@ -1,0 +1,35 @@
+// Tier 3 (native side): `groovenet train` refuses options that contradict each other at once,
+// before minutes of loading takes, with a message naming both, and writes no model.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readdirSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { nativeCli } from './wasm-module.mjs';
+
+const skip = existsSync(nativeCli) ? false : `no native CLI at ${nativeCli}: build it first (scripts/build native)`;
+
+const contradictions = [
+  [['--tempo-warp', '0.55'], /train: --tempo-warp needs --beat-clock/],
+  [['--tempo-lock'], /train: --tempo-lock needs --beat-clock/],
+  [['--foot-cleanup-turns', 'two-feet'], /train: --foot-cleanup-turns needs --foot-cleanup/],
+  [['--per-song-context', '--running-context', '10'], /train: --per-song-context and --running-context exclude each other/],
+  [['--beat-clock', '--tempo-warp', '0.55', '--running-context', '10'], /train: --tempo-warp and --running-context exclude each other/],
+];
+
+for (const [args, message] of contradictions) {
+  test(`train ${args.join(' ')} is refused before loading anything`, { skip }, () => {
+    const scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-train-options-'));
+    try {
+      // The data folder is empty: a refusal that came after loading would say it holds no takes.
+      const run = spawnSync(nativeCli, ['train', scratch, ...args, '-o', path.join(scratch, 'model.gnm')],
+        { encoding: 'utf8', timeout: 30000 });
+      assert.equal(run.status, 1, run.stderr);
+      assert.match(run.stderr, message);
+      assert.deepEqual(readdirSync(scratch), []);
+    } finally {
+      rmSync(scratch, { recursive: true, force: true });
+    }
+  });
+}
