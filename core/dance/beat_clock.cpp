@@ -72,7 +72,7 @@ BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSett
   window_.assign(remembers ? 0 : window, 0.0);
   correlation_.assign(max_lag_ + 2, 0.0);
   lag_products_.assign(remembers ? max_lag_ + 2 : 0, 0.0);
-  decay_ = settings.period_memory_seconds > 0 ? std::exp(-1.0 / (settings.period_memory_seconds * fps)) : 1.0;
+  decay_ = remembers ? std::exp(-1.0 / (settings.period_memory_seconds * fps)) : 1.0;
   reset();
 }
 

@@ -18,8 +18,10 @@ MusicAnalysis analyse_music(const float* samples, std::size_t count, double samp
   return music;
 }
 
-Periodicity motion_periodicity(const JointPositions& motion) {
-  return dominant_period(kinematic_envelope(motion), motion.fps, kMinPeriodS, kMaxPeriodS);
+Periodicity motion_periodicity(const JointPositions& motion) { return envelope_periodicity(kinematic_envelope(motion), motion.fps); }
+
+Periodicity envelope_periodicity(const std::vector<double>& envelope, double fps) {
+  return dominant_period(envelope, fps, kMinPeriodS, kMaxPeriodS);
 }
 
 ClipMetrics measure_clip(const JointPositions& motion, const MusicAnalysis& music, const std::vector<std::size_t>& foot_joints,

@@ -26,6 +26,8 @@ constexpr double kMaxPeriodS = 3.0;
 
 // The motion's dominant period: of its kinematic envelope, between the bounds above.
 Periodicity motion_periodicity(const JointPositions& motion);
+// The same from a kinematic envelope already computed (frames at fps).
+Periodicity envelope_periodicity(const std::vector<double>& envelope, double fps);
 
 struct MusicAnalysis {
   std::vector<double> onset;  // onset envelope (onset_envelope.hpp)

@@ -283,10 +283,9 @@ void run_eval(const EvalOptions& options) {
       TempoChange change;
       change.factor = factor;
       change.music_period_s = stretched.music.period.period_s;
-      // The dance's period by the same rule as measure_clip's (metrics::motion_periodicity), from
-      // the one envelope that the tempo ratio reads too.
+      // The dance's period as measure_clip reads it, from the one envelope the tempo ratio reads too.
       const std::vector<double> envelope = metrics::kinematic_envelope(dance.view());
-      change.motion_period_s = metrics::dominant_period(envelope, fps, metrics::kMinPeriodS, metrics::kMaxPeriodS).period_s;
+      change.motion_period_s = metrics::envelope_periodicity(envelope, fps).period_s;
       change.clock_period_s = dance.clock_period_s;
       const metrics::TempoRatio ratio = metrics::tempo_ratio(model_envelope, envelope, fps, metrics::kMinPeriodS, metrics::kMaxPeriodS);
       change.motion_ratio = ratio.ratio;
