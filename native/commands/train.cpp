@@ -294,7 +294,8 @@ void register_train(CLI::App& app) {
                       "normalise each song's descriptors by running statistics with this time constant, seconds (0 = the training set's)")
       ->capture_default_str();
   command->add_option("--augment-tempo", options->tempo_factors,
-                      "also train on every training take with its song this much faster, e.g. 0.9 1.1 (pitch kept; motion resampled)")
+                      "also train on every training take with its song this much faster, e.g. 0.9 1.1 (pitch kept; motion resampled); "
+                      "each epoch passes over the changed takes too, so n factors make (n + 1)x the CD updates of one epoch")
       ->check(CLI::Range(0.5, 2.0));
   command->add_option("--output-smoothing", options->output_smoothing.amount, "output smoothing the model is shown with, in [0, 1)")
       ->check(CLI::Range(0.0, 0.99))
@@ -313,7 +314,8 @@ void register_train(CLI::App& app) {
                    "with --foot-cleanup: which turns it holds: none, two-feet (only while both feet are down) or always")
       ->transform(CLI::CheckedTransformer(turn_holds_by_name()));
   command->add_option("--augment-speed", options->speed_factors,
-                      "also train on every training take with its song this much faster like a record (tempo and pitch; fast)")
+                      "also train on every training take with its song this much faster like a record (tempo and pitch; fast); "
+                      "like --augment-tempo, n factors make (n + 1)x the CD updates of one epoch")
       ->check(CLI::Range(0.5, 2.0))
       ->excludes("--augment-tempo");
   command->add_flag("--init-autoregressive", options->init_autoregressive,
