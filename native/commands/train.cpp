@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "dance/beat_clock.hpp"
 #include "dance/context_pca.hpp"
+#include "dance/context_selection.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/model_timing.hpp"
 #include "dance/warped_take.hpp"
@@ -61,6 +62,7 @@ struct TrainCommandOptions {
   int validation_iterations = 10;
   float init_scale = 0.01f;
   int context_pca = -1;  // principal components the descriptors are reduced to (-1: all descriptors)
+  std::vector<std::string> left_out_descriptors;  // descriptors kept out of the context (dance/context_selection.hpp)
 };
 
 std::string bar(int done, int total) {
@@ -91,6 +93,11 @@ void run_train(const TrainCommandOptions& options) {
   if (options.tempo_warp_reference_s > 0 && options.running_context_seconds > 0)
     throw Error("train: --tempo-warp and --running-context exclude each other (the running normaliser would count model "
                 "frames in training and output frames in the page)");
+  // The model's context: the descriptors, the beat clock's outputs and the constant unit.
+  const int context_units = int(DescriptorConfig::size() + (options.beat_clock ? dance::BeatClock::kOutputs : 0)) + 1;
+  // Descriptors to leave out are checked (unknown names, repeats) before the takes load.
+  const dance::ContextProjection left_out = dance::leave_out_context_rows(
+      context_units, int(DescriptorConfig::size()), dance::descriptor_indices(options.left_out_descriptors, DescriptorConfig::names()));
   LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress, options.no_cache ? "" : options.cache,
                                       options.speed_factors.empty() ? options.tempo_factors : options.speed_factors,
                                       options.speed_factors.empty());
@@ -119,21 +126,30 @@ void run_train(const TrainCommandOptions& options) {
 
   FcrbmDims dims = options.dims;
   dims.visible = int(set.motion_block.representation.dimension());
-  dims.context = int(DescriptorConfig::size() + (options.beat_clock ? dance::BeatClock::kOutputs : 0)) + 1;  // and the constant unit
+  dims.context = context_units;
   // The sequences the FCRBM trains on: the training set's, or with the descriptors reduced to
   // their principal components (the model is unfolded onto the full context when it is saved).
+  const bool projected = options.context_pca >= 0 || !options.left_out_descriptors.empty();
   dance::ContextProjection projection;
   std::vector<TrainingSequence> projected_train, projected_validation;
   if (options.context_pca >= 0) {
     projection = dance::fit_context_pca(set.train, int(DescriptorConfig::size()), options.context_pca);
+    std::fprintf(stderr, "train: context PCA, %d of %zu descriptors' components carry %.1f%% of their variance\n",
+                 options.context_pca, DescriptorConfig::size(), 100 * projection.explained_fraction);
+  } else if (projected) {
+    projection = left_out;
+    std::fprintf(stderr, "train: %zu of %zu descriptors left out of the context\n", options.left_out_descriptors.size(),
+                 DescriptorConfig::size());
+  }
+  if (projected) {
     projected_train = dance::project_contexts(set.train, projection);
     projected_validation = dance::project_contexts(set.validation, projection);
     dims.context = int(projection.q.rows());
-    std::fprintf(stderr, "train: context PCA, %d of %zu descriptors' components carry %.1f%% of their variance; context %d units\n",
-                 options.context_pca, DescriptorConfig::size(), 100 * projection.explained_fraction, dims.context);
+    std::fprintf(stderr, "train: the model trains on a context of %d units and is saved on the full %d\n", dims.context,
+                 int(projection.q.cols()));
   }
-  const std::vector<TrainingSequence>& train_sequences = options.context_pca >= 0 ? projected_train : set.train;
-  const std::vector<TrainingSequence>& validation_sequences = options.context_pca >= 0 ? projected_validation : set.validation;
+  const std::vector<TrainingSequence>& train_sequences = projected ? projected_train : set.train;
+  const std::vector<TrainingSequence>& validation_sequences = projected ? projected_validation : set.validation;
   TrainingOptions training = options.training;
   training.context_noise_dims = dims.context - 1;  // never the constant unit
   std::fprintf(stderr, "train: %zu training takes (%zu frames), %zu validation takes (%zu frames); D=%d K=%d H=%d F=%d N=%d\n",
@@ -157,6 +173,7 @@ void run_train(const TrainCommandOptions& options) {
   if (options.context_pca >= 0) {
     file.metadata.provenance["context_pca"] = {{"components", options.context_pca}, {"explained_fraction", projection.explained_fraction}};
   }
+  if (!options.left_out_descriptors.empty()) file.metadata.provenance["context_left_out"] = options.left_out_descriptors;
   dance::store_descriptor_config(descriptors, file, options.beat_clock);
   if (options.beat_clock) dance::store_beat_clock_settings(options.clock, file);
   if (options.tempo_warp_reference_s > 0) dance::store_tempo_warp(warp, file);
@@ -176,7 +193,7 @@ void run_train(const TrainCommandOptions& options) {
   }
 
   FcrbmDims file_dims = dims;  // what model files hold: the full context
-  if (options.context_pca >= 0) file_dims.context = int(projection.q.cols());
+  if (projected) file_dims.context = int(projection.q.cols());
   nlohmann::json curve = nlohmann::json::array();
   CdTrainer trainer(file.model, train_sequences, training);
   if (fs::exists(checkpoint)) {
@@ -184,12 +201,14 @@ void run_train(const TrainCommandOptions& options) {
     const nlohmann::json& provenance = saved.metadata.provenance;
     const bool same_pca = provenance.contains("context_pca") == (options.context_pca >= 0) &&
                           (options.context_pca < 0 || provenance["context_pca"]["components"] == options.context_pca);
-    if (!(saved.model.dims == file_dims) || !saved.training || !same_pca) {
+    const nlohmann::json saved_left_out = provenance.contains("context_left_out") ? provenance["context_left_out"] : nlohmann::json::array();
+    const bool same_left_out = saved_left_out == nlohmann::json(options.left_out_descriptors);
+    if (!(saved.model.dims == file_dims) || !saved.training || !same_pca || !same_left_out) {
       throw Error(checkpoint + ": a checkpoint of a different model or options; delete it to start again");
     }
     require_same_run(saved.training->options, training, checkpoint);
     // Checkpoints hold the model on the full context, as every model file does.
-    if (options.context_pca >= 0) {
+    if (projected) {
       file.model.params = dance::fold_context_weights(saved.model.params, projection);
       trainer.restore(saved.training->epochs_done, dance::fold_context_weights(saved.training->increments, projection));
     } else {
@@ -219,7 +238,7 @@ void run_train(const TrainCommandOptions& options) {
                  validation.one_step_mse, validation.mean_free_energy - train_check.mean_free_energy, seconds);
 
     ModelFile state = make_checkpoint(file.model, trainer, file.metadata);
-    if (options.context_pca >= 0) {
+    if (projected) {
       state.model = dance::unfold_context(file.model, projection);
       state.training->increments = dance::unfold_context_weights(trainer.increments(), projection);
     }
@@ -232,7 +251,7 @@ void run_train(const TrainCommandOptions& options) {
   file.metadata.provenance["training"] = training_options_to_json(training);
   file.metadata.provenance["init_scale"] = options.init_scale;
   file.metadata.provenance["dims"] = {{"hidden", dims.hidden}, {"factors", dims.factors}, {"order", dims.order}, {"visible", dims.visible}, {"context", file_dims.context}};
-  if (options.context_pca >= 0) file.model = dance::unfold_context(file.model, projection);
+  if (projected) file.model = dance::unfold_context(file.model, projection);
   save_model_file(options.output, file);
 
   std::vector<ChartSeries> series(4);
@@ -359,6 +378,11 @@ void register_train(CLI::App& app) {
                       "reduce the descriptors to this many whitened principal components (dance/context_pca.hpp; -1: all)")
       ->check(CLI::Range(-1, int(DescriptorConfig::size())))
       ->capture_default_str();
+  command
+      ->add_option("--leave-out-descriptors", options->left_out_descriptors,
+                   "keep these descriptors out of the context, e.g. tristimulus_1 dissonance (dance/context_selection.hpp; "
+                   "names as `features` writes them); the saved model takes the full context with zero weights on them")
+      ->excludes("--context-pca");
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
   command->callback([options] { run_train(*options); });
 }

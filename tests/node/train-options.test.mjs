@@ -1,5 +1,6 @@
-// Tier 3 (native side): `groovenet train` refuses options that contradict each other at once,
-// before minutes of loading takes, with a message naming both, and writes no model.
+// Tier 3 (native side): `groovenet train` refuses options that contradict each other, and
+// descriptor names it does not know, at once, before minutes of loading takes, with a message
+// naming them, and writes no model.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
@@ -16,6 +17,9 @@ const contradictions = [
   [['--foot-cleanup-turns', 'two-feet'], /train: --foot-cleanup-turns needs --foot-cleanup/],
   [['--per-song-context', '--running-context', '10'], /train: --per-song-context and --running-context exclude each other/],
   [['--beat-clock', '--tempo-warp', '0.55', '--running-context', '10'], /train: --tempo-warp and --running-context exclude each other/],
+  // Descriptor names are checked before loading too.
+  [['--leave-out-descriptors', 'rms', 'loudness'], /context selection: no descriptor is called 'loudness'/],
+  [['--leave-out-descriptors', 'dissonance', 'dissonance'], /context selection: 'dissonance' is named twice/],
 ];
 
 for (const [args, message] of contradictions) {

@@ -1,0 +1,82 @@
+// Leaving descriptors out of the context: the rows named go, the others (the clock and the constant
+// unit too) pass unchanged and in order, a model trained on the smaller context dances on the full
+// one exactly as it does on the rows kept (with zero weights on the rows left out), and bad
+// requests are refused with the reason.
+#include "dance/context_selection.hpp"
+#include "model/dancer.hpp"
+#include "model/rng.hpp"
+#include "util/error.hpp"
+
+#include <doctest/doctest.h>
+
+namespace {
+using namespace groovenet;
+
+// Contexts of 5 descriptors, one clock row and the constant unit.
+TrainingSequence sequence_of(int frames, std::uint64_t seed) {
+  Rng rng(seed);
+  TrainingSequence s;
+  s.motion = Eigen::MatrixXf::Zero(3, frames);
+  s.context.resize(7, frames);
+  for (int t = 0; t < frames; ++t) {
+    for (int r = 0; r < 6; ++r) s.context(r, t) = rng.normal();
+    s.context(6, t) = 1.0f;
+  }
+  return s;
+}
+}  // namespace
+
+TEST_CASE("context selection: the rows left out go, the rest pass in order") {
+  const dance::ContextProjection projection = dance::leave_out_context_rows(7, 5, {3, 1});
+  REQUIRE(projection.q.rows() == 5);
+  REQUIRE(projection.q.cols() == 7);
+  CHECK(projection.components == 3);
+  const auto projected = dance::project_contexts({sequence_of(20, 2)}, projection);
+  const TrainingSequence original = sequence_of(20, 2);
+  const int kept[] = {0, 2, 4, 5, 6};
+  for (int r = 0; r < 5; ++r) CHECK(projected[0].context.row(r) == original.context.row(kept[r]));
+  CHECK((projected[0].context.row(4).array() == 1.0f).all());
+
+  CHECK(dance::leave_out_context_rows(7, 5, {}).q.isIdentity());
+}
+
+TEST_CASE("context selection: an unfolded model ignores the rows left out and dances as the smaller one") {
+  const dance::ContextProjection projection = dance::leave_out_context_rows(7, 5, {0, 4});
+  const FcrbmDims dims{3, 16, 12, 10, 10, 4, int(projection.q.rows()), 0};
+  const Fcrbm reduced = Fcrbm::initialised(dims, 5, 0.3f);
+  const Fcrbm full = dance::unfold_context(reduced, projection);
+  REQUIRE(full.dims.context == 7);
+  CHECK(full.params.Wy.row(0).isZero());
+  CHECK(full.params.Wy.row(4).isZero());
+  CHECK(full.params.Wy.row(1) == reduced.params.Wy.row(0));
+
+  DancerOptions options;
+  options.seed = 4;
+  Dancer a(reduced, options), b(full, options);
+  const Eigen::MatrixXf history = Eigen::MatrixXf::Constant(3, 4, 0.1f);
+  a.seed_history(history.data(), 4);
+  b.seed_history(history.data(), 4);
+  TrainingSequence song = sequence_of(40, 8);
+  song.context.row(0).setConstant(50.0f);  // what is left out may be anything
+  song.context.row(4).setConstant(-50.0f);
+  const auto projected = dance::project_contexts({song}, projection);
+  float largest = 0;
+  for (int t = 0; t < 40; ++t) {
+    const Eigen::VectorXf y = song.context.col(t), r = projected[0].context.col(t);
+    const Eigen::Map<const Eigen::VectorXf> pa(a.step(r.data()), 3), pb(b.step(y.data()), 3);
+    largest = std::max(largest, (pa - pb).cwiseAbs().maxCoeff());
+  }
+  CHECK(largest < 1e-4f);
+}
+
+TEST_CASE("context selection: descriptor names map to their rows; bad requests are refused with the reason") {
+  const std::vector<std::string> names = {"rms", "bark_00", "tristimulus_1", "dissonance"};
+  CHECK(dance::descriptor_indices({"dissonance", "rms"}, names) == std::vector<int>{3, 0});
+  CHECK_THROWS_WITH_AS(dance::descriptor_indices({"rms", "loudness"}, names), "context selection: no descriptor is called 'loudness'", Error);
+  CHECK_THROWS_WITH_AS(dance::descriptor_indices({"rms", "rms"}, names), "context selection: 'rms' is named twice", Error);
+  CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 5, {5}), "context selection: row 5 is not one of the 5 descriptors", Error);
+  CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 5, {2, 2}), "context selection: row 2 is named twice", Error);
+  CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 2, {0, 1}),
+                       "context selection: every descriptor would be left out (use --context-pca 0 for the clock alone)", Error);
+  CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 7, {}), "context selection: 7 descriptor rows in a context of 7", Error);
+}

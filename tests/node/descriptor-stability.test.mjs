@@ -1,0 +1,60 @@
+// `groovenet descriptor-stability` measures how much Rubber Band's tempo change moves each
+// descriptor of a training song: on DANCE_R_7 at 1.0001x the level barely moves and the tonal
+// descriptors move by a third of their spread; the list it prints for train is exactly the
+// descriptors above its threshold, in the layout's order; a validation take is refused, named.
+// Needs the native CLI and the Tang take DANCE_R_7 under ../shared/data; skipped, saying so,
+// without them.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawnSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, readdirSync, rmSync } from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import { nativeCli, sharedData } from './wasm-module.mjs';
+
+const tang = path.join(sharedData, 'tang');
+const skip = !existsSync(nativeCli) ? `no native CLI at ${nativeCli}`
+  : !existsSync(path.join(tang, 'DANCE_R_7')) ? `no Tang take DANCE_R_7 under ${tang}` : false;
+
+function stability(args) {
+  return spawnSync(nativeCli, ['descriptor-stability', tang, ...args], { encoding: 'utf8', timeout: 120000 });
+}
+
+test('descriptor-stability: the level holds, the tonal descriptors move, and the list is what is above the threshold', { skip }, () => {
+  const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-stability-'));
+  try {
+    const json = path.join(dir, 'r7.json');
+    const run = stability(['--only', 'DANCE_R_7', '--json', json, '--threshold', '0.3']);
+    assert.equal(run.status, 0, run.stderr);
+    const report = JSON.parse(readFileSync(json, 'utf8'));
+    assert.deepEqual(report.songs, ['DANCE_R_7']);
+    assert.equal(report.tempo_factor, 1.0001);
+    const change = report.change_by_song;
+    const names = report.descriptors;  // the layout's order
+    assert.equal(names.length, 61);
+    assert.deepEqual([...names].sort(), Object.keys(change).sort());
+    for (const name of names) assert.ok(Number.isFinite(change[name][0]) && change[name][0] >= 0, name);
+    // Given back its level, the song's RMS and log energy barely move; the descriptors of its
+    // spectral peaks move by a third of their spread.
+    assert.ok(change.rms[0] < 0.1, `rms ${change.rms[0]}`);
+    assert.ok(change.mfcc_00[0] < 0.1, `mfcc_00 ${change.mfcc_00[0]}`);
+    for (const tonal of ['tristimulus_1', 'inharmonicity', 'dissonance']) assert.ok(change[tonal][0] > 0.3, `${tonal} ${change[tonal][0]}`);
+    const above = names.filter((name) => change[name][0] > 0.3);
+    assert.deepEqual(report.leave_out, above);
+    assert.match(run.stdout, new RegExp(`--leave-out-descriptors ${above.join(' ')}\\n`));
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('descriptor-stability refuses a validation take, and writes nothing', { skip }, () => {
+  const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-stability-'));
+  try {
+    const run = stability(['--only', 'DANCE_W_28', '--json', path.join(dir, 'w28.json')]);
+    assert.equal(run.status, 1);
+    assert.match(run.stderr, /DANCE_W_28 is a validation take, never used here/);
+    assert.deepEqual(readdirSync(dir), []);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+});
