@@ -36,22 +36,28 @@ namespace fs = std::filesystem;
 struct StabilityOptions {
   std::string data;
   std::vector<std::string> only;
-  double factor = 1.0001;
+  std::vector<double> factors{1.0001};
   double threshold = 0.28;
   std::string json;
   int threads = 2;
 };
 
-// The descriptors' change on one song: its frames against its frames played `factor` times as fast.
-std::vector<double> song_change(const std::string& path, const DescriptorConfig& model_config, double factor) {
+// The descriptors' change on one song, per factor: its frames against its frames played that
+// many times as fast.
+std::vector<std::vector<double>> song_changes(const std::string& path, const DescriptorConfig& model_config,
+                                              const std::vector<double>& factors) {
   const MonoAudio audio = read_mono_audio(path);
   DescriptorConfig config = model_config;
   config.sample_rate = audio.sample_rate;
   config.validate();
   const std::vector<float> original = extract_descriptors(audio.samples.data(), audio.samples.size(), config);
-  const std::vector<float> stretched = change_tempo(audio.samples, audio.sample_rate, factor);
-  const std::vector<float> changed = extract_descriptors(stretched.data(), stretched.size(), config);
-  return metrics::descriptor_change(original, changed, DescriptorConfig::size(), factor, config.delay_frames());
+  std::vector<std::vector<double>> changes;
+  for (const double factor : factors) {
+    const std::vector<float> stretched = change_tempo(audio.samples, audio.sample_rate, factor);
+    const std::vector<float> changed = extract_descriptors(stretched.data(), stretched.size(), config);
+    changes.push_back(metrics::descriptor_change(original, changed, DescriptorConfig::size(), factor, config.delay_frames()));
+  }
+  return changes;
 }
 
 void run_stability(const StabilityOptions& options) {
@@ -71,7 +77,7 @@ void run_stability(const StabilityOptions& options) {
   DescriptorConfig config;
   config.fps = 25.0;  // the models' rate (train)
   const std::vector<std::string> names = DescriptorConfig::names();
-  std::vector<std::vector<double>> changes(songs.size());
+  std::vector<std::vector<std::vector<double>>> changes(songs.size());  // song, factor, descriptor
   std::vector<std::string> failures(songs.size());
   std::atomic<std::size_t> next{0}, done{0};
   std::mutex progress_lock;
@@ -79,7 +85,7 @@ void run_stability(const StabilityOptions& options) {
   auto work = [&] {
     for (std::size_t s = next++; s < songs.size(); s = next++) {
       try {
-        changes[s] = song_change((fs::path(options.data) / songs[s] / "audio.mp3").string(), config, options.factor);
+        changes[s] = song_changes((fs::path(options.data) / songs[s] / "audio.mp3").string(), config, options.factors);
       } catch (const std::exception& error) {
         failures[s] = error.what();
       }
@@ -94,47 +100,64 @@ void run_stability(const StabilityOptions& options) {
     if (!failures[s].empty()) throw Error(songs[s] + ": " + failures[s]);
   }
 
+  // Each descriptor's figure: its median change over the songs, averaged over the factors.
   struct Row {
     std::string name;
-    double median, lowest, highest;
+    double figure = 0;
+    std::vector<double> medians;  // per factor
   };
   std::vector<Row> rows;
   for (std::size_t k = 0; k < names.size(); ++k) {
-    std::vector<double> values;
-    for (const auto& change : changes) values.push_back(change[k]);
-    rows.push_back({names[k], median(values), *std::min_element(values.begin(), values.end()), *std::max_element(values.begin(), values.end())});
+    Row row{names[k], 0, {}};
+    for (std::size_t f = 0; f < options.factors.size(); ++f) {
+      std::vector<double> values;
+      for (const auto& song : changes) values.push_back(song[f][k]);
+      row.medians.push_back(median(values));
+      row.figure += row.medians.back() / double(options.factors.size());
+    }
+    rows.push_back(row);
   }
-  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.median > b.median; });
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.figure > b.figure; });
 
-  std::printf("Descriptor change under Rubber Band at %.6gx tempo, %zu training songs (RMS difference / the descriptor's standard "
-              "deviation over the song; 0 unchanged, about 1.4 unrelated)\n\n",
-              options.factor, songs.size());
-  std::printf("%-22s %8s %8s %8s\n", "descriptor", "median", "lowest", "highest");
+  std::printf("Descriptor change under Rubber Band's tempo change, %zu training songs: RMS difference at the same musical time / "
+              "the descriptor's standard deviation over the song (0 unchanged, about 1.4 unrelated); median over the songs, then "
+              "the mean over the factors\n\n%-22s %8s",
+              songs.size(), "descriptor", "mean");
+  for (const double factor : options.factors) std::printf(" %9.6gx", factor);
+  std::printf("\n");
   std::vector<std::string> above;
   for (const Row& row : rows) {
-    std::printf("%-22s %8.3f %8.3f %8.3f\n", row.name.c_str(), row.median, row.lowest, row.highest);
-    if (row.median > options.threshold) above.push_back(row.name);
+    std::printf("%-22s %8.3f", row.name.c_str(), row.figure);
+    for (const double m : row.medians) std::printf(" %10.3f", m);
+    std::printf("\n");
+    if (row.figure > options.threshold) above.push_back(row.name);
   }
   // In the descriptors' own order, as train --leave-out-descriptors reads them back.
   std::vector<std::string> leave_out;
   for (const std::string& name : names)
     if (std::find(above.begin(), above.end(), name) != above.end()) leave_out.push_back(name);
-  std::printf("\n%zu of %zu descriptors change by more than %.3g (median): --leave-out-descriptors", leave_out.size(), names.size(),
+  std::printf("\n%zu of %zu descriptors change by more than %.3g: --leave-out-descriptors", leave_out.size(), names.size(),
               options.threshold);
   for (const std::string& name : leave_out) std::printf(" %s", name.c_str());
   std::printf("\n");
 
   if (!options.json.empty()) {
-    // "descriptors" gives the layout's order (the object below is sorted by name).
-    nlohmann::json out = {{"tempo_factor", options.factor}, {"songs", songs},           {"threshold", options.threshold},
-                          {"descriptors", names},           {"leave_out", leave_out}};
-    nlohmann::json per = nlohmann::json::object();
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      nlohmann::json values = nlohmann::json::array();
-      for (const auto& change : changes) values.push_back(change[k]);
-      per[names[k]] = values;
+    // "descriptors" gives the layout's order (the objects below are sorted by name).
+    nlohmann::json out = {{"tempo_factors", options.factors}, {"songs", songs},           {"threshold", options.threshold},
+                          {"descriptors", names},             {"leave_out", leave_out}};
+    nlohmann::json figure = nlohmann::json::object(), by_factor = nlohmann::json::array();
+    for (const Row& row : rows) figure[row.name] = row.figure;
+    for (std::size_t f = 0; f < options.factors.size(); ++f) {
+      nlohmann::json per = nlohmann::json::object();
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        nlohmann::json values = nlohmann::json::array();
+        for (const auto& song : changes) values.push_back(song[f][k]);
+        per[names[k]] = values;
+      }
+      by_factor.push_back({{"tempo_factor", options.factors[f]}, {"change_by_song", per}});
     }
-    out["change_by_song"] = per;
+    out["change"] = figure;
+    out["by_factor"] = by_factor;
     write_file_atomically(options.json, out.dump(1) + "\n");
   }
 }
@@ -145,10 +168,12 @@ void register_descriptor_stability(CLI::App& app) {
       "descriptor-stability", "How much Rubber Band's tempo change moves each descriptor of the training songs (what to leave out of a context)");
   command->add_option("data", options->data, "the Tang data folder (DANCE_* takes)")->required()->check(CLI::ExistingDirectory);
   command->add_option("--only", options->only, "these training takes' songs only (folder names; default: every training take's)");
-  command->add_option("--factor", options->factor, "the tempo change, as in eval --stretch (1.0001: the stretcher's texture alone)")
+  command
+      ->add_option("--factor", options->factors,
+                   "tempo factors, e.g. 0.9 1.1 as the evaluation's test (1.0001: the stretcher's texture alone)")
       ->check(CLI::Range(0.5, 2.0))
       ->capture_default_str();
-  command->add_option("--threshold", options->threshold, "list the descriptors whose median change is above this")
+  command->add_option("--threshold", options->threshold, "list the descriptors whose change (the mean over the factors) is above this")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command->add_option("--json", options->json, "also write every song's figures to this JSON file");

@@ -1,7 +1,8 @@
 // `groovenet descriptor-stability` measures how much Rubber Band's tempo change moves each
 // descriptor of a training song: on DANCE_R_7 at 1.0001x the level barely moves and the tonal
 // descriptors move by a third of their spread; the list it prints for train is exactly the
-// descriptors above its threshold, in the layout's order; a validation take is refused, named.
+// descriptors above its threshold, in the layout's order; with two factors each figure is the
+// mean of the two; a validation take is refused, named.
 // Needs the native CLI and the Tang take DANCE_R_7 under ../shared/data; skipped, saying so,
 // without them.
 import { test } from 'node:test';
@@ -28,8 +29,9 @@ test('descriptor-stability: the level holds, the tonal descriptors move, and the
     assert.equal(run.status, 0, run.stderr);
     const report = JSON.parse(readFileSync(json, 'utf8'));
     assert.deepEqual(report.songs, ['DANCE_R_7']);
-    assert.equal(report.tempo_factor, 1.0001);
-    const change = report.change_by_song;
+    assert.deepEqual(report.tempo_factors, [1.0001]);
+    assert.equal(report.by_factor.length, 1);
+    const change = report.by_factor[0].change_by_song;
     const names = report.descriptors;  // the layout's order
     assert.equal(names.length, 61);
     assert.deepEqual([...names].sort(), Object.keys(change).sort());
@@ -41,6 +43,18 @@ test('descriptor-stability: the level holds, the tonal descriptors move, and the
     for (const tonal of ['tristimulus_1', 'inharmonicity', 'dissonance']) assert.ok(change[tonal][0] > 0.3, `${tonal} ${change[tonal][0]}`);
     const above = names.filter((name) => change[name][0] > 0.3);
     assert.deepEqual(report.leave_out, above);
+    for (const name of names) assert.equal(report.change[name], change[name][0]);  // one song, one factor
+
+    // Two factors: each descriptor's figure is the mean of its two changes; at 1.1x the low Bark
+    // bands, where the kick drum's transients are, move more than at 1.0001x.
+    const two = path.join(dir, 'two.json');
+    assert.equal(stability(['--only', 'DANCE_R_7', '--factor', '1.0001', '1.1', '--json', two]).status, 0);
+    const both = JSON.parse(readFileSync(two, 'utf8'));
+    assert.deepEqual(both.tempo_factors, [1.0001, 1.1]);
+    const at = (f, name) => both.by_factor[f].change_by_song[name][0];
+    for (const name of names) assert.ok(Math.abs(both.change[name] - (at(0, name) + at(1, name)) / 2) < 1e-12, name);
+    assert.equal(at(0, 'bark_02'), change.bark_02[0]);
+    assert.ok(at(1, 'bark_02') > at(0, 'bark_02'), `bark_02 ${at(1, 'bark_02')} at 1.1x, ${at(0, 'bark_02')} at 1.0001x`);
     assert.match(run.stdout, new RegExp(`--leave-out-descriptors ${above.join(' ')}\\n`));
   } finally {
     rmSync(dir, { recursive: true, force: true });
