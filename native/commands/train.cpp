@@ -128,7 +128,8 @@ void run_train(const TrainCommandOptions& options) {
   dims.visible = int(set.motion_block.representation.dimension());
   dims.context = context_units;
   // The sequences the FCRBM trains on: the training set's, or with the descriptors reduced to
-  // their principal components (the model is unfolded onto the full context when it is saved).
+  // their principal components or some of them left out (either way the model is unfolded onto
+  // the full context when it is saved).
   const bool projected = options.context_pca >= 0 || !options.left_out_descriptors.empty();
   dance::ContextProjection projection;
   std::vector<TrainingSequence> projected_train, projected_validation;

@@ -45,8 +45,8 @@ test('descriptor-stability: the level holds, the tonal descriptors move, and the
     assert.deepEqual(report.leave_out, above);
     for (const name of names) assert.equal(report.change[name], change[name][0]);  // one song, one factor
 
-    // Two factors: each descriptor's figure is the mean of its two changes; at 1.1x the low Bark
-    // bands, where the kick drum's transients are, move more than at 1.0001x.
+    // Two factors: each descriptor's figure is the mean of its two changes; at 1.1x a low Bark
+    // band moves more than at 1.0001x.
     const two = path.join(dir, 'two.json');
     assert.equal(stability(['--only', 'DANCE_R_7', '--factor', '1.0001', '1.1', '--json', two]).status, 0);
     const both = JSON.parse(readFileSync(two, 'utf8'));

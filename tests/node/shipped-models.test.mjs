@@ -1,6 +1,7 @@
 // Tier 3: every model in models/ is one the page can offer: a card beside it, and it dances
 // through the page's Performer (the WASM core) with finite, moving poses. The tempo-warped one
-// carries its warp and clock settings in its header, so the page dances it as `eval` measured it.
+// carries its warp and clock settings in its header, so the page dances it as `eval` measured it;
+// the timbre one, trained without 40 descriptors, does not hear them in the page either.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
@@ -39,7 +40,7 @@ function danceTenSeconds(performer) {
 }
 
 test('every shipped model has its card and dances in the page\'s Performer', () => {
-  assert.ok(shipped.includes('tang-beat-clock.gnm') && shipped.includes('tang-beat-warp.gnm'), shipped.join(', '));
+  for (const name of ['tang-beat-clock.gnm', 'tang-beat-timbre.gnm', 'tang-beat-warp.gnm']) assert.ok(shipped.includes(name), shipped.join(', '));
   for (const file of shipped) {
     const card = path.join(models, file.replace(/\.gnm$/, '.md'));
     assert.ok(existsSync(card), `${file} has no model card (${path.basename(card)})`);
@@ -61,4 +62,46 @@ test('the tempo-warped model\'s header holds the settings it was measured with',
   assert.equal(warp.cubic_display, true);
   assert.equal(clock.octave_floor_seconds, 0.389);
   assert.equal(clock.period_memory_seconds, 1000000);
+});
+
+test('the timbre model dances in the page as it trained: deaf to the descriptors it left out', () => {
+  const bytes = new Uint8Array(readFileSync(path.join(models, 'tang-beat-timbre.gnm')));
+  const leftOut = readModelHeader(bytes).header.provenance.context_left_out;
+  assert.equal(leftOut.length, 40);
+  const names = gn.descriptorNames();
+  // The beat clock reads the Bark bands (its onset strength), so those still move the dance; every
+  // other descriptor left out must not.
+  const unheard = leftOut.filter((name) => !name.startsWith('bark_')).map((name) => names.indexOf(name));
+  assert.equal(unheard.length, 13);
+  assert.ok(unheard.every((i) => i >= 0));
+  const poses = (scramble) => using(new gn.Performer(bytes, 5, 1), (performer) => {
+    const out = [];
+    for (let t = 0; t < 5 * performer.fps; ++t) {
+      const input = performer.inputView();
+      const swell = Math.exp(-((t % (performer.fps / 2)) / 2));
+      for (let i = 0; i < input.length; ++i) input[i] = 0.02 * swell * (1 + (i % 7));
+      if (scramble) for (const i of unheard) input[i] = 3 * Math.sin(0.7 * t + i);
+      performer.step();
+      out.push(...performer.positionsView());
+    }
+    return out;
+  });
+  const plain = poses(false), scrambled = poses(true);
+  assert.equal(plain.length, scrambled.length);
+  assert.ok(plain.every((x, i) => Math.abs(x - scrambled[i]) < 1e-5), 'a descriptor left out moved the dance');
+  // And a descriptor it hears does move it.
+  const heard = names.indexOf('mfcc_03');
+  const moved = using(new gn.Performer(bytes, 5, 1), (performer) => {
+    let last = [];
+    for (let t = 0; t < 5 * performer.fps; ++t) {
+      const input = performer.inputView();
+      const swell = Math.exp(-((t % (performer.fps / 2)) / 2));
+      for (let i = 0; i < input.length; ++i) input[i] = 0.02 * swell * (1 + (i % 7));
+      input[heard] = 3 * Math.sin(0.7 * t);
+      performer.step();
+      last = [...performer.positionsView()];
+    }
+    return last;
+  });
+  assert.ok(moved.some((x, i) => Math.abs(x - plain[plain.length - moved.length + i]) > 1e-3), 'mfcc_03 did not move the dance');
 });
