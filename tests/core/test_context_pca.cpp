@@ -2,8 +2,8 @@
 // rows after the descriptors pass unchanged, and a model trained on the reduced context, unfolded,
 // dances exactly as the reduced model does on the projected context.
 #include "dance/context_pca.hpp"
-#include "model/dancer.hpp"
 #include "model/rng.hpp"
+#include "unfolded_dance.hpp"
 #include "util/error.hpp"
 
 #include <doctest/doctest.h>
@@ -71,19 +71,7 @@ TEST_CASE("context PCA: an unfolded model dances on the full context as the redu
   CHECK(full.dims.context == 8);
   CHECK_NOTHROW(full.validate());
 
-  DancerOptions options;
-  options.seed = 4;
-  Dancer a(reduced, options), b(full, options);
-  const Eigen::MatrixXf history = Eigen::MatrixXf::Constant(3, 4, 0.1f);
-  a.seed_history(history.data(), 4);
-  b.seed_history(history.data(), 4);
-  const auto projected = dance::project_contexts(sequences, projection);
-  float largest = 0;
-  for (int t = 0; t < 50; ++t) {
-    const Eigen::VectorXf y = sequences[0].context.col(t), r = projected[0].context.col(t);
-    const Eigen::Map<const Eigen::VectorXf> pa(a.step(r.data()), 3), pb(b.step(y.data()), 3);
-    largest = std::max(largest, (pa - pb).cwiseAbs().maxCoeff());
-  }
+  const float largest = test::largest_unfolded_difference(reduced, full, sequences[0], projection, 50);
   CHECK(largest < 1e-4f);
 
   // A checkpoint is saved unfolded and resumes folded: the round trip gives the reduced weights.

@@ -3,8 +3,8 @@
 // one exactly as it does on the rows kept (with zero weights on the rows left out), and bad
 // requests are refused with the reason.
 #include "dance/context_selection.hpp"
-#include "model/dancer.hpp"
 #include "model/rng.hpp"
+#include "unfolded_dance.hpp"
 #include "util/error.hpp"
 
 #include <doctest/doctest.h>
@@ -50,22 +50,10 @@ TEST_CASE("context selection: an unfolded model ignores the rows left out and da
   CHECK(full.params.Wy.row(4).isZero());
   CHECK(full.params.Wy.row(1) == reduced.params.Wy.row(0));
 
-  DancerOptions options;
-  options.seed = 4;
-  Dancer a(reduced, options), b(full, options);
-  const Eigen::MatrixXf history = Eigen::MatrixXf::Constant(3, 4, 0.1f);
-  a.seed_history(history.data(), 4);
-  b.seed_history(history.data(), 4);
   TrainingSequence song = sequence_of(40, 8);
   song.context.row(0).setConstant(50.0f);  // what is left out may be anything
   song.context.row(4).setConstant(-50.0f);
-  const auto projected = dance::project_contexts({song}, projection);
-  float largest = 0;
-  for (int t = 0; t < 40; ++t) {
-    const Eigen::VectorXf y = song.context.col(t), r = projected[0].context.col(t);
-    const Eigen::Map<const Eigen::VectorXf> pa(a.step(r.data()), 3), pb(b.step(y.data()), 3);
-    largest = std::max(largest, (pa - pb).cwiseAbs().maxCoeff());
-  }
+  const float largest = test::largest_unfolded_difference(reduced, full, song, projection, 40);
   CHECK(largest < 1e-4f);
 }
 
