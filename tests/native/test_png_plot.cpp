@@ -4,6 +4,7 @@
 #include "descriptor_chart.hpp"
 #include "png_plot.hpp"
 #include "svg_plot.hpp"
+#include "temporary_folder.hpp"
 #include "util/error.hpp"
 
 #include <cairo.h>
@@ -41,10 +42,8 @@ DescriptorTable ramps() {
   return table;
 }
 
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("groovenet-png-" + std::to_string(std::rand()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
+struct TempDir : test::TemporaryFolder {
+  TempDir() : TemporaryFolder("groovenet-png") {}
   std::size_t entries() const { return std::size_t(std::distance(fs::directory_iterator(path), fs::directory_iterator())); }
 };
 

@@ -2,6 +2,7 @@
 // as a run that fitted the takes itself. The skeleton travels as BVH text, which rounds offsets
 // to 10 digits, so offsets and the frame time are checked bit for bit on values that text rounds.
 #include "tang_take_cache.hpp"
+#include "temporary_folder.hpp"
 #include "text_files.hpp"
 
 #include <doctest/doctest.h>
@@ -10,8 +11,6 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
-
-#include <unistd.h>
 
 using namespace groovenet;
 namespace fs = std::filesystem;
@@ -58,16 +57,10 @@ void check_same_take(const dance::DanceTake& got, const dance::DanceTake& want) 
   CHECK(got.descriptors == want.descriptors);
   CHECK(got.song_offset_frames == want.song_offset_frames);
 }
-
-struct TemporaryFolder {
-  fs::path path = fs::temp_directory_path() / ("groovenet-cache-test-" + std::to_string(::getpid()));
-  TemporaryFolder() { fs::create_directories(path); }
-  ~TemporaryFolder() { fs::remove_all(path); }
-};
 }  // namespace
 
 TEST_CASE("the take cache gives back offsets, frame time, frames and descriptors bit for bit, and the split") {
-  TemporaryFolder folder;
+  test::TemporaryFolder folder("groovenet-cache-test");
   cli::LoadedTakes stored;
   stored.train = {take_named("DANCE_C_1", 1.0), take_named("DANCE_W_3", 1.7)};
   stored.validation = {take_named("DANCE_T_2", 0.9)};
@@ -87,7 +80,7 @@ TEST_CASE("the take cache gives back offsets, frame time, frames and descriptors
 }
 
 TEST_CASE("a damaged or absent take cache is not trusted, and says why") {
-  TemporaryFolder folder;
+  test::TemporaryFolder folder("groovenet-cache-test");
   const std::string path = (folder.path / "tang.cbor").string();
   std::string why;
   CHECK_FALSE(cli::read_tang_cache(path, &why).has_value());
