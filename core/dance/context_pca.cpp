@@ -68,7 +68,7 @@ std::vector<TrainingSequence> project_contexts(const std::vector<TrainingSequenc
   out.reserve(sequences.size());
   for (const TrainingSequence& sequence : sequences) {
     if (sequence.context.rows() != projection.q.cols()) {
-      throw Error("context PCA: a context of " + std::to_string(sequence.context.rows()) + " rows, the projection takes " + std::to_string(projection.q.cols()));
+      throw Error("context projection: a context of " + std::to_string(sequence.context.rows()) + " rows, the projection takes " + std::to_string(projection.q.cols()));
     }
     TrainingSequence projected;
     projected.motion = sequence.motion;
@@ -82,7 +82,7 @@ std::vector<TrainingSequence> project_contexts(const std::vector<TrainingSequenc
 namespace {
 void check_context_rows(Eigen::Index rows, Eigen::Index expected, const std::string& what) {
   if (rows != expected) {
-    throw Error("context PCA: " + what + " has " + std::to_string(rows) + " context units, the projection " + std::to_string(expected));
+    throw Error("context projection: " + what + " has " + std::to_string(rows) + " context units, the projection " + std::to_string(expected));
   }
 }
 
@@ -97,13 +97,13 @@ FcrbmParams map_context_weights(const FcrbmParams& in, Map&& map) {
 }  // namespace
 
 FcrbmParams unfold_context_weights(const FcrbmParams& reduced, const ContextProjection& projection) {
-  if (reduced.L.rows() > 0) throw Error("context PCA: a label-mode model has no descriptor context");
+  if (reduced.L.rows() > 0) throw Error("context projection: a label-mode model has no descriptor context");
   check_context_rows(reduced.Wy.rows(), projection.q.rows(), "the model");
   return map_context_weights(reduced, [&](const Eigen::MatrixXf& w) -> Eigen::MatrixXf { return projection.q.transpose() * w; });
 }
 
 FcrbmParams fold_context_weights(const FcrbmParams& full, const ContextProjection& projection) {
-  if (full.L.rows() > 0) throw Error("context PCA: a label-mode model has no descriptor context");
+  if (full.L.rows() > 0) throw Error("context projection: a label-mode model has no descriptor context");
   check_context_rows(full.Wy.rows(), projection.q.cols(), "the full model");
   // Q has full row rank (whitened orthogonal directions and an identity block), so Q Q' is
   // invertible; solved in double, as the whitening makes its scales differ widely.

@@ -90,6 +90,6 @@ TEST_CASE("context PCA: bad requests are refused with the reason") {
   CHECK_THROWS_WITH_AS(dance::fit_context_pca(sequences, 6, 2), "context PCA: sequence 1: the last context row is not the constant 1", Error);
   const dance::ContextProjection projection = dance::fit_context_pca(rank_two_sequences(), 6, 2);
   const Fcrbm wrong = Fcrbm::initialised(FcrbmDims{3, 4, 4, 4, 4, 2, 5, 0}, 1);
-  CHECK_THROWS_WITH_AS(dance::unfold_context(wrong, projection), "context PCA: the model has 5 context units, the projection 4", Error);
-  CHECK_THROWS_WITH_AS(dance::fold_context_weights(wrong.params, projection), "context PCA: the full model has 5 context units, the projection 8", Error);
+  CHECK_THROWS_WITH_AS(dance::unfold_context(wrong, projection), "context projection: the model has 5 context units, the projection 4", Error);
+  CHECK_THROWS_WITH_AS(dance::fold_context_weights(wrong.params, projection), "context projection: the full model has 5 context units, the projection 8", Error);
 }
