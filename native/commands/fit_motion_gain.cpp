@@ -5,7 +5,9 @@
 // dancer's on that song. A pattern model (train-patterns) instead holds each pattern's label, and
 // gets one set of gains per pattern, each against the real part of its take. The output is the
 // model with the gains and that smoothing in its header, which the Performer, generate, eval,
-// eval-patterns and the page then apply.
+// eval-patterns and the page then apply. For songs it then dances them again with the gains and
+// reports the jerk and speed they cost, against the real dancers' on the same songs: the figure
+// by which to choose the smoothing that keeps the jerk within issue 8's bound, on training songs.
 #include "commands.hpp"
 #include "console_progress.hpp"
 #include "dance/model_descriptors.hpp"
@@ -48,7 +50,41 @@ struct FittedGains {
   dance::MotionGain gain;
   nlohmann::json provenance;
   std::string summary;  // for the console
+  std::string cost;     // for the console: what the gains cost on the songs fitted (songs only)
 };
+
+// The jerk and speed of a set of clips, as the evaluation measures them: the mean over clips of
+// each one's mean jerk, and the (upper) median joint speed over all their frames.
+class MotionFigures {
+ public:
+  void add(const PositionClip& clip) {
+    jerks_.push_back(metrics::mean_jerk(clip.view()));
+    const std::vector<double> energy = metrics::motion_energy(clip.view());
+    speeds_.insert(speeds_.end(), energy.begin(), energy.end());
+  }
+  double mean_jerk() const { return jerks_.empty() ? 0 : std::accumulate(jerks_.begin(), jerks_.end(), 0.0) / double(jerks_.size()); }
+  double median_speed() const { return upper_median(speeds_, 0); }
+  nlohmann::json json() const { return {{"mean_jerk_m_per_s3", mean_jerk()}, {"median_speed_m_per_s", median_speed()}}; }
+
+ private:
+  std::vector<double> jerks_, speeds_;
+};
+
+// The model dancing `frames` frames of a take's song from a fresh start; after_step runs after
+// each step (to read what the Performer shows).
+template <class AfterStep>
+PositionClip dance_song(dance::Performer& performer, const dance::DanceTake& take, std::size_t frames, AfterStep&& after_step) {
+  const std::size_t dimension = performer.descriptor_dimension();
+  PositionClip clip{{}, performer.joint_count(), performer.fps()};
+  clip.xyz.reserve(frames * 3 * clip.joints);
+  performer.reset();
+  for (std::size_t t = 0; t < frames; ++t) {
+    const float* positions = performer.step(take.descriptors.data() + t * dimension);
+    clip.xyz.insert(clip.xyz.end(), positions, positions + 3 * clip.joints);
+    after_step();
+  }
+  return clip;
+}
 
 // The model dances to each training take's song; one set of gains for every song.
 FittedGains fit_on_songs(const FitMotionGainOptions& options, const ModelFile& file, dance::Performer& performer) {
@@ -63,6 +99,9 @@ FittedGains fit_on_songs(const FitMotionGainOptions& options, const ModelFile& f
   const auto visible = Eigen::Index(representation.dimension());
 
   dance::DeviationStatistics real(visible, fps, options.mean_seconds), generated(visible, fps, options.mean_seconds);
+  const double units = performer.motion_block().units_per_metre;
+  std::vector<std::size_t> frames_of;
+  MotionFigures real_figures, ungained;
   std::size_t done = 0;
   for (const dance::DanceTake& take : takes.train) {
     if (take.motion.skeleton.joint_count() != performer.joint_count())
@@ -71,22 +110,44 @@ FittedGains fit_on_songs(const FitMotionGainOptions& options, const ModelFile& f
     const motion::FeatureClip clip = representation.encode(take.motion);
     const auto frames = std::min<std::size_t>({std::size_t(clip.frames.rows()), take.descriptors.size() / dimension,
                                               std::size_t(std::lround(options.seconds * fps))});
+    frames_of.push_back(frames);
     real.restart();
     generated.restart();
-    performer.reset();
-    for (std::size_t t = 0; t < frames; ++t) {
-      real.add(clip.frames.row(Eigen::Index(t)).transpose());
-      performer.step(take.descriptors.data() + t * dimension);
-      generated.add(performer.shown_features());
-    }
+    for (std::size_t t = 0; t < frames; ++t) real.add(clip.frames.row(Eigen::Index(t)).transpose());
+    PositionClip real_positions = take_positions(take, units, fps);
+    real_positions.xyz.resize(frames * 3 * real_positions.joints);
+    real_figures.add(real_positions);
+    ungained.add(dance_song(performer, take, frames, [&] { generated.add(performer.shown_features()); }));
     progress("dancing the training songs", ++done, takes.train.size());
   }
   FittedGains fitted;
   fitted.gain.mean_seconds = options.mean_seconds;
   fitted.gain.per_dimension = dance::fit_motion_gains(real, generated, options.max_gain);
-  fitted.provenance = {{"takes", takes.train.size()}, {"seconds_per_take", options.seconds}, {"frames", generated.frames()},
-                       {"max_gain", options.max_gain}};
+
+  // What the gains cost: the same songs danced again with them, for the jerk and the speed that
+  // the evaluation bounds and reports. These are training songs, so the smoothing that keeps
+  // the jerk within its bound can be chosen here without looking at the unheard ones.
+  performer.set_motion_gain(fitted.gain);
+  MotionFigures gained;
+  for (std::size_t i = 0; i < takes.train.size(); ++i) {
+    gained.add(dance_song(performer, takes.train[i], frames_of[i], [] {}));
+    progress("dancing them with the gains", i + 1, takes.train.size());
+  }
+  fitted.provenance = {{"takes", takes.train.size()},
+                       {"seconds_per_take", options.seconds},
+                       {"frames", generated.frames()},
+                       {"max_gain", options.max_gain},
+                       {"real", real_figures.json()},
+                       {"without_gain", ungained.json()},
+                       {"with_gain", gained.json()}};
+  char figures[400];
+  std::snprintf(figures, sizeof figures,
+                "on those songs, jerk %.2fx the real dancers' without the gains, %.2fx with them; median joint speed %.3f -> %.3f m/s "
+                "(real %.3f)",
+                ungained.mean_jerk() / real_figures.mean_jerk(), gained.mean_jerk() / real_figures.mean_jerk(), ungained.median_speed(),
+                gained.median_speed(), real_figures.median_speed());
   fitted.summary = std::to_string(generated.frames()) + " frames of " + std::to_string(takes.train.size()) + " training takes";
+  fitted.cost = figures;
   return fitted;
 }
 
@@ -234,6 +295,7 @@ void run_fit_motion_gain(const FitMotionGainOptions& options) {
   } else {
     std::fprintf(stderr, "fit-motion-gain: %s\n", fitted.summary.c_str());
   }
+  if (!fitted.cost.empty()) std::fprintf(stderr, "fit-motion-gain: %s\n", fitted.cost.c_str());
   std::fprintf(stderr, "fit-motion-gain: wrote %s\n", options.output.c_str());
 }
 

@@ -59,6 +59,15 @@ test('fit-motion-gain stores a gain per dimension and the smoothing it fitted at
   assert.ok(Math.abs(h.provenance.output_smoothing - 0.4) < 1e-6);
   assert.equal(h.provenance.output_smoothing_order, 3);
   assert.equal(h.provenance.motion_gain_fit.takes, 1);
+  // What the gains cost on the same song: the dance danced again with them moves faster and is
+  // jerkier than without, and both are set against the real dancer's figures.
+  const { real, without_gain: before, with_gain: after } = h.provenance.motion_gain_fit;
+  assert.ok(real.median_speed_m_per_s > 0.1 && real.mean_jerk_m_per_s3 > 10, JSON.stringify(real));
+  assert.ok(after.median_speed_m_per_s > 1.3 * before.median_speed_m_per_s, JSON.stringify(h.provenance.motion_gain_fit));
+  assert.ok(after.mean_jerk_m_per_s3 > 1.3 * before.mean_jerk_m_per_s3, JSON.stringify(h.provenance.motion_gain_fit));
+  const printed = run.stderr.match(/jerk ([\d.]+)x the real dancers' without the gains, ([\d.]+)x with them/);
+  assert.ok(printed, run.stderr);
+  assert.ok(Math.abs(Number(printed[2]) - after.mean_jerk_m_per_s3 / real.mean_jerk_m_per_s3) < 0.006, printed[0]);
   assert.deepEqual(tensorBytes(out), tensorBytes(shipped));
   assert.equal(spawnSync(nativeCli, ['model-info', out], { encoding: 'utf8' }).status, 0);
 }));
