@@ -49,6 +49,9 @@ mkdirSync(path.join(staging, 'vendor', 'three'), { recursive: true });
 for (const file of ['three.module.js', 'three.core.js']) cpSync(path.join(three, file), path.join(staging, 'vendor', 'three', file));
 cpSync(path.join(root, 'node_modules', 'three', 'LICENSE'), path.join(staging, 'vendor', 'three', 'LICENSE'));
 // models/: every shipped model with its card, and an index the page reads to offer the choice.
+// The page starts with the index's first model: the default (README.md, "The shipped model"),
+// then the others by name.
+const defaultModel = 'tang-beat-timbre.gnm';
 mkdirSync(path.join(staging, 'models'));
 const models = [];
 if (existsSync(path.join(root, 'models'))) {
@@ -57,6 +60,7 @@ if (existsSync(path.join(root, 'models'))) {
     if (file.endsWith('.gnm')) models.push({ file, name: file.replace(/\.gnm$/, ''), bytes: statSync(path.join(root, 'models', file)).size });
   }
 }
+models.sort((a, b) => (b.file === defaultModel) - (a.file === defaultModel));
 writeFileSync(path.join(staging, 'models', 'index.json'), `${JSON.stringify(models, null, 1)}\n`);
 
 function findEsbuild() {

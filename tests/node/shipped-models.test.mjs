@@ -1,7 +1,8 @@
 // Tier 3: every model in models/ is one the page can offer: a card beside it, and it dances
 // through the page's Performer (the WASM core) with finite, moving poses. The tempo-warped one
 // carries its warp and clock settings in its header, so the page dances it as `eval` measured it;
-// the timbre one, trained without 40 descriptors, does not hear them in the page either.
+// the timbre one (the default), trained without 40 descriptors, does not hear them in the page
+// either, and carries the motion gains and smoothing it was measured with.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
@@ -62,6 +63,20 @@ test('the tempo-warped model\'s header holds the settings it was measured with',
   assert.equal(warp.cubic_display, true);
   assert.equal(clock.octave_floor_seconds, 0.389);
   assert.equal(clock.period_memory_seconds, 1000000);
+});
+
+test('the default (timbre) model\'s header holds the gains and smoothing it was measured with', () => {
+  const { header } = readModelHeader(new Uint8Array(readFileSync(path.join(models, 'tang-beat-timbre.gnm'))));
+  const p = header.provenance;
+  assert.ok(Math.abs(p.output_smoothing - 0.4) < 1e-6);
+  assert.equal(p.output_smoothing_order, 2);
+  const gains = p.motion_gain.per_dimension;
+  assert.equal(gains.length, header.dims.visible);
+  assert.ok(gains.every((g) => g >= 1.9 && g <= 2.5), gains.join(', '));
+  assert.equal(p.motion_gain_fit.max_gain, 2.5);
+  // The fit's own figure on the training songs, by which the smoothing was chosen (models/tang-beat-timbre.md).
+  const fit = p.motion_gain_fit;
+  assert.ok(fit.with_gain.mean_jerk_m_per_s3 / fit.real.mean_jerk_m_per_s3 <= 1.25);
 });
 
 test('the timbre model dances in the page as it trained: deaf to the descriptors it left out', () => {

@@ -1,5 +1,6 @@
 // Tier 3: the production site's size budget: its WASM and JavaScript, models excluded, at most
-// 1.5 MB before compression (the site is bundled and minified by scripts/build-site.mjs).
+// 1.5 MB before compression (the site is bundled and minified by scripts/build-site.mjs); and its
+// model index, which puts the default first.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
@@ -25,4 +26,14 @@ test('the site\'s WASM and JavaScript, models excluded, fit in 1.5 MB', { skip: 
   for (const file of ['index.html', 'main.js', 'audio/descriptor-worklet.js', 'wasm/groovenet.wasm', 'wasm/groovenet-worklet.wasm', 'models/index.json']) {
     assert.ok(manifest.files.includes(file), `${file} is not in files.json`);
   }
+});
+
+// The page starts with the index's first model, so the default README.md names must come first,
+// and every model in models/ must be offered.
+test('the site offers every shipped model, the default first', { skip: !existsSync(siteDir) && `${siteDir} is missing: build the WASM target first` }, () => {
+  const index = JSON.parse(readFileSync(path.join(siteDir, 'models', 'index.json'), 'utf8'));
+  const shipped = readdirSync(path.join(projectRoot, 'models')).filter((f) => f.endsWith('.gnm')).sort();
+  assert.deepEqual(index.map((m) => m.file).sort(), shipped);
+  assert.equal(index[0].file, 'tang-beat-timbre.gnm');
+  assert.match(readFileSync(path.join(projectRoot, 'README.md'), 'utf8'), /`models\/tang-beat-timbre\.gnm`[^.]*is\s+what\s+the\s+page\s+dances\s+with/);
 });
