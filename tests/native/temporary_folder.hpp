@@ -3,12 +3,11 @@
 // each test case as its own process, two at a time, so the name must be unique across processes:
 // mkdtemp creates it atomically (an unseeded std::rand() gave every process the same name, and
 // one test removed the folder another was writing into).
-#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
 
-#include <stdlib.h>
+#include <stdlib.h>  // mkdtemp (POSIX)
 
 namespace groovenet::test {
 
