@@ -40,6 +40,7 @@ struct FitMotionGainOptions {
   float mean_seconds = dance::MotionGain{}.mean_seconds;
   float max_gain = 3;
   std::string pattern_match = "speed";  // a pattern model's criterion: speed or features (fit_on_patterns)
+  double max_jerk = 0;  // > 0: raise the smoothing until the gained dance's jerk on the songs is within this many times the real
   GenerationOptions generation;
   std::string cache = default_cache_folder();
   bool no_cache = false;
@@ -51,6 +52,7 @@ struct FittedGains {
   nlohmann::json provenance;
   std::string summary;  // for the console
   std::string cost;     // for the console: what the gains cost on the songs fitted (songs only)
+  double jerk_ratio = 0;  // songs only: the gained dance's mean jerk over the real dancers'
 };
 
 // The jerk and speed of a set of clips, as the evaluation measures them: the mean over clips of
@@ -148,6 +150,7 @@ FittedGains fit_on_songs(const FitMotionGainOptions& options, const ModelFile& f
                 gained.median_speed(), real_figures.median_speed());
   fitted.summary = std::to_string(generated.frames()) + " frames of " + std::to_string(takes.train.size()) + " training takes";
   fitted.cost = figures;
+  fitted.jerk_ratio = gained.mean_jerk() / real_figures.mean_jerk();
   return fitted;
 }
 
@@ -265,6 +268,39 @@ FittedGains fit_on_patterns(const FitMotionGainOptions& options, dance::Performe
   return fitted;
 }
 
+// --max-jerk: the gains raise the jerk, and the smoothing brings it down, but each smoothing needs
+// its own gains (they are fitted on what it shows). So: fit at the given smoothing, and while the
+// gained dance's jerk on the training songs is over the bound, raise the smoothing by a step and
+// fit again. The lightest smoothing within the bound wins; every step tried is in the header.
+FittedGains fit_within_jerk(const FitMotionGainOptions& options, const ModelFile& file, dance::Performer& performer) {
+  constexpr float kStep = 0.05f, kMaxAmount = 0.9f;
+  const dance::OutputSmoothing start = performer.output_smoothing();
+  nlohmann::json steps = nlohmann::json::array();
+  for (int k = 0;; ++k) {
+    dance::OutputSmoothing smoothing = start;
+    smoothing.amount = std::round((start.amount + float(k) * kStep) * 100.0f) / 100.0f;
+    if (smoothing.amount > kMaxAmount + 1e-4f) {
+      char why[600];
+      std::snprintf(why, sizeof why,
+                    "fit-motion-gain: %s: no smoothing from %.2f to %.2f in %d sections keeps the gained dance's jerk on the training "
+                    "songs within %.2fx the real dancers'; nothing written",
+                    options.model.c_str(), double(start.amount), double(kMaxAmount), start.order, options.max_jerk);
+      throw Error(why);
+    }
+    performer.set_output_smoothing(smoothing);
+    performer.set_motion_gain(dance::MotionGain{});  // each fit measures the model's own dance
+    FittedGains fitted = fit_on_songs(options, file, performer);
+    steps.push_back({{"output_smoothing", smoothing.amount}, {"jerk_ratio", fitted.jerk_ratio}});
+    std::fprintf(stderr, "fit-motion-gain: smoothing %.2f in %d sections: jerk %.2fx the real dancers' with the gains (bound %.2fx)\n",
+                 double(smoothing.amount), smoothing.order, fitted.jerk_ratio, options.max_jerk);
+    if (fitted.jerk_ratio <= options.max_jerk) {
+      fitted.provenance["max_jerk_ratio"] = options.max_jerk;
+      fitted.provenance["smoothing_search"] = steps;
+      return fitted;
+    }
+  }
+}
+
 void run_fit_motion_gain(const FitMotionGainOptions& options) {
   ModelFile file = load_model_file(options.model);
   GenerationOptions generation = options.generation;
@@ -275,7 +311,11 @@ void run_fit_motion_gain(const FitMotionGainOptions& options) {
   if (Eigen::Index(representation.dimension()) != file.model.dims.visible)
     throw Error(options.model + ": its representation and its FCRBM disagree on the dimensions");
 
-  const FittedGains fitted = file.model.dims.labels > 0 ? fit_on_patterns(options, *performer, file) : fit_on_songs(options, file, *performer);
+  if (file.model.dims.labels > 0 && options.max_jerk > 0)
+    throw Error("fit-motion-gain: --max-jerk bounds the jerk on the training songs; a pattern model is fitted on its take's parts");
+  const FittedGains fitted = file.model.dims.labels > 0 ? fit_on_patterns(options, *performer, file)
+                             : options.max_jerk > 0     ? fit_within_jerk(options, file, *performer)
+                                                        : fit_on_songs(options, file, *performer);
   dance::store_motion_gain(fitted.gain, file);
   // The gains hold for the smoothing they were fitted at: the model is stored with it.
   dance::store_output_smoothing(performer->output_smoothing(), file);
@@ -327,6 +367,10 @@ void register_fit_motion_gain(CLI::App& app) {
   command->add_option("--smoothing-order", options->generation.smoothing_order,
                       "its one-pole sections in cascade (default: the model's)")
       ->check(CLI::Range(1, dance::OutputSmoothing::kMaxOrder));
+  command->add_option("--max-jerk", options->max_jerk,
+                      "raise the smoothing from --smoothing (or the model's) in steps of 0.05 until the gained dance's jerk on the "
+                      "training songs is at most this many times the real dancers' (songs only)")
+      ->check(CLI::Range(0.1, 10.0));
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit the takes again, and store nothing");
   command->callback([options] { run_fit_motion_gain(*options); });

@@ -1,6 +1,7 @@
 // `groovenet fit-motion-gain` writes the model it was given with one motion gain per dimension
 // and the smoothing it fitted at in the header, and its weights untouched; a pattern model gets
-// one gain per pattern, fitted on its own take's parts; a missing file is refused, named. Needs
+// one gain per pattern, fitted on its own take's parts; --max-jerk finds the lightest smoothing
+// whose gained dance keeps the jerk bound on the training songs; a missing file is refused, named. Needs
 // the native CLI, the shipped models and the Tang take DANCE_R_7 under ../shared/data; skipped,
 // saying so, without them.
 import { test } from 'node:test';
@@ -72,7 +73,36 @@ test('fit-motion-gain stores a gain per dimension and the smoothing it fitted at
   assert.equal(spawnSync(nativeCli, ['model-info', out], { encoding: 'utf8' }).status, 0);
 }));
 
-test('fit-motion-gain fits a pattern model one gain per pattern on its parts, and refuses --only for it', { skip }, () => inScratch((dir) => {
+test('fit-motion-gain --max-jerk raises the smoothing step by step to the lightest within the bound, or refuses', { skip }, () => inScratch((dir) => {
+  const out = path.join(dir, 'bounded.gnm');
+  // On this one take the shipped model's gained dance is over 2x the dancer's jerk at light
+  // smoothing, so a bound of 1.2 needs several steps.
+  const run = fit(['-m', shipped, '-o', out, '--max-gain', '2.5', '--smoothing', '0.3', '--smoothing-order', '2', '--max-jerk', '1.2']);
+  assert.equal(run.status, 0, run.stderr);
+  const h = header(out);
+  const steps = h.provenance.motion_gain_fit.smoothing_search;
+  assert.ok(steps.length >= 2, JSON.stringify(steps));
+  steps.forEach((step, k) => {
+    assert.ok(Math.abs(step.output_smoothing - (0.3 + 0.05 * k)) < 1e-5, JSON.stringify(steps));
+    if (k < steps.length - 1) assert.ok(step.jerk_ratio > 1.2, JSON.stringify(steps));
+  });
+  const last = steps[steps.length - 1];
+  assert.ok(last.jerk_ratio <= 1.2, JSON.stringify(steps));
+  assert.ok(steps.every((step, k) => k === 0 || step.jerk_ratio < steps[k - 1].jerk_ratio), 'more smoothing, less jerk');
+  assert.ok(Math.abs(h.provenance.output_smoothing - last.output_smoothing) < 1e-6);
+  assert.equal(h.provenance.output_smoothing_order, 2);
+  assert.equal(h.provenance.motion_gain_fit.max_jerk_ratio, 1.2);
+  const fit_ = h.provenance.motion_gain_fit;
+  assert.ok(Math.abs(fit_.with_gain.mean_jerk_m_per_s3 / fit_.real.mean_jerk_m_per_s3 - last.jerk_ratio) < 1e-9);
+  // A bound that no smoothing up to 0.9 meets is refused, and nothing is written.
+  const never = path.join(dir, 'never.gnm');
+  const refused = fit(['-m', shipped, '-o', never, '--max-gain', '2.5', '--smoothing', '0.8', '--smoothing-order', '1', '--max-jerk', '0.1']);
+  assert.notEqual(refused.status, 0);
+  assert.match(refused.stderr, /tang-beat-clock\.gnm: no smoothing from 0\.80 to 0\.90 in 1 sections keeps the gained dance's jerk on the training songs within 0\.10x/);
+  assert.ok(!existsSync(never), 'no output after a refusal');
+}));
+
+test('fit-motion-gain fits a pattern model one gain per pattern on its parts, and refuses --only and --max-jerk for it', { skip }, () => inScratch((dir) => {
   const patterns = path.join(models, 'tang-patterns-R_7.gnm');
   const plain = path.join(dir, 'plain.gnm');
   // The fit dances without the model's own gains, so the shipped model, which has them, is fitted afresh.
@@ -103,6 +133,10 @@ test('fit-motion-gain fits a pattern model one gain per pattern on its parts, an
   const only = spawnSync(nativeCli, ['fit-motion-gain', tang, '-m', patterns, '-o', plain, '--only', 'DANCE_R_7'], { encoding: 'utf8' });
   assert.notEqual(only.status, 0);
   assert.match(only.stderr, /--only names training takes; a pattern model is fitted on its own take's parts/);
+  assert.ok(!existsSync(plain), 'no output after a refusal');
+  const bounded = spawnSync(nativeCli, ['fit-motion-gain', tang, '-m', patterns, '-o', plain, '--max-jerk', '1.5'], { encoding: 'utf8' });
+  assert.notEqual(bounded.status, 0);
+  assert.match(bounded.stderr, /--max-jerk bounds the jerk on the training songs; a pattern model is fitted on its take's parts/);
   assert.ok(!existsSync(plain), 'no output after a refusal');
 }));
 

@@ -74,9 +74,11 @@ test('the default (timbre) model\'s header holds the gains and smoothing it was 
   assert.equal(gains.length, header.dims.visible);
   assert.ok(gains.every((g) => g >= 1.9 && g <= 2.5), gains.join(', '));
   assert.equal(p.motion_gain_fit.max_gain, 2.5);
-  // The fit's own figure on the training songs, by which the smoothing was chosen (models/tang-beat-timbre.md).
+  // The fit's own figures on the training songs, by which the smoothing was chosen (models/tang-beat-timbre.md).
   const fit = p.motion_gain_fit;
+  assert.equal(fit.max_jerk_ratio, 1.25);
   assert.ok(fit.with_gain.mean_jerk_m_per_s3 / fit.real.mean_jerk_m_per_s3 <= 1.25);
+  assert.deepEqual(fit.smoothing_search.map((step) => Math.round(100 * step.output_smoothing)), [30, 35, 40]);
 });
 
 test('the timbre model dances in the page as it trained: deaf to the descriptors it left out', () => {
