@@ -88,15 +88,21 @@ PositionClip dance_song(dance::Performer& performer, const dance::DanceTake& tak
   return clip;
 }
 
+// The training takes whose songs a music model's gains are fitted on (never the validation split).
+LoadedTakes load_training_songs(const FitMotionGainOptions& options, const ModelFile& file, const dance::Performer& performer) {
+  if (performer.descriptor_dimension() != DescriptorConfig::size())
+    throw Error(options.model + ": the model's descriptors are not the extractor's layout");
+  LoadedTakes takes = load_tang_takes(options.data, dance::descriptor_config_for(file, options.model), options.only,
+                                      console_progress("fit-motion-gain"), options.no_cache ? "" : options.cache);
+  if (takes.train.empty()) throw Error(options.data + ": no training take to fit on");
+  return takes;
+}
+
 // The model dances to each training take's song; one set of gains for every song.
-FittedGains fit_on_songs(const FitMotionGainOptions& options, const ModelFile& file, dance::Performer& performer) {
+FittedGains fit_on_songs(const FitMotionGainOptions& options, const LoadedTakes& takes, dance::Performer& performer) {
   const std::size_t dimension = DescriptorConfig::size();
-  if (performer.descriptor_dimension() != dimension) throw Error(options.model + ": the model's descriptors are not the extractor's layout");
   const double fps = performer.fps();
   const Progress progress = console_progress("fit-motion-gain");
-  const LoadedTakes takes = load_tang_takes(options.data, dance::descriptor_config_for(file, options.model), options.only, progress,
-                                            options.no_cache ? "" : options.cache);
-  if (takes.train.empty()) throw Error(options.data + ": no training take to fit on");
   const motion::MotionRepresentation& representation = performer.motion_block().representation;
   const auto visible = Eigen::Index(representation.dimension());
 
@@ -271,8 +277,9 @@ FittedGains fit_on_patterns(const FitMotionGainOptions& options, dance::Performe
 // --max-jerk: the gains raise the jerk, and the smoothing brings it down, but each smoothing needs
 // its own gains (they are fitted on what it shows). So: fit at the given smoothing, and while the
 // gained dance's jerk on the training songs is over the bound, raise the smoothing by a step and
-// fit again. The lightest smoothing within the bound wins; every step tried is in the header.
-FittedGains fit_within_jerk(const FitMotionGainOptions& options, const ModelFile& file, dance::Performer& performer) {
+// fit again, on the same takes. The lightest smoothing within the bound wins; every step tried
+// is in the header.
+FittedGains fit_within_jerk(const FitMotionGainOptions& options, const LoadedTakes& takes, dance::Performer& performer) {
   constexpr float kStep = 0.05f, kMaxAmount = 0.9f;
   const dance::OutputSmoothing start = performer.output_smoothing();
   nlohmann::json steps = nlohmann::json::array();
@@ -289,7 +296,7 @@ FittedGains fit_within_jerk(const FitMotionGainOptions& options, const ModelFile
     }
     performer.set_output_smoothing(smoothing);
     performer.set_motion_gain(dance::MotionGain{});  // each fit measures the model's own dance
-    FittedGains fitted = fit_on_songs(options, file, performer);
+    FittedGains fitted = fit_on_songs(options, takes, performer);
     steps.push_back({{"output_smoothing", smoothing.amount}, {"jerk_ratio", fitted.jerk_ratio}});
     std::fprintf(stderr, "fit-motion-gain: smoothing %.2f in %d sections: jerk %.2fx the real dancers' with the gains (bound %.2fx)\n",
                  double(smoothing.amount), smoothing.order, fitted.jerk_ratio, options.max_jerk);
@@ -313,9 +320,11 @@ void run_fit_motion_gain(const FitMotionGainOptions& options) {
 
   if (file.model.dims.labels > 0 && options.max_jerk > 0)
     throw Error("fit-motion-gain: --max-jerk bounds the jerk on the training songs; a pattern model is fitted on its take's parts");
-  const FittedGains fitted = file.model.dims.labels > 0 ? fit_on_patterns(options, *performer, file)
-                             : options.max_jerk > 0     ? fit_within_jerk(options, file, *performer)
-                                                        : fit_on_songs(options, file, *performer);
+  const auto fit_songs = [&] {
+    const LoadedTakes takes = load_training_songs(options, file, *performer);
+    return options.max_jerk > 0 ? fit_within_jerk(options, takes, *performer) : fit_on_songs(options, takes, *performer);
+  };
+  const FittedGains fitted = file.model.dims.labels > 0 ? fit_on_patterns(options, *performer, file) : fit_songs();
   dance::store_motion_gain(fitted.gain, file);
   // The gains hold for the smoothing they were fitted at: the model is stored with it.
   dance::store_output_smoothing(performer->output_smoothing(), file);
