@@ -236,6 +236,19 @@ std::string header(const EvaluationReport& report) {
 }
 }  // namespace
 
+ChartSeries autocorrelation_series(const std::string& name, const std::vector<double>& signal, double rate, double lag_scale) {
+  if (!(rate > 0) || !(lag_scale > 0)) throw Error("autocorrelation plot: the rate and the lag scale must be positive");
+  const std::vector<double> r = metrics::autocorrelation(signal, std::size_t(metrics::kMaxPeriodS * rate / lag_scale) + 1);
+  ChartSeries series{name, {}, {}};
+  for (std::size_t lag = 0; lag < r.size(); ++lag) {
+    // From the shortest period the rules read: r(0) = 1 would squash the peaks into the floor.
+    if (lag_scale * double(lag) / rate < metrics::kMinPeriodS) continue;
+    series.x.push_back(lag_scale * double(lag) / rate);
+    series.y.push_back(r[lag]);
+  }
+  return series;
+}
+
 const std::vector<std::string>& evaluation_conditions() {
   static const std::vector<std::string> names = {"real motion", "real motion of another take", "model", "model, another song's descriptors",
                                                  "model, context zeroed"};
@@ -318,6 +331,8 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
     };
     s["tempo_changes"] = changes_json(song.tempo_changes);
     s["control_tempo_changes"] = changes_json(song.control_changes);
+    s["autocorrelations"] = json::array();
+    for (const ChartSeries& curve : song.autocorrelations) s["autocorrelations"].push_back({{"name", curve.name}, {"lag_s", curve.x}, {"r", curve.y}});
     j["songs"].push_back(s);
   }
   for (const DistributionRow& row : report.distributions)
@@ -331,8 +346,8 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
       "svg{max-width:100%;height:auto}</style></head><body>\n<h1>Evaluation</h1>\n<p>" +
       escape_html(header(report)) + "</p>\n";
   for (const Table& table : tables(report)) page += html(table);
-  page += "<h2>Periodicity per song</h2>\n<p>Autocorrelation of the music's onset envelope and of the motion's kinematic envelope over lags up to " +
-          fixed(metrics::kMaxPeriodS, 0) + " s: a dance that follows the music peaks where the music does (or at twice or half its lag).</p>\n";
+  page += "<h2>Periodicity per song</h2>\n<p>Autocorrelation of the music's onset envelope and of the motion's kinematic envelope over the lags the periodicity rules read, " +
+          fixed(metrics::kMinPeriodS, 2) + " to " + fixed(metrics::kMaxPeriodS, 0) + " s: a dance that follows the music peaks where the music does (or at twice or half its lag). The dances to the song played faster and slower are drawn at their lags times the tempo factor: where such a dance followed, its peaks fall on the unchanged dance's.</p>\n";
   for (const SongReport& song : report.songs) page += line_chart_svg(song.name + ": autocorrelation", "lag (s)", song.autocorrelations) + "\n";
   page += "</body></html>\n";
   write_file_atomically((fs::path(folder) / "report.html").string(), page);

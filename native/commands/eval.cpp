@@ -243,14 +243,8 @@ void run_eval(const EvalOptions& options) {
     row.conditions["model, context zeroed"] = measure(zero);
     append_rows(zero_windows, metrics::windowed_kinetic_features(zero.view(), options.window_s));
     // Autocorrelations for the report's plots: where their peaks fall is the tempo.
-    auto curve = [&](const std::string& name, const std::vector<double>& signal, double rate) {
-      const std::vector<double> r = metrics::autocorrelation(signal, std::size_t(metrics::kMaxPeriodS * rate) + 1);
-      ChartSeries series{name, {}, {}};
-      for (std::size_t lag = 0; lag < r.size(); ++lag) {
-        series.x.push_back(double(lag) / rate);
-        series.y.push_back(r[lag]);
-      }
-      row.autocorrelations.push_back(std::move(series));
+    auto curve = [&](const std::string& name, const std::vector<double>& signal, double rate, double lag_scale = 1.0) {
+      row.autocorrelations.push_back(autocorrelation_series(name, signal, rate, lag_scale));
     };
     curve("music: onset envelope", song.music.onset, song.music.onset_fps);
     if (song.take) {
@@ -277,7 +271,7 @@ void run_eval(const EvalOptions& options) {
     }
 
     // Tempo following: the same song faster and slower, and the control (evaluation_report.hpp).
-    const auto tempo_change = [&](double factor) {
+    const auto tempo_change = [&](double factor, bool plotted) {
       const Song stretched = make_song(song.name, change_tempo(song.audio, song.sample_rate, factor), song.sample_rate, config);
       const Clip dance = perform(performer, changed_clip_frames(frames, stretched.frames, factor), looped(stretched));
       TempoChange change;
@@ -286,6 +280,11 @@ void run_eval(const EvalOptions& options) {
       // The dance's period as measure_clip reads it, from the one envelope the tempo ratio reads too.
       const std::vector<double> envelope = metrics::kinematic_envelope(dance.view());
       change.motion_period_s = metrics::envelope_periodicity(envelope, fps).period_s;
+      if (plotted) {
+        char name[96];
+        std::snprintf(name, sizeof name, "model, song %.2fx as fast: kinematic envelope, lag x %.2f", factor, factor);
+        curve(name, envelope, fps, factor);
+      }
       change.clock_period_s = dance.clock_period_s;
       const metrics::TempoRatio ratio = metrics::tempo_ratio(model_envelope, envelope, fps, metrics::kMinPeriodS, metrics::kMaxPeriodS);
       change.motion_ratio = ratio.ratio;
@@ -295,10 +294,10 @@ void run_eval(const EvalOptions& options) {
       return change;
     };
     if (options.stretch > 0)
-      for (const double factor : {1.0 + options.stretch, 1.0 - options.stretch}) row.tempo_changes.push_back(tempo_change(factor));
+      for (const double factor : {1.0 + options.stretch, 1.0 - options.stretch}) row.tempo_changes.push_back(tempo_change(factor, true));
     if (options.control_stretch > 0)
       for (const double factor : {1.0 + options.control_stretch, 1.0 - options.control_stretch})
-        row.control_changes.push_back(tempo_change(factor));
+        row.control_changes.push_back(tempo_change(factor, false));
     report.songs.push_back(std::move(row));
   }
 

@@ -8,8 +8,10 @@
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -173,5 +175,50 @@ TEST_CASE("stability is reported only when long runs were made") {
   write_evaluation_report(folder.string(), report);
   j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
   CHECK(j["songs"][0]["long_run"].is_null());
+  fs::remove_all(folder);
+}
+
+TEST_CASE("a changed dance's autocorrelation is drawn at its lags times the factor, and kept in the JSON report") {
+  // A pulse every 10 frames at 25 fps (0.4 s), and the same played 1.25 times as fast: a pulse
+  // every 8 frames (0.32 s). Drawn with lag scale 1.25, both peak at 0.4 s.
+  std::vector<double> unchanged(400, 0.0), faster(400, 0.0);
+  for (std::size_t i = 0; i < unchanged.size(); i += 10) unchanged[i] = 1.0;
+  for (std::size_t i = 0; i < faster.size(); i += 8) faster[i] = 1.0;
+  const ChartSeries a = autocorrelation_series("unchanged", unchanged, 25.0);
+  const ChartSeries b = autocorrelation_series("faster", faster, 25.0, 1.25);
+  REQUIRE(a.x.size() == a.y.size());
+  REQUIRE(b.x.size() == b.y.size());
+  // The curves start at the shortest period the rules read, 0.25 s.
+  CHECK(a.x.front() == doctest::Approx(0.28));  // lag 7
+  CHECK(b.x.front() >= metrics::kMinPeriodS - 1e-9);
+  CHECK(b.x.front() < metrics::kMinPeriodS + 1.25 / 25.0);
+  const auto at = [](const ChartSeries& c, double lag_s) {
+    for (std::size_t i = 0; i < c.x.size(); ++i)
+      if (std::abs(c.x[i] - lag_s) < 1e-9) return c.y[i];
+    FAIL("no lag " << lag_s);
+    return 0.0;
+  };
+  CHECK(at(a, 0.4) > 0.9);
+  CHECK(at(b, 0.4) > 0.9);
+  CHECK(at(b, 0.6) < 0.0);  // b's lag 12, between two pulses
+  // Both reach the same longest lag in seconds, kMaxPeriodS, however scaled.
+  CHECK(a.x.back() == doctest::Approx(metrics::kMaxPeriodS).epsilon(0.02));
+  CHECK(b.x.back() == doctest::Approx(metrics::kMaxPeriodS).epsilon(0.02));
+  CHECK_THROWS_WITH(autocorrelation_series("bad", unchanged, 25.0, 0.0), doctest::Contains("lag scale must be positive"));
+
+  EvaluationReport report = report_with_control(0.01);
+  report.songs[0].autocorrelations = {a, b};
+  char pattern[] = "/tmp/groovenet-eval-curves-XXXXXX";
+  REQUIRE(mkdtemp(pattern) != nullptr);
+  const fs::path folder(pattern);
+  write_evaluation_report(folder.string(), report);
+  const nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  const nlohmann::json& curves = j["songs"][0]["autocorrelations"];
+  REQUIRE(curves.size() == 2);
+  CHECK(curves[1]["name"].get<std::string>() == "faster");
+  REQUIRE(curves[1]["lag_s"].size() == b.x.size());
+  CHECK(curves[1]["lag_s"][0].get<double>() == doctest::Approx(b.x[0]));
+  CHECK(curves[1]["r"][3].get<double>() == doctest::Approx(b.y[3]));
+  CHECK(j["songs"][1]["autocorrelations"].empty());
   fs::remove_all(folder);
 }
