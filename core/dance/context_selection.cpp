@@ -7,19 +7,24 @@
 
 namespace groovenet::dance {
 
-ContextProjection leave_out_context_rows(int full_rows, int descriptor_rows, const std::vector<int>& left_out) {
-  if (descriptor_rows < 0 || descriptor_rows >= full_rows) {
-    throw Error("context selection: " + std::to_string(descriptor_rows) + " descriptor rows in a context of " + std::to_string(full_rows));
+ContextProjection leave_out_context_rows(int full_rows, int descriptor_rows, const std::vector<int>& left_out, int clock_rows) {
+  if (descriptor_rows < 0 || clock_rows < 0 || descriptor_rows + clock_rows >= full_rows) {
+    throw Error("context selection: " + std::to_string(descriptor_rows) + " descriptor rows and " + std::to_string(clock_rows) +
+                " clock rows in a context of " + std::to_string(full_rows));
   }
-  std::vector<bool> dropped(std::size_t(descriptor_rows), false);
+  const int leavable = descriptor_rows + clock_rows;
+  std::vector<bool> dropped(std::size_t(leavable), false);
+  int dropped_descriptors = 0;
   for (const int row : left_out) {
-    if (row < 0 || row >= descriptor_rows) {
-      throw Error("context selection: row " + std::to_string(row) + " is not one of the " + std::to_string(descriptor_rows) + " descriptors");
+    if (row < 0 || row >= leavable) {
+      throw Error("context selection: row " + std::to_string(row) + " is not one of the " + std::to_string(descriptor_rows) + " descriptors" +
+                  (clock_rows > 0 ? " or the " + std::to_string(clock_rows) + " clock outputs" : std::string()));
     }
     if (dropped[std::size_t(row)]) throw Error("context selection: row " + std::to_string(row) + " is named twice");
     dropped[std::size_t(row)] = true;
+    dropped_descriptors += row < descriptor_rows ? 1 : 0;
   }
-  const int kept_descriptors = descriptor_rows - int(left_out.size());
+  const int kept_descriptors = descriptor_rows - dropped_descriptors;
   if (kept_descriptors == 0) throw Error("context selection: every descriptor would be left out (use --context-pca 0 for the clock alone)");
 
   ContextProjection projection;
@@ -28,7 +33,7 @@ ContextProjection leave_out_context_rows(int full_rows, int descriptor_rows, con
   projection.q = Eigen::MatrixXf::Zero(full_rows - int(left_out.size()), full_rows);
   Eigen::Index out = 0;
   for (int row = 0; row < full_rows; ++row) {
-    if (row < descriptor_rows && dropped[std::size_t(row)]) continue;
+    if (row < leavable && dropped[std::size_t(row)]) continue;
     projection.q(out++, row) = 1.0f;
   }
   return projection;

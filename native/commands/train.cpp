@@ -27,6 +27,7 @@
 #include "util/error.hpp"
 #include "util/version.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -95,9 +96,17 @@ void run_train(const TrainCommandOptions& options) {
                 "frames in training and output frames in the page)");
   // The model's context: the descriptors, the beat clock's outputs and the constant unit.
   const int context_units = int(DescriptorConfig::size() + (options.beat_clock ? dance::BeatClock::kOutputs : 0)) + 1;
-  // Descriptors to leave out are checked (unknown names, repeats) before the takes load.
-  const dance::ContextProjection left_out = dance::leave_out_context_rows(
-      context_units, int(DescriptorConfig::size()), dance::descriptor_indices(options.left_out_descriptors, DescriptorConfig::names()));
+  // Descriptors to leave out are checked (unknown names, repeats) before the takes load. With the
+  // beat clock its outputs follow the descriptors and may be named too.
+  std::vector<std::string> context_names = DescriptorConfig::names();
+  const std::vector<std::string> clock_names = dance::BeatClock::names();
+  for (const std::string& name : options.left_out_descriptors)
+    if (!options.beat_clock && std::find(clock_names.begin(), clock_names.end(), name) != clock_names.end())
+      throw Error("train: --leave-out-descriptors " + name + ": that is a beat clock output, and the model has no clock (--beat-clock)");
+  if (options.beat_clock) context_names.insert(context_names.end(), clock_names.begin(), clock_names.end());
+  const dance::ContextProjection left_out =
+      dance::leave_out_context_rows(context_units, int(DescriptorConfig::size()), dance::descriptor_indices(options.left_out_descriptors, context_names),
+                                    options.beat_clock ? int(dance::BeatClock::kOutputs) : 0);
   LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress, options.no_cache ? "" : options.cache,
                                       options.speed_factors.empty() ? options.tempo_factors : options.speed_factors,
                                       options.speed_factors.empty());
@@ -139,8 +148,8 @@ void run_train(const TrainCommandOptions& options) {
                  options.context_pca, DescriptorConfig::size(), 100 * projection.explained_fraction);
   } else if (projected) {
     projection = left_out;
-    std::fprintf(stderr, "train: %zu of %zu descriptors left out of the context\n", options.left_out_descriptors.size(),
-                 DescriptorConfig::size());
+    std::fprintf(stderr, "train: %zu of %zu context rows left out (descriptors and clock outputs)\n", options.left_out_descriptors.size(),
+                 context_names.size());
   }
   if (projected) {
     projected_train = dance::project_contexts(set.train, projection);
@@ -382,7 +391,8 @@ void register_train(CLI::App& app) {
   command
       ->add_option("--leave-out-descriptors", options->left_out_descriptors,
                    "keep these descriptors out of the context, e.g. tristimulus_1 dissonance (dance/context_selection.hpp; "
-                   "names as `features` writes them); the saved model takes the full context with zero weights on them")
+                   "names as `features` writes them; with --beat-clock also its outputs: onset_strength, beat_period, "
+                   "beat_phase.sin, beat_phase.cos); the saved model takes the full context with zero weights on them")
       ->excludes("--context-pca");
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
   command->callback([options] { run_train(*options); });

@@ -1,5 +1,5 @@
-// Leaving descriptors out of the context: the rows named go, the others (the clock and the constant
-// unit too) pass unchanged and in order, a model trained on the smaller context dances on the full
+// Leaving descriptors (and beat clock outputs) out of the context: the rows named go, the others
+// (the constant unit too) pass unchanged and in order, a model trained on the smaller context dances on the full
 // one exactly as it does on the rows kept (with zero weights on the rows left out), and bad
 // requests are refused with the reason.
 #include "dance/context_selection.hpp"
@@ -40,6 +40,31 @@ TEST_CASE("context selection: the rows left out go, the rest pass in order") {
   CHECK(dance::leave_out_context_rows(7, 5, {}).q.isIdentity());
 }
 
+TEST_CASE("context selection: a beat clock row may be left out beside descriptors; the constant unit stays") {
+  // Row 5 is the clock's; leaving it and descriptor 0 out keeps 4 descriptors and the constant.
+  const dance::ContextProjection projection = dance::leave_out_context_rows(7, 5, {5, 0}, 1);
+  REQUIRE(projection.q.rows() == 5);
+  CHECK(projection.components == 4);
+  const auto projected = dance::project_contexts({sequence_of(20, 3)}, projection);
+  const TrainingSequence original = sequence_of(20, 3);
+  const int kept[] = {1, 2, 3, 4, 6};
+  for (int r = 0; r < 5; ++r) CHECK(projected[0].context.row(r) == original.context.row(kept[r]));
+  CHECK((projected[0].context.row(4).array() == 1.0f).all());
+  // Leaving out only the clock's row keeps every descriptor.
+  CHECK(dance::leave_out_context_rows(7, 5, {5}, 1).components == 5);
+  CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 5, {6}, 1),
+                       "context selection: row 6 is not one of the 5 descriptors or the 1 clock outputs", Error);
+
+  // A model trained without the clock's row ignores it on the full context.
+  const FcrbmDims dims{3, 16, 12, 10, 10, 4, int(projection.q.rows()), 0};
+  const Fcrbm reduced = Fcrbm::initialised(dims, 6, 0.3f);
+  const Fcrbm full = dance::unfold_context(reduced, projection);
+  CHECK(full.params.Wy.row(5).isZero());
+  TrainingSequence song = sequence_of(40, 9);
+  song.context.row(5).setConstant(40.0f);
+  CHECK(test::largest_unfolded_difference(reduced, full, song, projection, 40) < 1e-4f);
+}
+
 TEST_CASE("context selection: an unfolded model ignores the rows left out and dances as the smaller one") {
   const dance::ContextProjection projection = dance::leave_out_context_rows(7, 5, {0, 4});
   const FcrbmDims dims{3, 16, 12, 10, 10, 4, int(projection.q.rows()), 0};
@@ -66,5 +91,5 @@ TEST_CASE("context selection: descriptor names map to their rows; bad requests a
   CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 5, {2, 2}), "context selection: row 2 is named twice", Error);
   CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 2, {0, 1}),
                        "context selection: every descriptor would be left out (use --context-pca 0 for the clock alone)", Error);
-  CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 7, {}), "context selection: 7 descriptor rows in a context of 7", Error);
+  CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 7, {}), "context selection: 7 descriptor rows and 0 clock rows in a context of 7", Error);
 }

@@ -20,6 +20,10 @@ const contradictions = [
   // Descriptor names are checked before loading too.
   [['--leave-out-descriptors', 'rms', 'loudness'], /context selection: no descriptor is called 'loudness'/],
   [['--leave-out-descriptors', 'dissonance', 'dissonance'], /context selection: 'dissonance' is named twice/],
+  // A beat clock output may be left out only from a model with the clock.
+  [['--leave-out-descriptors', 'rms', 'onset_strength'],
+    /train: --leave-out-descriptors onset_strength: that is a beat clock output, and the model has no clock \(--beat-clock\)/],
+  [['--beat-clock', '--leave-out-descriptors', 'onset_strength', 'onset_strength'], /context selection: 'onset_strength' is named twice/],
 ];
 
 for (const [args, message] of contradictions) {
