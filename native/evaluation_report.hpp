@@ -76,9 +76,9 @@ struct EvaluationReport {
 };
 
 // The autocorrelation of `signal` (sampled at `rate` per second) over the lags the periodicity
-// rules read, metrics::kMinPeriodS to kMaxPeriodS, for the report's plots, with the lags in seconds times lag_scale: the
-// dance to a song played f times as fast, drawn with lag_scale f, peaks where the unchanged
-// dance does if it followed.
+// rules read, metrics::kMinPeriodS to kMaxPeriodS, for the report's plots, with the lags in
+// seconds times lag_scale: the dance to a song played f times as fast, drawn with lag_scale f,
+// peaks where the unchanged dance does if it followed.
 ChartSeries autocorrelation_series(const std::string& name, const std::vector<double>& signal, double rate, double lag_scale = 1.0);
 
 // The condition names, in table order.
