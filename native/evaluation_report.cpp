@@ -25,6 +25,13 @@ std::string fixed(double value, int digits) {
   return buffer;
 }
 
+// "1.920 (0.96)": the runner-up peak's period and its height over the chosen peak's; "—" when
+// there is none, or the chosen peak's height is not positive (no ratio to read).
+std::string runner_up(double period_s, double strength, double chosen_strength) {
+  if (!(period_s > 0) || !(chosen_strength > 0)) return "—";
+  return fixed(period_s, 3) + " (" + fixed(strength / chosen_strength, 2) + ")";
+}
+
 // A tempo change in percent: whole percents as they are (10), finer ones to a tenth (0.5).
 std::string percent(double fraction) {
   const double value = 100 * fraction;
@@ -107,7 +114,8 @@ std::vector<Table> tables(const EvaluationReport& report) {
   const auto tempo_table = [&](const std::string& title, bool control) {
     Table tempo{title, {"song", "tempo factor", "music period (s)", "changed", "motion period (s)", "changed", "expected", "follows (peak rule)",
                         "motion tempo ratio (fit r)", "follows (whole autocorrelation)", "the unchanged dance takes the music's period",
-                        "the unchanged dance time-scaled: period (s)", "time-scaled: follows (peak rule)"},
+                        "the unchanged dance time-scaled: period (s)", "time-scaled: follows (peak rule)",
+                        "next peak, unchanged / changed: period (s), height over the chosen's"},
                 {}};
     for (const SongReport& song : report.songs) {
       const metrics::ClipMetrics& model = song.conditions.at("model");
@@ -118,7 +126,9 @@ std::vector<Table> tables(const EvaluationReport& report) {
                               follows_tempo(c.motion_period_s, motion, c.factor) ? "yes" : "no",
                               fixed(c.motion_ratio, 3) + " (" + fixed(c.motion_ratio_fit, 2) + ")",
                               ratio_follows_tempo(c.motion_ratio, c.factor) ? "yes" : "no", model.tempo_match ? "yes" : "no",
-                              fixed(c.exact_motion_period_s, 3), follows_tempo(c.exact_motion_period_s, motion, c.factor) ? "yes" : "no"});
+                              fixed(c.exact_motion_period_s, 3), follows_tempo(c.exact_motion_period_s, motion, c.factor) ? "yes" : "no",
+                              runner_up(model.motion_period.runner_up_period_s, model.motion_period.runner_up_strength, model.motion_period.strength) +
+                                  " / " + runner_up(c.motion_runner_up_period_s, c.motion_runner_up_strength, c.motion_strength)});
       }
     }
     const TempoFollowing counts = tempo_following(report, control);
@@ -210,7 +220,8 @@ std::vector<Table> tables(const EvaluationReport& report) {
 
 json clip_json(const metrics::ClipMetrics& m) {
   return {{"seconds", m.seconds}, {"beat_align_score", m.beat_align}, {"motion_period_s", m.motion_period.period_s},
-          {"motion_period_strength", m.motion_period.strength}, {"tempo_match", m.tempo_match}, {"foot_skating_m_per_s", m.foot_skating},
+          {"motion_period_strength", m.motion_period.strength}, {"motion_runner_up_period_s", m.motion_period.runner_up_period_s},
+          {"motion_runner_up_strength", m.motion_period.runner_up_strength}, {"tempo_match", m.tempo_match}, {"foot_skating_m_per_s", m.foot_skating},
           {"jerk_m_per_s3", m.jerk}, {"finite", m.stability.finite}, {"out_of_range_fraction", m.stability.out_of_range_fraction},
           {"longest_freeze_s", m.stability.longest_freeze_s}};
 }
@@ -326,7 +337,9 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
       for (const TempoChange& c : changes)
         out.push_back({{"factor", c.factor}, {"music_period_s", c.music_period_s}, {"motion_period_s", c.motion_period_s},
                        {"motion_tempo_ratio", c.motion_ratio}, {"motion_tempo_ratio_fit", c.motion_ratio_fit},
-                       {"clock_period_s", c.clock_period_s}, {"exact_motion_period_s", c.exact_motion_period_s}});
+                       {"clock_period_s", c.clock_period_s}, {"exact_motion_period_s", c.exact_motion_period_s},
+                       {"motion_period_strength", c.motion_strength}, {"motion_runner_up_period_s", c.motion_runner_up_period_s},
+                       {"motion_runner_up_strength", c.motion_runner_up_strength}});
       return out;
     };
     s["tempo_changes"] = changes_json(song.tempo_changes);

@@ -54,12 +54,29 @@ Periodicity dominant_peak(const double* r, std::size_t min_lag, std::size_t max_
   double highest = -2, offset = 0;
   for (std::size_t lag = min_lag; lag <= max_lag; ++lag)
     if (is_peak(r, lag)) highest = std::max(highest, refine_peak(r, lag, offset));
+  Periodicity chosen;
+  std::size_t chosen_lag = 0;
   for (std::size_t lag = min_lag; lag <= max_lag; ++lag) {
     if (!is_peak(r, lag)) continue;
     const double height = refine_peak(r, lag, offset);
-    if (height >= highest - kPeakTolerance * std::abs(highest)) return {(double(lag) + offset) / fps, height};
+    if (height >= highest - kPeakTolerance * std::abs(highest)) {
+      chosen = {(double(lag) + offset) / fps, height};
+      chosen_lag = lag;
+      break;
+    }
   }
-  return {};
+  if (chosen_lag == 0) return {};
+  bool any_other = false;
+  for (std::size_t lag = min_lag; lag <= max_lag; ++lag) {
+    if (lag == chosen_lag || !is_peak(r, lag)) continue;
+    const double height = refine_peak(r, lag, offset);
+    if (!any_other || height > chosen.runner_up_strength) {
+      chosen.runner_up_period_s = (double(lag) + offset) / fps;
+      chosen.runner_up_strength = height;
+      any_other = true;
+    }
+  }
+  return chosen;
 }
 
 Periodicity preferred_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps, double prior_period_s,

@@ -17,11 +17,16 @@ void autocorrelation(const double* signal, std::size_t n, std::size_t max_lag, d
 struct Periodicity {
   double period_s = 0;   // 0 when no peak lies in the range
   double strength = 0;   // autocorrelation at the peak, in [-1, 1]
+  // The highest of the other peaks in the range (0 and 0 when there is none): where its height is
+  // near the chosen one's, a small change of the signal can hand it the choice.
+  double runner_up_period_s = 0;
+  double runner_up_strength = 0;
 };
 
 // The dominant local maximum of the autocorrelation at lags in [min_period_s, max_period_s],
 // each refined by parabolic interpolation between neighbouring lags: the shortest-period peak
-// within 5% of the highest (multiples of a period are otherwise near ties).
+// within 5% of the highest (multiples of a period are otherwise near ties). dominant_peak and
+// dominant_period also give the runner-up; preferred_peak does not.
 Periodicity dominant_period(const std::vector<double>& signal, double fps, double min_period_s, double max_period_s);
 // The same choice made on an autocorrelation r[0..max_lag + 1] that the caller computed, with
 // lags in frames; allocates nothing.

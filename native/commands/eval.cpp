@@ -279,7 +279,11 @@ void run_eval(const EvalOptions& options) {
       change.music_period_s = stretched.music.period.period_s;
       // The dance's period as measure_clip reads it, from the one envelope the tempo ratio reads too.
       const std::vector<double> envelope = metrics::kinematic_envelope(dance.view());
-      change.motion_period_s = metrics::envelope_periodicity(envelope, fps).period_s;
+      const metrics::Periodicity periodicity = metrics::envelope_periodicity(envelope, fps);
+      change.motion_period_s = periodicity.period_s;
+      change.motion_strength = periodicity.strength;
+      change.motion_runner_up_period_s = periodicity.runner_up_period_s;
+      change.motion_runner_up_strength = periodicity.runner_up_strength;
       if (plotted) {
         char name[96];
         std::snprintf(name, sizeof name, "model, song %.2fx as fast: kinematic envelope, lag x %.2f", factor, factor);

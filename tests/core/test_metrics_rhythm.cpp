@@ -60,6 +60,16 @@ TEST_CASE("dominant period of a periodic envelope, and matching up to a factor o
   const Periodicity p = dominant_period(signal, fps, 0.25, 2.5);
   CHECK(p.period_s == doctest::Approx(0.62).epsilon(0.01));
   CHECK(p.strength > 0.95);
+  // Its multiples are peaks too, each a little lower (the biased estimate divides every lag by n):
+  // the runner-up is the next, at twice the period.
+  CHECK(p.runner_up_period_s == doctest::Approx(1.24).epsilon(0.01));
+  CHECK(p.runner_up_strength < p.strength);
+  CHECK(p.runner_up_strength > 0.9);
+  // A range that holds one peak only has no runner-up.
+  const Periodicity alone = dominant_period(signal, fps, 0.25, 0.9);
+  CHECK(alone.period_s == doctest::Approx(0.62).epsilon(0.01));
+  CHECK(alone.runner_up_period_s == 0.0);
+  CHECK(alone.runner_up_strength == 0.0);
   CHECK(period_matches(1.24, 0.62));
   CHECK(period_matches(0.31, 0.62));
   CHECK(period_matches(0.64, 0.62));      // 3.2% off

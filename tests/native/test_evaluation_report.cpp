@@ -222,3 +222,33 @@ TEST_CASE("a changed dance's autocorrelation is drawn at its lags times the fact
   CHECK(j["songs"][1]["autocorrelations"].empty());
   fs::remove_all(folder);
 }
+
+TEST_CASE("the tempo table gives each dance's runner-up peak beside the one the rule chose") {
+  EvaluationReport report = report_with_control(0.01);
+  // A's unchanged dance: 1.0 s chosen at 0.15, the bar 2.0 s at 0.144 (0.96 of it); at 1.1 the
+  // changed dance's runner-up 1.818 s at 0.9 of its 0.14. B's has no other peak.
+  metrics::Periodicity& a = report.songs[0].conditions["model"].motion_period;
+  a.strength = 0.15;
+  a.runner_up_period_s = 2.0;
+  a.runner_up_strength = 0.144;
+  TempoChange& faster = report.songs[0].tempo_changes[0];
+  faster.motion_strength = 0.14;
+  faster.motion_runner_up_period_s = 1.818;
+  faster.motion_runner_up_strength = 0.126;
+  report.songs[1].conditions["model"].motion_period.strength = 0.2;
+  const std::string md = evaluation_summary_markdown(report);
+  CHECK(md.find("next peak, unchanged / changed: period (s), height over the chosen's") != std::string::npos);
+  CHECK(md.find("| yes | 2.000 (0.96) / 1.818 (0.90) |") != std::string::npos);
+  CHECK(md.find("| 2.000 (0.96) / — |") != std::string::npos);  // A at 0.9: no runner-up recorded
+  CHECK(md.find("| — / — |") != std::string::npos);            // B
+
+  char pattern[] = "/tmp/groovenet-eval-runner-up-XXXXXX";
+  REQUIRE(mkdtemp(pattern) != nullptr);
+  const fs::path folder(pattern);
+  write_evaluation_report(folder.string(), report);
+  const nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  CHECK(j["songs"][0]["conditions"]["model"]["motion_runner_up_period_s"].get<double>() == doctest::Approx(2.0));
+  CHECK(j["songs"][0]["tempo_changes"][0]["motion_runner_up_strength"].get<double>() == doctest::Approx(0.126));
+  CHECK(j["songs"][0]["tempo_changes"][0]["motion_period_strength"].get<double>() == doctest::Approx(0.14));
+  fs::remove_all(folder);
+}
