@@ -47,27 +47,30 @@ double refine_peak(const double* r, std::size_t lag, double& offset) {
   return b - 0.25 * (a - c) * offset;
 }
 bool is_peak(const double* r, std::size_t lag) { return r[lag] > r[lag - 1] && r[lag] >= r[lag + 1]; }
-}  // namespace
 
-Periodicity dominant_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps) {
+// The near-tie rule's choice; returns its lag (0 when no peak lies in the range).
+std::size_t choose_dominant_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps, Periodicity& chosen) {
   min_lag = std::max<std::size_t>(min_lag, 1);
   double highest = -2, offset = 0;
   for (std::size_t lag = min_lag; lag <= max_lag; ++lag)
     if (is_peak(r, lag)) highest = std::max(highest, refine_peak(r, lag, offset));
-  Periodicity chosen;
-  std::size_t chosen_lag = 0;
   for (std::size_t lag = min_lag; lag <= max_lag; ++lag) {
     if (!is_peak(r, lag)) continue;
     const double height = refine_peak(r, lag, offset);
     if (height >= highest - kPeakTolerance * std::abs(highest)) {
       chosen = {(double(lag) + offset) / fps, height};
-      chosen_lag = lag;
-      break;
+      return lag;
     }
   }
-  if (chosen_lag == 0) return {};
+  chosen = {};
+  return 0;
+}
+
+// The highest peak other than the one at chosen_lag, into chosen's runner-up fields.
+void add_runner_up(const double* r, std::size_t min_lag, std::size_t max_lag, double fps, std::size_t chosen_lag, Periodicity& chosen) {
   bool any_other = false;
-  for (std::size_t lag = min_lag; lag <= max_lag; ++lag) {
+  double offset = 0;
+  for (std::size_t lag = std::max<std::size_t>(min_lag, 1); lag <= max_lag; ++lag) {
     if (lag == chosen_lag || !is_peak(r, lag)) continue;
     const double height = refine_peak(r, lag, offset);
     if (!any_other || height > chosen.runner_up_strength) {
@@ -76,6 +79,12 @@ Periodicity dominant_peak(const double* r, std::size_t min_lag, std::size_t max_
       any_other = true;
     }
   }
+}
+}  // namespace
+
+Periodicity dominant_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps) {
+  Periodicity chosen;
+  choose_dominant_peak(r, min_lag, max_lag, fps, chosen);
   return chosen;
 }
 
@@ -111,7 +120,10 @@ Periodicity dominant_period(const std::vector<double>& signal, double fps, doubl
   const auto max_lag = static_cast<std::size_t>(std::ceil(max_period_s * fps));
   if (signal.size() < max_lag + 2) return {};
   const std::vector<double> r = autocorrelation(signal, max_lag + 1);
-  return dominant_peak(r.data(), min_lag, max_lag, fps);
+  Periodicity chosen;
+  const std::size_t lag = choose_dominant_peak(r.data(), min_lag, max_lag, fps, chosen);
+  if (lag > 0) add_runner_up(r.data(), min_lag, max_lag, fps, lag, chosen);
+  return chosen;
 }
 
 TempoRatio tempo_ratio(const std::vector<double>& reference, const std::vector<double>& changed, double fps, double min_period_s,

@@ -25,11 +25,11 @@ struct Periodicity {
 
 // The dominant local maximum of the autocorrelation at lags in [min_period_s, max_period_s],
 // each refined by parabolic interpolation between neighbouring lags: the shortest-period peak
-// within 5% of the highest (multiples of a period are otherwise near ties). dominant_peak and
-// dominant_period also give the runner-up; preferred_peak does not.
+// within 5% of the highest (multiples of a period are otherwise near ties), with the runner-up.
 Periodicity dominant_period(const std::vector<double>& signal, double fps, double min_period_s, double max_period_s);
 // The same choice made on an autocorrelation r[0..max_lag + 1] that the caller computed, with
-// lags in frames; allocates nothing.
+// lags in frames; allocates nothing. Without the runner-up: the beat clock and the tempo lock call
+// it every frame and need only the choice.
 Periodicity dominant_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps);
 
 // A tempo prior instead of the near-tie rule: the local maximum whose height times
