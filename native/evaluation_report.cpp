@@ -27,9 +27,9 @@ std::string fixed(double value, int digits) {
 
 // "1.920 (0.96)": the runner-up peak's period and its height over the chosen peak's; "—" when
 // there is none, or the chosen peak's height is not positive (no ratio to read).
-std::string runner_up(double period_s, double strength, double chosen_strength) {
-  if (!(period_s > 0) || !(chosen_strength > 0)) return "—";
-  return fixed(period_s, 3) + " (" + fixed(strength / chosen_strength, 2) + ")";
+std::string runner_up(const metrics::Periodicity& p) {
+  if (!(p.runner_up_period_s > 0) || !(p.strength > 0)) return "—";
+  return fixed(p.runner_up_period_s, 3) + " (" + fixed(p.runner_up_strength / p.strength, 2) + ")";
 }
 
 // A tempo change in percent: whole percents as they are (10), finer ones to a tenth (0.5).
@@ -122,13 +122,12 @@ std::vector<Table> tables(const EvaluationReport& report) {
       const double motion = model.motion_period.period_s;
       for (const TempoChange& c : control ? song.control_changes : song.tempo_changes) {
         tempo.rows.push_back({song.name, fixed(c.factor, 2), fixed(song.music_period_s, 3), fixed(c.music_period_s, 3), fixed(motion, 3),
-                              fixed(c.motion_period_s, 3), fixed(motion / c.factor, 3),
-                              follows_tempo(c.motion_period_s, motion, c.factor) ? "yes" : "no",
+                              fixed(c.motion_period.period_s, 3), fixed(motion / c.factor, 3),
+                              follows_tempo(c.motion_period.period_s, motion, c.factor) ? "yes" : "no",
                               fixed(c.motion_ratio, 3) + " (" + fixed(c.motion_ratio_fit, 2) + ")",
                               ratio_follows_tempo(c.motion_ratio, c.factor) ? "yes" : "no", model.tempo_match ? "yes" : "no",
                               fixed(c.exact_motion_period_s, 3), follows_tempo(c.exact_motion_period_s, motion, c.factor) ? "yes" : "no",
-                              runner_up(model.motion_period.runner_up_period_s, model.motion_period.runner_up_strength, model.motion_period.strength) +
-                                  " / " + runner_up(c.motion_runner_up_period_s, c.motion_runner_up_strength, c.motion_strength)});
+                              runner_up(model.motion_period) + " / " + runner_up(c.motion_period)});
       }
     }
     const TempoFollowing counts = tempo_following(report, control);
@@ -173,7 +172,7 @@ std::vector<Table> tables(const EvaluationReport& report) {
       clock.rows.push_back({song.name, fixed(factor, 2), fixed(music, 3), fixed(clock_period, 3), ok ? "yes" : "no", follows, fixed(motion, 3)});
     };
     add(1.0, song.music_period_s, song.clock_period_s, song.conditions.at("model").motion_period.period_s);
-    for (const TempoChange& c : song.tempo_changes) add(c.factor, c.music_period_s, c.clock_period_s, c.motion_period_s);
+    for (const TempoChange& c : song.tempo_changes) add(c.factor, c.music_period_s, c.clock_period_s, c.motion_period.period_s);
   }
   if (clock_rows) {
     clock.title += ": " + std::to_string(clock_matches) + " of " + std::to_string(clock_rows);
@@ -288,7 +287,7 @@ TempoFollowing tempo_following(const EvaluationReport& report, bool control) {
     const double motion = found ? model->second.motion_period.period_s : 0.0;
     const bool matched = found && model->second.tempo_match;
     for (const TempoChange& c : control ? song.control_changes : song.tempo_changes) {
-      const bool follows = follows_tempo(c.motion_period_s, motion, c.factor);
+      const bool follows = follows_tempo(c.motion_period.period_s, motion, c.factor);
       ++counts.changes;
       counts.peak_rule += follows ? 1 : 0;
       counts.whole_autocorrelation += ratio_follows_tempo(c.motion_ratio, c.factor) ? 1 : 0;
@@ -335,11 +334,11 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
     const auto changes_json = [](const std::vector<TempoChange>& changes) {
       json out = json::array();
       for (const TempoChange& c : changes)
-        out.push_back({{"factor", c.factor}, {"music_period_s", c.music_period_s}, {"motion_period_s", c.motion_period_s},
+        out.push_back({{"factor", c.factor}, {"music_period_s", c.music_period_s}, {"motion_period_s", c.motion_period.period_s},
                        {"motion_tempo_ratio", c.motion_ratio}, {"motion_tempo_ratio_fit", c.motion_ratio_fit},
                        {"clock_period_s", c.clock_period_s}, {"exact_motion_period_s", c.exact_motion_period_s},
-                       {"motion_period_strength", c.motion_strength}, {"motion_runner_up_period_s", c.motion_runner_up_period_s},
-                       {"motion_runner_up_strength", c.motion_runner_up_strength}});
+                       {"motion_period_strength", c.motion_period.strength}, {"motion_runner_up_period_s", c.motion_period.runner_up_period_s},
+                       {"motion_runner_up_strength", c.motion_period.runner_up_strength}});
       return out;
     };
     s["tempo_changes"] = changes_json(song.tempo_changes);

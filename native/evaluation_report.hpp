@@ -16,10 +16,9 @@ namespace groovenet::cli {
 struct TempoChange {
   double factor = 1;            // tempo factor of the song (1.1: 10% faster)
   double music_period_s = 0;    // of the changed song
-  double motion_period_s = 0;   // of the dance to it
-  // The height of its autocorrelation there, and the highest other peak (metrics::Periodicity):
-  // a runner-up nearly as high is a near-tie that a small change can flip.
-  double motion_strength = 0, motion_runner_up_period_s = 0, motion_runner_up_strength = 0;
+  // Of the dance to it, as ClipMetrics::motion_period: its period, the height there, and the
+  // runner-up peak (a runner-up nearly as high is a near-tie that a small change can flip).
+  metrics::Periodicity motion_period;
   double clock_period_s = 0;    // median period of the model's beat clock (0: none)
   // How much faster the dance moved than to the unchanged song, from the whole autocorrelation
   // of its kinematic envelope (metrics::tempo_ratio), and how well that fit.

@@ -279,11 +279,7 @@ void run_eval(const EvalOptions& options) {
       change.music_period_s = stretched.music.period.period_s;
       // The dance's period as measure_clip reads it, from the one envelope the tempo ratio reads too.
       const std::vector<double> envelope = metrics::kinematic_envelope(dance.view());
-      const metrics::Periodicity periodicity = metrics::envelope_periodicity(envelope, fps);
-      change.motion_period_s = periodicity.period_s;
-      change.motion_strength = periodicity.strength;
-      change.motion_runner_up_period_s = periodicity.runner_up_period_s;
-      change.motion_runner_up_strength = periodicity.runner_up_strength;
+      change.motion_period = metrics::envelope_periodicity(envelope, fps);
       if (plotted) {
         char name[96];
         std::snprintf(name, sizeof name, "model, song %.2fx as fast: kinematic envelope, lag x %.2f", factor, factor);

@@ -26,7 +26,7 @@ TempoChange change(double factor, double motion_period_s, double motion_ratio, d
   c.exact_motion_period_s = exact_period_s;
   c.factor = factor;
   c.music_period_s = 0.5 / factor;
-  c.motion_period_s = motion_period_s;
+  c.motion_period.period_s = motion_period_s;
   c.motion_ratio = motion_ratio;
   c.motion_ratio_fit = 0.9;
   return c;
@@ -232,9 +232,9 @@ TEST_CASE("the tempo table gives each dance's runner-up peak beside the one the 
   a.runner_up_period_s = 2.0;
   a.runner_up_strength = 0.144;
   TempoChange& faster = report.songs[0].tempo_changes[0];
-  faster.motion_strength = 0.14;
-  faster.motion_runner_up_period_s = 1.818;
-  faster.motion_runner_up_strength = 0.126;
+  faster.motion_period.strength = 0.14;
+  faster.motion_period.runner_up_period_s = 1.818;
+  faster.motion_period.runner_up_strength = 0.126;
   report.songs[1].conditions["model"].motion_period.strength = 0.2;
   const std::string md = evaluation_summary_markdown(report);
   CHECK(md.find("next peak, unchanged / changed: period (s), height over the chosen's") != std::string::npos);
