@@ -242,6 +242,7 @@ std::string header(const EvaluationReport& report) {
          (report.tempo_lock ? ", tempo lock (the dance retimed onto the beat clock)" : "") + "; clips of up to " +
          fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + percent(report.stretch) + "%" +
          (report.control_stretch > 0 ? " (control ±" + percent(report.control_stretch) + "%)" : std::string()) +
+         " by Rubber Band's " + report.stretch_engine + " engine" +
          ", each danced over the span of music that the unchanged clip covers.\n\n";
 }
 }  // namespace
@@ -314,7 +315,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
             {"motion_gain", report.motion_gain.gain}, {"motion_gain_seconds", report.motion_gain.mean_seconds},
             {"motion_gain_per_dimension", report.motion_gain.per_dimension},
             {"foot_cleanup", {{"contact_height_m", report.foot_cleanup.contact_height}, {"turns", dance::turn_hold_name(report.foot_cleanup.turns)}}}, {"tempo_lock", report.tempo_lock}, {"seconds", report.seconds},
-            {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"control_stretch", report.control_stretch}, {"real_foot_skating_m_per_s", report.real_foot_skating},
+            {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"control_stretch", report.control_stretch}, {"stretch_engine", report.stretch_engine}, {"real_foot_skating_m_per_s", report.real_foot_skating},
             {"real_jerk_m_per_s3", report.real_jerk}, {"real_median_energy_m_per_s", report.real_median_energy},
             {"real_diversity", report.real_diversity},
             {"calibration", {{"takes", report.calibration.takes}, {"own_song_tempo_matches", report.calibration.own_matches},

@@ -65,6 +65,7 @@ struct EvaluationReport {
   // a miss at +-10% says that the dance has no stable dominant period, not that it ignored
   // the change.
   double control_stretch = 0;
+  std::string stretch_engine = "finer";  // Rubber Band's engine for both (time_stretch.hpp)
   int gibbs = 0;
   dance::OutputSmoothing smoothing;
   dance::MotionGain motion_gain;

@@ -70,7 +70,8 @@ dance::DanceTake align_with_song(dance::DanceTake take, const std::vector<float>
 LoadedTakes with_tempo_changes(LoadedTakes loaded, const std::string& root, const DescriptorConfig& config,
                                const std::vector<std::string>& only, const Progress& progress, const std::string& cache_folder,
                                const std::vector<double>& tempo_factors, bool keep_pitch) {
-  std::string cache, variant = keep_pitch ? "tempo:" : "speed:";
+  // The stretcher is part of the key: takes changed by the faster engine (before) are not reused.
+  std::string cache, variant = keep_pitch ? std::string("tempo-") + stretch_engine_name(StretchEngine::finer) + ":" : "speed:";
   for (double factor : tempo_factors) variant += std::to_string(factor) + ",";
   if (!cache_folder.empty()) {
     std::vector<std::string> names;

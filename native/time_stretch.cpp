@@ -11,13 +11,24 @@
 
 namespace groovenet::cli {
 
-std::vector<float> change_tempo(const std::vector<float>& mono, double sample_rate, double tempo_factor) {
+StretchEngine stretch_engine_named(const std::string& name, const std::string& what) {
+  if (name == "finer") return StretchEngine::finer;
+  if (name == "faster") return StretchEngine::faster;
+  throw Error(what + ": unknown stretch engine '" + name + "' (finer or faster)");
+}
+
+const char* stretch_engine_name(StretchEngine engine) { return engine == StretchEngine::finer ? "finer" : "faster"; }
+
+std::vector<float> change_tempo(const std::vector<float>& mono, double sample_rate, double tempo_factor, StretchEngine engine) {
   if (!(tempo_factor > 0.25 && tempo_factor < 4.0)) throw Error("tempo change: factor " + std::to_string(tempo_factor) + " is outside (0.25, 4)");
   if (mono.empty()) return {};
   using RubberBand::RubberBandStretcher;
   const std::size_t block = 16384;
+  const RubberBandStretcher::Options engine_options =
+      engine == StretchEngine::finer ? RubberBandStretcher::OptionEngineFiner
+                                     : RubberBandStretcher::OptionEngineFaster | RubberBandStretcher::OptionWindowShort;
   RubberBandStretcher stretcher(std::size_t(sample_rate), 1,
-                                RubberBandStretcher::OptionProcessOffline | RubberBandStretcher::OptionThreadingNever | RubberBandStretcher::OptionEngineFaster | RubberBandStretcher::OptionWindowShort,
+                                RubberBandStretcher::OptionProcessOffline | RubberBandStretcher::OptionThreadingNever | engine_options,
                                 1.0 / tempo_factor, 1.0);
   stretcher.setExpectedInputDuration(mono.size());
   stretcher.setMaxProcessSize(block);
@@ -40,8 +51,9 @@ std::vector<float> change_tempo(const std::vector<float>& mono, double sample_ra
     drain();
   }
   drain();
-  // Rubber Band's phase vocoder loses level on dense music: the 7 evaluation songs played 10%
-  // faster or slower come out 13-24% lower in RMS (up to 2.3 dB), 2-5% at 1%, T_2 0.2% at 0.01%.
+  // Rubber Band's phase vocoder loses level on dense music: through the faster engine the 7
+  // evaluation songs played 10% faster or slower came out 13-24% lower in RMS (up to 2.3 dB),
+  // 2-5% at 1%, T_2 0.2% at 0.01%.
   // The test asks about a tempo change alone, and a quieter song is a second change that the
   // model hears in its energy descriptors, so the output is given back the input's RMS.
   const float in = rms(mono.data(), mono.size()), got = rms(out.data(), out.size());

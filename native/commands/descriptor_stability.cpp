@@ -40,12 +40,13 @@ struct StabilityOptions {
   double threshold = 0.28;
   std::string json;
   int threads = 2;
+  std::string engine = "finer";
 };
 
 // The descriptors' change on one song, per factor: its frames against its frames played that
 // many times as fast.
 std::vector<std::vector<double>> song_changes(const std::string& path, const DescriptorConfig& model_config,
-                                              const std::vector<double>& factors) {
+                                              const std::vector<double>& factors, StretchEngine engine) {
   const MonoAudio audio = read_mono_audio(path);
   DescriptorConfig config = model_config;
   config.sample_rate = audio.sample_rate;
@@ -53,7 +54,7 @@ std::vector<std::vector<double>> song_changes(const std::string& path, const Des
   const std::vector<float> original = extract_descriptors(audio.samples.data(), audio.samples.size(), config);
   std::vector<std::vector<double>> changes;
   for (const double factor : factors) {
-    const std::vector<float> stretched = change_tempo(audio.samples, audio.sample_rate, factor);
+    const std::vector<float> stretched = change_tempo(audio.samples, audio.sample_rate, factor, engine);
     const std::vector<float> changed = extract_descriptors(stretched.data(), stretched.size(), config);
     changes.push_back(metrics::descriptor_change(original, changed, DescriptorConfig::size(), factor, config.delay_frames()));
   }
@@ -73,6 +74,7 @@ void run_stability(const StabilityOptions& options) {
     }
   }
   if (songs.empty()) throw Error(options.data + ": no training takes");
+  const StretchEngine engine = stretch_engine_named(options.engine, "descriptor-stability --stretch-engine");
 
   DescriptorConfig config;
   config.fps = 25.0;  // the models' rate (train)
@@ -85,7 +87,7 @@ void run_stability(const StabilityOptions& options) {
   auto work = [&] {
     for (std::size_t s = next++; s < songs.size(); s = next++) {
       try {
-        changes[s] = song_changes((fs::path(options.data) / songs[s] / "audio.mp3").string(), config, options.factors);
+        changes[s] = song_changes((fs::path(options.data) / songs[s] / "audio.mp3").string(), config, options.factors, engine);
       } catch (const std::exception& error) {
         failures[s] = error.what();
       }
@@ -119,10 +121,10 @@ void run_stability(const StabilityOptions& options) {
   }
   std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.figure > b.figure; });
 
-  std::printf("Descriptor change under Rubber Band's tempo change, %zu training songs: RMS difference at the same musical time / "
+  std::printf("Descriptor change under Rubber Band's tempo change (%s engine), %zu training songs: RMS difference at the same musical time / "
               "the descriptor's standard deviation over the song (0 unchanged, about 1.4 unrelated); median over the songs, then "
               "the mean over the factors\n\n%-22s %8s",
-              songs.size(), "descriptor", "mean");
+              stretch_engine_name(engine), songs.size(), "descriptor", "mean");
   for (const double factor : options.factors) std::printf(" %9.6gx", factor);
   std::printf("\n");
   std::vector<std::string> above;
@@ -144,7 +146,8 @@ void run_stability(const StabilityOptions& options) {
   if (!options.json.empty()) {
     // "descriptors" gives the layout's order (the objects below are sorted by name).
     nlohmann::json out = {{"tempo_factors", options.factors}, {"songs", songs},           {"threshold", options.threshold},
-                          {"descriptors", names},             {"leave_out", leave_out}};
+                          {"descriptors", names},             {"leave_out", leave_out},
+                          {"stretch_engine", stretch_engine_name(engine)}};
     nlohmann::json figure = nlohmann::json::object(), by_factor = nlohmann::json::array();
     for (const Row& row : rows) figure[row.name] = row.figure;
     for (std::size_t f = 0; f < options.factors.size(); ++f) {
@@ -178,6 +181,9 @@ void register_descriptor_stability(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--json", options->json, "also write every song's figures to this JSON file");
   command->add_option("--threads", options->threads, "songs stretched at once")->check(CLI::Range(1, 64))->capture_default_str();
+  command->add_option("--stretch-engine", options->engine, "Rubber Band's engine: finer (R3) or faster (R2, short window; before)")
+      ->check(CLI::IsMember({"finer", "faster"}))
+      ->capture_default_str();
   command->callback([options] { run_stability(*options); });
 }
 }  // namespace

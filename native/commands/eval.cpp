@@ -44,6 +44,7 @@ struct EvalOptions {
   std::string data, model, output;
   std::vector<std::string> songs;  // extra audio files
   double seconds = 120, long_seconds = 600, stretch = 0.10, control_stretch = 0.01, window_s = 10.0;
+  std::string stretch_engine = "finer";
   GenerationOptions generation;
   std::string cache = default_cache_folder();
   bool no_cache = false;
@@ -210,6 +211,7 @@ void run_eval(const EvalOptions& options) {
   report.long_seconds = options.long_seconds;
   report.stretch = options.stretch;
   report.control_stretch = options.control_stretch;
+  report.stretch_engine = options.stretch_engine;
   report.calibration = calibration;
   Eigen::MatrixXd model_windows, other_windows, zero_windows;
   auto append_rows = [](Eigen::MatrixXd& all, const Eigen::MatrixXd& rows) {
@@ -271,8 +273,9 @@ void run_eval(const EvalOptions& options) {
     }
 
     // Tempo following: the same song faster and slower, and the control (evaluation_report.hpp).
+    const StretchEngine engine = stretch_engine_named(options.stretch_engine, "eval --stretch-engine");
     const auto tempo_change = [&](double factor, bool plotted) {
-      const Song stretched = make_song(song.name, change_tempo(song.audio, song.sample_rate, factor), song.sample_rate, config);
+      const Song stretched = make_song(song.name, change_tempo(song.audio, song.sample_rate, factor, engine), song.sample_rate, config);
       const Clip dance = perform(performer, changed_clip_frames(frames, stretched.frames, factor), looped(stretched));
       TempoChange change;
       change.factor = factor;
@@ -349,6 +352,11 @@ void register_eval(CLI::App& app) {
                       "tempo change of the test's control, too small to matter (0.01 = +-1%; 0: none): a miss there is the "
                       "measurement's, not the dance's")
       ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
+  command->add_option("--stretch-engine", options->stretch_engine,
+                      "Rubber Band's engine for the tempo changes: finer (R3; it moves the songs' descriptors about half as "
+                      "much) or faster (R2, short window; the reports before it)")
+      ->check(CLI::IsMember({"finer", "faster"}))
       ->capture_default_str();
   command->add_option("--window", options->window_s, "window of the kinetic features for FID_k, seconds")->capture_default_str();
   add_generation_options(*command, options->generation);

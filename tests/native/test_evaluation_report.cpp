@@ -101,7 +101,8 @@ TEST_CASE("the test and its control are counted apart by both rules") {
 
 TEST_CASE("the report shows the control in its own table, and only when it was run") {
   const std::string with = evaluation_summary_markdown(report_with_control(0.01));
-  CHECK(with.find("tempo changes of ±10% (control ±1%), each danced over the span of music that the unchanged clip covers.") != std::string::npos);
+  CHECK(with.find("tempo changes of ±10% (control ±1%) by Rubber Band's finer engine, each danced over the span of music that the "
+                  "unchanged clip covers.") != std::string::npos);
   CHECK(with.find("within 3% of the factor): peak rule 2 of 4, whole autocorrelation 3 of 4; on the songs whose unchanged dance "
                   "takes the music's period, peak rule 1 of 2; the unchanged dance time-scaled by the factor (a dance that follows "
                   "exactly), peak rule 3 of 4") != std::string::npos);
@@ -118,7 +119,11 @@ TEST_CASE("the report shows the control in its own table, and only when it was r
   CHECK(with.find("| A | 0.90 | 0.500 | 0.556 | 1.000 | 2.200 | 1.111 | no | 0.905 (0.90) | yes | no | 2.200 | no |") < control);
 
   // A change finer than a whole percent is named to a tenth.
-  CHECK(evaluation_summary_markdown(report_with_control(0.005)).find("tempo changes of ±10% (control ±0.5%), each danced over") != std::string::npos);
+  CHECK(evaluation_summary_markdown(report_with_control(0.005)).find("tempo changes of ±10% (control ±0.5%) by Rubber Band's") != std::string::npos);
+  // The engine that stretched is named (time_stretch.hpp).
+  EvaluationReport older = report_with_control(0.01);
+  older.stretch_engine = "faster";
+  CHECK(evaluation_summary_markdown(older).find("(control ±1%) by Rubber Band's faster engine, each danced") != std::string::npos);
 
   const std::string without = evaluation_summary_markdown(report_with_control(0.0));
   CHECK(without.find("Control of that test") == std::string::npos);
@@ -140,6 +145,7 @@ TEST_CASE("the JSON report keeps the control's changes beside the test's") {
   const nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
   CHECK(j["stretch"].get<double>() == doctest::Approx(0.1));
   CHECK(j["control_stretch"].get<double>() == doctest::Approx(0.01));
+  CHECK(j["stretch_engine"].get<std::string>() == "finer");
   CHECK(j["tempo_lock"].get<bool>() == false);
   REQUIRE(j["songs"].size() == 2);
   const nlohmann::json& a = j["songs"][0];
