@@ -65,7 +65,8 @@ struct EvaluationReport {
   // a miss at +-10% says that the dance has no stable dominant period, not that it ignored
   // the change.
   double control_stretch = 0;
-  std::string stretch_engine = "finer";  // Rubber Band's engine for both (time_stretch.hpp)
+  // Rubber Band's engine for both (time_stretch.hpp), or "exact": no stretcher (eval.cpp).
+  std::string stretch_engine = "finer";
   int gibbs = 0;
   dance::OutputSmoothing smoothing;
   dance::MotionGain motion_gain;

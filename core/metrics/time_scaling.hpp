@@ -16,4 +16,10 @@ namespace groovenet::metrics {
 // factor outside [1/16, 16] or a motion of fewer than 2 frames.
 std::vector<float> time_scaled_positions(const JointPositions& motion, double factor);
 
+// The same for any frames: `frames` frames of `values` floats each, frame-major. The
+// evaluation reads a song's descriptors this way for a tempo change without a stretcher (what a
+// perfect one would give). Throws groovenet::Error as above (`what` names the caller).
+std::vector<float> time_scaled_frames(const float* data, std::size_t frames, std::size_t values, double factor,
+                                      const char* what = "time scaling");
+
 }  // namespace groovenet::metrics

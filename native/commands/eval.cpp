@@ -119,6 +119,25 @@ Song make_song(std::string name, std::vector<float> audio, double sample_rate, c
   return song;
 }
 
+// `--stretch-engine exact`: no audio is stretched. The song played `factor` times as fast is its
+// own descriptor frames read at the changed times, and its music's period the unchanged one over
+// the factor: what a perfect stretcher would give the model. A dance that follows this change and
+// not Rubber Band's misses on what the stretcher does to the sound, not on the tempo.
+constexpr const char* kExactStretch = "exact";
+
+Song exactly_faster(const Song& song, double factor) {
+  Song changed;
+  changed.name = song.name;
+  changed.descriptors = metrics::time_scaled_frames(song.descriptors.data(), song.frames, DescriptorConfig::size(), factor,
+                                                    (song.name + ": exact tempo change").c_str());
+  changed.frames = changed.descriptors.size() / DescriptorConfig::size();
+  changed.sample_rate = song.sample_rate;
+  changed.music.period = song.music.period;
+  changed.music.period.period_s /= factor;
+  changed.music.period.runner_up_period_s /= factor;
+  return changed;
+}
+
 void run_eval(const EvalOptions& options) {
   const ModelFile file = load_model_file(options.model);
   const std::unique_ptr<dance::Performer> performer_owner = make_performer(file, options.model, options.generation);
@@ -273,9 +292,12 @@ void run_eval(const EvalOptions& options) {
     }
 
     // Tempo following: the same song faster and slower, and the control (evaluation_report.hpp).
-    const StretchEngine engine = stretch_engine_named(options.stretch_engine, "eval --stretch-engine");
     const auto tempo_change = [&](double factor, bool plotted) {
-      const Song stretched = make_song(song.name, change_tempo(song.audio, song.sample_rate, factor, engine), song.sample_rate, config);
+      const Song stretched =
+          options.stretch_engine == kExactStretch
+              ? exactly_faster(song, factor)
+              : make_song(song.name, change_tempo(song.audio, song.sample_rate, factor, stretch_engine_named(options.stretch_engine, "eval")),
+                          song.sample_rate, config);
       const Clip dance = perform(performer, changed_clip_frames(frames, stretched.frames, factor), looped(stretched));
       TempoChange change;
       change.factor = factor;
@@ -355,8 +377,9 @@ void register_eval(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--stretch-engine", options->stretch_engine,
                       "Rubber Band's engine for the tempo changes: finer (R3; it moves the songs' descriptors about half as "
-                      "much) or faster (R2, short window; the reports before it)")
-      ->check(CLI::IsMember({"finer", "faster"}))
+                      "much) or faster (R2, short window; the reports before it); or exact: no stretcher, the unchanged song's "
+                      "descriptors read at the changed times (what a perfect stretcher would give)")
+      ->check(CLI::IsMember({"finer", "faster", kExactStretch}))
       ->capture_default_str();
   command->add_option("--window", options->window_s, "window of the kinetic features for FID_k, seconds")->capture_default_str();
   add_generation_options(*command, options->generation);

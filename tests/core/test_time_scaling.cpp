@@ -94,3 +94,18 @@ TEST_CASE("time scaling refuses a factor out of range and a motion of one frame"
   CHECK_THROWS_AS(time_scaled_positions(JointPositions{xyz.data(), 1, 2, 25.0}, 1.1), Error);
 }
 
+
+TEST_CASE("time scaling any frames: descriptor rows read at the changed times, the caller named in its errors") {
+  // Two values per frame: 2t and 5 - t, linear, so the cubic is exact.
+  std::vector<float> rows;
+  for (int t = 0; t < 7; ++t) rows.insert(rows.end(), {2.0f * float(t), 5.0f - float(t)});
+  const std::vector<float> faster = time_scaled_frames(rows.data(), 7, 2, 1.25);  // times 0, 1.25, ..., 5
+  REQUIRE(faster.size() == 5 * 2);
+  CHECK(faster[2] == doctest::Approx(2.5));
+  CHECK(faster[3] == doctest::Approx(3.75));
+  CHECK(faster[8] == doctest::Approx(10.0));
+  CHECK(faster[9] == doctest::Approx(0.0));
+  CHECK_THROWS_WITH(time_scaled_frames(rows.data(), 1, 2, 1.1, "exact tempo change"), "exact tempo change: needs at least 2 frames, got 1");
+  CHECK_THROWS_WITH(time_scaled_frames(rows.data(), 7, 2, 20.0, "exact tempo change"),
+                    "exact tempo change: factor 20.000000 is outside [1/16, 16]");
+}

@@ -124,6 +124,9 @@ TEST_CASE("the report shows the control in its own table, and only when it was r
   EvaluationReport older = report_with_control(0.01);
   older.stretch_engine = "faster";
   CHECK(evaluation_summary_markdown(older).find("(control ±1%) by Rubber Band's faster engine, each danced") != std::string::npos);
+  older.stretch_engine = "exact";
+  CHECK(evaluation_summary_markdown(older).find("(control ±1%) without a stretcher (the unchanged song's descriptors read at the "
+                                                "changed times), each danced") != std::string::npos);
 
   const std::string without = evaluation_summary_markdown(report_with_control(0.0));
   CHECK(without.find("Control of that test") == std::string::npos);
