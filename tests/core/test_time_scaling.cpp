@@ -94,7 +94,6 @@ TEST_CASE("time scaling refuses a factor out of range and a motion of one frame"
   CHECK_THROWS_AS(time_scaled_positions(JointPositions{xyz.data(), 1, 2, 25.0}, 1.1), Error);
 }
 
-
 TEST_CASE("time scaling any frames: descriptor rows read at the changed times, the caller named in its errors") {
   // Two values per frame: 2t and 5 - t, linear, so the cubic is exact.
   std::vector<float> rows;
