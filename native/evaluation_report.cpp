@@ -242,7 +242,7 @@ std::string header(const EvaluationReport& report) {
          (report.tempo_lock ? ", tempo lock (the dance retimed onto the beat clock)" : "") + "; clips of up to " +
          fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + percent(report.stretch) + "%" +
          (report.control_stretch > 0 ? " (control ±" + percent(report.control_stretch) + "%)" : std::string()) +
-         (report.stretch_engine == "exact" ? std::string(" without a stretcher (the unchanged song's descriptors read at the changed times)")
+         (report.stretch_engine == kExactStretch ? std::string(" without a stretcher (the unchanged song's descriptors read at the changed times)")
                                            : " by Rubber Band's " + report.stretch_engine + " engine") +
          ", each danced over the span of music that the unchanged clip covers.\n\n";
 }

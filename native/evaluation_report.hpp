@@ -55,6 +55,9 @@ struct TempoCalibration {
   double own_beat_align = 0, other_beat_align = 0;
 };
 
+// `eval --stretch-engine exact`: the tempo changes without a stretcher (eval.cpp).
+inline constexpr const char* kExactStretch = "exact";
+
 struct EvaluationReport {
   std::string model;
   double fps = 0, seconds = 0, long_seconds = 0, stretch = 0;
@@ -65,7 +68,7 @@ struct EvaluationReport {
   // a miss at +-10% says that the dance has no stable dominant period, not that it ignored
   // the change.
   double control_stretch = 0;
-  // Rubber Band's engine for both (time_stretch.hpp), or "exact": no stretcher (eval.cpp).
+  // Rubber Band's engine for both (time_stretch.hpp), or kExactStretch: no stretcher.
   std::string stretch_engine = "finer";
   int gibbs = 0;
   dance::OutputSmoothing smoothing;

@@ -71,7 +71,8 @@ LoadedTakes with_tempo_changes(LoadedTakes loaded, const std::string& root, cons
                                const std::vector<std::string>& only, const Progress& progress, const std::string& cache_folder,
                                const std::vector<double>& tempo_factors, bool keep_pitch) {
   // The stretcher is part of the key: takes changed by the faster engine (before) are not reused.
-  std::string cache, variant = keep_pitch ? std::string("tempo-") + stretch_engine_name(StretchEngine::finer) + ":" : "speed:";
+  const StretchEngine engine = StretchEngine::finer;
+  std::string cache, variant = keep_pitch ? std::string("tempo-") + stretch_engine_name(engine) + ":" : "speed:";
   for (double factor : tempo_factors) variant += std::to_string(factor) + ",";
   if (!cache_folder.empty()) {
     std::vector<std::string> names;
@@ -104,7 +105,7 @@ LoadedTakes with_tempo_changes(LoadedTakes loaded, const std::string& root, cons
       changed.motion.frame_time = take.motion.frame_time / factor;
       changed.motion = motion::resample(changed.motion, take.motion.frame_time);
       const std::vector<float> faster =
-          keep_pitch ? change_tempo(audio.samples, audio.sample_rate, factor) : change_speed(audio.samples, factor);
+          keep_pitch ? change_tempo(audio.samples, audio.sample_rate, factor, engine) : change_speed(audio.samples, factor);
       changed_takes.push_back(align_with_song(std::move(changed), extract_descriptors(faster.data(), faster.size(), song_config),
                                               std::size_t(std::lround(double(take.song_offset_frames) / factor))));
     }

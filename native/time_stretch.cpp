@@ -19,6 +19,10 @@ StretchEngine stretch_engine_named(const std::string& name, const std::string& w
 
 const char* stretch_engine_name(StretchEngine engine) { return engine == StretchEngine::finer ? "finer" : "faster"; }
 
+std::vector<std::string> stretch_engine_names() {
+  return {stretch_engine_name(StretchEngine::finer), stretch_engine_name(StretchEngine::faster)};
+}
+
 std::vector<float> change_tempo(const std::vector<float>& mono, double sample_rate, double tempo_factor, StretchEngine engine) {
   if (!(tempo_factor > 0.25 && tempo_factor < 4.0)) throw Error("tempo change: factor " + std::to_string(tempo_factor) + " is outside (0.25, 4)");
   if (mono.empty()) return {};

@@ -15,6 +15,8 @@ enum class StretchEngine { finer, faster };
 // "finer" or "faster"; throws groovenet::Error naming `what` for anything else.
 StretchEngine stretch_engine_named(const std::string& name, const std::string& what);
 const char* stretch_engine_name(StretchEngine engine);
+// Every engine's name, in the enum's order: what the commands' --stretch-engine options accept.
+std::vector<std::string> stretch_engine_names();
 
 // tempo_factor 1.1 plays the song 10% faster (the output is 1/1.1 as long), at the input's RMS.
 std::vector<float> change_tempo(const std::vector<float>& mono, double sample_rate, double tempo_factor,

@@ -182,7 +182,7 @@ void register_descriptor_stability(CLI::App& app) {
   command->add_option("--json", options->json, "also write every song's figures to this JSON file");
   command->add_option("--threads", options->threads, "songs stretched at once")->check(CLI::Range(1, 64))->capture_default_str();
   command->add_option("--stretch-engine", options->engine, "Rubber Band's engine: finer (R3) or faster (R2, short window; before)")
-      ->check(CLI::IsMember({"finer", "faster"}))
+      ->check(CLI::IsMember(stretch_engine_names()))
       ->capture_default_str();
   command->callback([options] { run_stability(*options); });
 }

@@ -34,6 +34,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 
 namespace groovenet::cli {
 namespace {
@@ -119,12 +120,10 @@ Song make_song(std::string name, std::vector<float> audio, double sample_rate, c
   return song;
 }
 
-// `--stretch-engine exact`: no audio is stretched. The song played `factor` times as fast is its
-// own descriptor frames read at the changed times, and its music's period the unchanged one over
-// the factor: what a perfect stretcher would give the model. A dance that follows this change and
-// not Rubber Band's misses on what the stretcher does to the sound, not on the tempo.
-constexpr const char* kExactStretch = "exact";
-
+// `--stretch-engine exact` (kExactStretch): no audio is stretched. The song played `factor` times as
+// fast is its own descriptor frames read at the changed times, and its music's period the unchanged
+// one over the factor: what a perfect stretcher would give the model. A dance that follows this
+// change and not Rubber Band's misses on what the stretcher does to the sound, not on the tempo.
 Song exactly_faster(const Song& song, double factor) {
   Song changed;
   changed.name = song.name;
@@ -241,6 +240,9 @@ void run_eval(const EvalOptions& options) {
     all = std::move(merged);
   };
 
+  // The tempo changes' stretcher; none for the exact change.
+  const std::optional<StretchEngine> engine =
+      options.stretch_engine == kExactStretch ? std::nullopt : std::optional(stretch_engine_named(options.stretch_engine, "eval"));
   for (std::size_t i = 0; i < songs.size(); ++i) {
     const Song& song = songs[i];
     const Song& other = songs[(i + 1) % songs.size()];
@@ -294,10 +296,8 @@ void run_eval(const EvalOptions& options) {
     // Tempo following: the same song faster and slower, and the control (evaluation_report.hpp).
     const auto tempo_change = [&](double factor, bool plotted) {
       const Song stretched =
-          options.stretch_engine == kExactStretch
-              ? exactly_faster(song, factor)
-              : make_song(song.name, change_tempo(song.audio, song.sample_rate, factor, stretch_engine_named(options.stretch_engine, "eval")),
-                          song.sample_rate, config);
+          engine ? make_song(song.name, change_tempo(song.audio, song.sample_rate, factor, *engine), song.sample_rate, config)
+                 : exactly_faster(song, factor);
       const Clip dance = perform(performer, changed_clip_frames(frames, stretched.frames, factor), looped(stretched));
       TempoChange change;
       change.factor = factor;
@@ -379,7 +379,11 @@ void register_eval(CLI::App& app) {
                       "Rubber Band's engine for the tempo changes: finer (R3; it moves the songs' descriptors about half as "
                       "much) or faster (R2, short window; the reports before it); or exact: no stretcher, the unchanged song's "
                       "descriptors read at the changed times (what a perfect stretcher would give)")
-      ->check(CLI::IsMember({"finer", "faster", kExactStretch}))
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> names = stretch_engine_names();
+        names.push_back(kExactStretch);
+        return names;
+      }()))
       ->capture_default_str();
   command->add_option("--window", options->window_s, "window of the kinetic features for FID_k, seconds")->capture_default_str();
   add_generation_options(*command, options->generation);
