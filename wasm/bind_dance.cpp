@@ -38,9 +38,7 @@ class PagePerformer {
     } else {
       // A label-mode model takes no descriptors: the page still analyses the music (for the HUD
       // and for the frame clock), with the settings the model's training recorded, if any.
-      config_.fps = file.metadata.fps;
-      config_.window_seconds = file.metadata.provenance.value("descriptor_window_seconds", config_.window_seconds);
-      config_.lowpass_hz = file.metadata.provenance.value("lowpass_hz", config_.lowpass_hz);
+      config_ = dance::recorded_descriptor_config(file, "model");
     }
     // One name per pattern label: the model's own, else "pattern 1" ... "pattern n".
     for (int i = 0; i < performer_->label_count(); ++i)
@@ -97,6 +95,7 @@ class PagePerformer {
   std::string label_names_json() const { return nlohmann::json(label_names_).dump(); }
   double window_seconds() const { return config_.window_seconds; }
   double lowpass_hz() const { return config_.lowpass_hz; }
+  unsigned oversampling() const { return unsigned(config_.oversampling); }
   std::size_t recorded_frames() const { return std::min(recorded_, kRecordedFramesMax); }
 
  private:
@@ -148,5 +147,6 @@ EMSCRIPTEN_BINDINGS(groovenet_dance) {
       .property("unitsPerMetre", &PagePerformer::units_per_metre)
       .property("windowSeconds", &PagePerformer::window_seconds)
       .property("lowpassHz", &PagePerformer::lowpass_hz)
+      .property("oversampling", &PagePerformer::oversampling)
       .property("recordedFrames", &PagePerformer::recorded_frames);
 }

@@ -9,6 +9,7 @@ nlohmann::json descriptor_layout_to_json(const DescriptorConfig& config) {
           {"window_seconds", config.window_seconds},
           {"lowpass_hz", config.lowpass_hz},
           {"delay_frames", config.delay_frames()},
+          {"oversampling", config.oversampling},
           {"names", DescriptorConfig::names()}};
 }
 
@@ -30,6 +31,14 @@ DescriptorConfig descriptor_layout_from_json(const nlohmann::json& layout, const
     throw Error(where + ": field 'delay_frames' must be a whole number 0..1000");
   }
   config.lowpass_delay_frames = std::size_t(delay);
+  // Layouts written before oversampling existed analysed one window per frame.
+  if (layout.contains("oversampling")) {
+    const auto& value = layout["oversampling"];
+    if (!value.is_number_unsigned() || value.get<std::size_t>() < 1 || value.get<std::size_t>() > 16) {
+      throw Error(where + ": field 'oversampling' must be a whole number 1..16");
+    }
+    config.oversampling = value.get<std::size_t>();
+  }
   try {
     config.validate();
   } catch (const Error& error) {

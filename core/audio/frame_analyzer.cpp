@@ -67,7 +67,7 @@ FrameAnalyzer::FrameAnalyzer(const DescriptorConfig& config)
       bins_(config.spectrum_size()),
       spectrum_(config.spectrum_size(), 0.0f),
       power_(config.spectrum_size(), 0.0f),
-      previous_spectrum_(config.spectrum_size(), 0.0f),
+      previous_spectra_(config.oversampling * config.spectrum_size(), 0.0f),
       fft_(config.fft_size()),
       mel_(kMelBands, 0.0, below_nyquist(kMfccHighHz, config), config.sample_rate, config.spectrum_size()),
       mel_bands_(kMelBands),
@@ -134,7 +134,10 @@ FrameAnalyzer::FrameAnalyzer(const DescriptorConfig& config)
   }
 }
 
-void FrameAnalyzer::reset() { std::fill(previous_spectrum_.begin(), previous_spectrum_.end(), 0.0f); }
+void FrameAnalyzer::reset() {
+  std::fill(previous_spectra_.begin(), previous_spectra_.end(), 0.0f);
+  analyzed_ = 0;
+}
 
 void FrameAnalyzer::analyze(const float* window, float* out) {
   using namespace descriptor_index;
@@ -172,9 +175,10 @@ void FrameAnalyzer::analyze(const float* window, float* out) {
   }
   out[kCrest] = band_max == 0.0f ? 0.0f : float(band_max / (band_sum / double(kBarkBands)));
 
-  const double flux = squared_distance_double(spectrum_.data(), previous_spectrum_.data(), bins);
+  float* hop_before = previous_spectra_.data() + (analyzed_++ % config_.oversampling) * bins;
+  const double flux = squared_distance_double(spectrum_.data(), hop_before, bins);
   out[kFlux] = float(std::sqrt(flux * power_scale_));
-  std::copy(spectrum_.begin(), spectrum_.end(), previous_spectrum_.begin());
+  std::copy(spectrum_.begin(), spectrum_.end(), hop_before);
 
   out[kComplexity] = float(complexity_peaks_.detect(spectrum_.data(), bins));
 

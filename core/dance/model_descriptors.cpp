@@ -4,6 +4,9 @@
 #include "util/error.hpp"
 
 namespace groovenet::dance {
+namespace {
+constexpr const char* kOversampling = "descriptor_oversampling";
+}  // namespace
 
 std::vector<std::string> context_layout(bool beat_clock) {
   std::vector<std::string> layout = DescriptorConfig::names();
@@ -26,11 +29,22 @@ DescriptorConfig descriptor_config_for(const ModelFile& file, const std::string&
     throw Error(source + ": the model's descriptor layout differs from this build's at value " + std::to_string(i) + " ('" +
                 (i < theirs.size() ? theirs[i] : "end") + "' in the model, '" + (i < ours.size() ? ours[i] : "end") + "' here)");
   }
+  return recorded_descriptor_config(file, source);
+}
+
+DescriptorConfig recorded_descriptor_config(const ModelFile& file, const std::string& source) {
   DescriptorConfig config;
   config.fps = file.metadata.fps;
   const nlohmann::json& provenance = file.metadata.provenance;
   config.window_seconds = provenance.value("descriptor_window_seconds", config.window_seconds);
   config.lowpass_hz = provenance.value("lowpass_hz", config.lowpass_hz);
+  // Models trained before oversampling existed analysed one window per frame.
+  if (provenance.is_object() && provenance.contains(kOversampling)) {
+    const nlohmann::json& value = provenance[kOversampling];
+    if (!value.is_number_unsigned() || value.get<std::size_t>() < 1 || value.get<std::size_t>() > 16)
+      throw Error(source + ": provenance." + kOversampling + " must be a whole number 1..16");
+    config.oversampling = value.get<std::size_t>();
+  }
   return config;
 }
 
@@ -39,6 +53,7 @@ void store_descriptor_config(const DescriptorConfig& config, ModelFile& file, bo
   file.metadata.descriptor_layout = context_layout(beat_clock);
   file.metadata.provenance["descriptor_window_seconds"] = config.window_seconds;
   file.metadata.provenance["lowpass_hz"] = config.lowpass_hz;
+  file.metadata.provenance[kOversampling] = config.oversampling;
 }
 
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 // The descriptor extractor settings a model was trained with, from its header: the same frame
-// rate, window and low-pass, and a check that the model's descriptor layout is the one this
+// rate, window, low-pass and oversampling, and a check that the model's descriptor layout is the one this
 // build computes. Training, `generate` and the page all build their extractor from this.
 #include "audio/descriptor_config.hpp"
 #include "dance/foot_contact.hpp"
@@ -23,6 +23,10 @@ std::vector<std::string> context_layout(bool beat_clock = false);
 // sample_rate is left for the caller to set. Throws groovenet::Error naming `source` when the
 // model's layout is neither context_layout(false) nor context_layout(true).
 DescriptorConfig descriptor_config_for(const ModelFile& file, const std::string& source);
+// The same settings without the layout check, for a label-mode model, which takes no descriptors
+// but whose page still analyses the music as its training did. Oversampling 1 when the header
+// has none (files written before it existed); throws naming `source` for a value outside 1..16.
+DescriptorConfig recorded_descriptor_config(const ModelFile& file, const std::string& source);
 // Whether the model's context holds the beat clock's values (its layout is context_layout(true)).
 bool uses_beat_clock(const ModelFile& file);
 

@@ -12,6 +12,7 @@
 #include "dance/model_timing.hpp"
 #include "dance/warped_take.hpp"
 #include "dance/training_set.hpp"
+#include "descriptor_options.hpp"
 #include "generation_options.hpp"
 #include "line_chart_svg.hpp"
 #include "model/autoregressive_init.hpp"
@@ -48,6 +49,7 @@ struct TrainCommandOptions {
   TrainingOptions training;
   bool per_song_context = false;
   bool beat_clock = false;
+  std::size_t oversampling = 1;  // analysis windows per descriptor frame (DescriptorConfig)
   dance::BeatClockSettings clock;
   double tempo_warp_reference_s = 0;  // 0: the model dances in seconds
   double tempo_warp_smoothing_s = dance::TempoWarpSettings{}.smoothing_seconds;
@@ -76,6 +78,7 @@ void run_train(const TrainCommandOptions& options) {
   const std::string checkpoint = options.checkpoint.empty() ? options.output + ".checkpoint" : options.checkpoint;
   DescriptorConfig descriptors;
   descriptors.fps = 25.0;  // the data's own rate: the model runs at 25 fps and the page interpolates
+  descriptors.oversampling = options.oversampling;
 
   auto progress = [](const std::string& what, std::size_t done, std::size_t total) {
     std::fprintf(stderr, "\rtrain: %-24s %s %zu/%zu", what.c_str(), bar(int(done), int(total)).c_str(), done, total);
@@ -395,6 +398,7 @@ void register_train(CLI::App& app) {
                    "beat_phase.sin, beat_phase.cos); the saved model takes the full context with zero weights on them")
       ->excludes("--context-pca");
   command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
+  add_oversampling_option(command, &options->oversampling);
   command->callback([options] { run_train(*options); });
 }
 }  // namespace

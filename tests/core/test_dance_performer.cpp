@@ -164,6 +164,24 @@ TEST_CASE("performer: a model for other descriptors is refused with the place th
   CHECK_THROWS_AS(dance::Performer(labels, "x.gnm").step_label(0), Error);
 }
 
+TEST_CASE("model descriptors: the analysis' oversampling is stored with the model, 1 for files from before it, and checked") {
+  const dance::TrainingSet set = dance::build_training_set({take("a", 60, 1.0)}, {}, 4);
+  ModelFile file = model_for(set, 4);
+  CHECK(file.metadata.provenance["descriptor_oversampling"] == 1);
+  DescriptorConfig config;
+  config.fps = 25;
+  config.oversampling = 4;
+  dance::store_descriptor_config(config, file);
+  CHECK(dance::descriptor_config_for(file, "new.gnm").oversampling == 4);
+  CHECK(dance::recorded_descriptor_config(file, "new.gnm").oversampling == 4);
+  file.metadata.provenance.erase("descriptor_oversampling");  // a model trained before oversampling existed
+  CHECK(dance::descriptor_config_for(file, "old.gnm").oversampling == 1);
+  file.metadata.provenance["descriptor_oversampling"] = 0;
+  CHECK_THROWS_WITH(dance::descriptor_config_for(file, "bad.gnm"), "bad.gnm: provenance.descriptor_oversampling must be a whole number 1..16");
+  file.metadata.provenance["descriptor_oversampling"] = "4";
+  CHECK_THROWS_WITH(dance::recorded_descriptor_config(file, "bad.gnm"), "bad.gnm: provenance.descriptor_oversampling must be a whole number 1..16");
+}
+
 TEST_CASE("performer: output smoothing low-passes what is shown and leaves the model's own frames alone") {
   const int order = 4;
   const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0), take("b", 90, 2.0)}, {}, order);

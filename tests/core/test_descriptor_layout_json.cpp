@@ -38,3 +38,19 @@ TEST_CASE("descriptor layout JSON: a different layout is refused naming the firs
   CHECK_THROWS_WITH(descriptor_layout_from_json(json, "m.gnm"),
                     "m.gnm: descriptor layout: descriptor config: lowpass_hz = 45 is not below half the frame rate");
 }
+
+TEST_CASE("descriptor layout JSON: the oversampling round trips, is 1 when absent, and is checked") {
+  DescriptorConfig c;
+  c.fps = 25;
+  c.oversampling = 4;
+  auto json = descriptor_layout_to_json(c);
+  CHECK(json["oversampling"] == 4);
+  CHECK(descriptor_layout_from_json(json, "m.gnm").oversampling == 4);
+  json.erase("oversampling");  // a layout written before oversampling existed
+  CHECK(descriptor_layout_from_json(json, "m.gnm").oversampling == 1);
+  for (const nlohmann::json bad : {nlohmann::json(0), nlohmann::json(17), nlohmann::json(2.5), nlohmann::json("4")}) {
+    CAPTURE(bad.dump());
+    json["oversampling"] = bad;
+    CHECK_THROWS_WITH(descriptor_layout_from_json(json, "m.gnm"), "m.gnm: descriptor layout: field 'oversampling' must be a whole number 1..16");
+  }
+}

@@ -80,7 +80,9 @@ test('frame k comes out d = 12 frames late: the first after 11264 samples in 128
   });
 });
 
-test('WASM (both modules) and the native CLI give the same frames for the same file', () => {
+// The WASM frames of testSignal against the native CLI's `features` of the same samples, with
+// the extractor settings `settings` (the CLI's flags `flags`); returns the native frames.
+function checkAgainstNative(settings, flags, expectedHeader) {
   const dir = mkdtempSync(path.join(tmpdir(), 'groovenet-descriptors-'));
   try {
     const sampleRate = 44100;
@@ -88,10 +90,9 @@ test('WASM (both modules) and the native CLI give the same frames for the same f
     const file = path.join(dir, 'signal.wav');
     const out = path.join(dir, 'signal.f32');
     writeFloatWav(file, samples, sampleRate);
-    execFileSync(nativeCli, ['features', file, '-o', out, '--quiet']);
+    execFileSync(nativeCli, ['features', file, '-o', out, '--quiet', ...flags]);
     const native = readDescriptorFile(readFileSync(out));
-    assert.equal(native.header.hop_samples, 735);
-    assert.equal(native.header.delay_frames, 12);
+    for (const [field, value] of Object.entries(expectedHeader)) assert.equal(native.header[field], value, field);
     assert.deepEqual(native.header.names, grooveNet.descriptorNames());
     const dimension = native.header.dimension;
 
@@ -101,7 +102,7 @@ test('WASM (both modules) and the native CLI give the same frames for the same f
     for (let i = 0; i < native.frames.length; ++i) scale[i % dimension] = Math.max(scale[i % dimension], Math.abs(native.frames[i]));
 
     for (const [label, module] of [['page module', grooveNet], ['worklet module', worklet]]) {
-      const wasm = using(new module.DescriptorExtractor(config(module, { sampleRate }), 128), (e) => extractBlocks(e, samples, 128));
+      const wasm = using(new module.DescriptorExtractor(config(module, { sampleRate, ...settings }), 128), (e) => extractBlocks(e, samples, 128));
       assert.equal(wasm.length, native.frames.length, label);
       let worst = 0;
       let worstAt = '';
@@ -116,14 +117,28 @@ test('WASM (both modules) and the native CLI give the same frames for the same f
       }
       assert.ok(worst <= 1, `${label}: worst ${worstAt}`);
     }
-    // The signal moves: pitch follows the glide (180 -> 300 Hz over 3 s), a real comparison.
-    const pitch = native.header.names.indexOf('pitch');
-    const pitchAt = (k) => native.frames[k * dimension + pitch];
-    assert.ok(Math.abs(pitchAt(60) - 220) < 5, `pitch at 1 s: ${pitchAt(60)}`);
-    assert.ok(Math.abs(pitchAt(120) - 260) < 5, `pitch at 2 s: ${pitchAt(120)}`);
+    return native;
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
+}
+
+test('WASM (both modules) and the native CLI give the same frames for the same file', () => {
+  const native = checkAgainstNative({}, [], { hop_samples: 735, delay_frames: 12, oversampling: 1 });
+  const dimension = native.header.dimension;
+  // The signal moves: pitch follows the glide (180 -> 300 Hz over 3 s), a real comparison.
+  const pitch = native.header.names.indexOf('pitch');
+  const pitchAt = (k) => native.frames[k * dimension + pitch];
+  assert.ok(Math.abs(pitchAt(60) - 220) < 5, `pitch at 1 s: ${pitchAt(60)}`);
+  assert.ok(Math.abs(pitchAt(120) - 260) < 5, `pitch at 2 s: ${pitchAt(120)}`);
+});
+
+test('with four windows per frame at 25 fps, WASM and the native CLI still give the same frames', () => {
+  const native = checkAgainstNative({ fps: 25, oversampling: 4 }, ['--fps', '25', '--oversampling', '4'],
+    { hop_samples: 1764, delay_frames: 5, oversampling: 4 });
+  assert.equal(native.header.frames, Math.floor((3 * 44100) / 1764) + 1);
+  const pitch = native.header.names.indexOf('pitch');
+  assert.ok(Math.abs(native.frames[25 * native.header.dimension + pitch] - 220) < 5, 'pitch at 1 s');
 });
 
 test('golden frame from the native build (tests/node/descriptors.test.mjs, 48 kHz test signal)', () => {

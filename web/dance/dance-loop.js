@@ -36,7 +36,10 @@ export class DanceLoop {
 
   get fps() { return this.performer.fps; }
   get gibbs() { return this.performer.gibbs; }
-  get analysis() { return { fps: this.performer.fps, windowSeconds: this.performer.windowSeconds, lowpassHz: this.performer.lowpassHz }; }
+  get analysis() {
+    const { fps, windowSeconds, lowpassHz, oversampling } = this.performer;
+    return { fps, windowSeconds, lowpassHz, oversampling };
+  }
 
   get labelMode() { return this.labels.length > 0; }
 
