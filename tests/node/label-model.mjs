@@ -38,16 +38,30 @@ export function labelModelFrom(modelBytes, { labels = 3, names = null, seed = 7,
   const offset = header.data_bytes;  // a multiple of 64 already: every tensor is aligned
   next.tensors = [...header.tensors, { name: 'L', shape: [labels, K], offset }];
   next.data_bytes = alignUp(offset + L.byteLength);
-  const text = new TextEncoder().encode(JSON.stringify(next));
+  const { bytes, start } = assemble(next, modelBytes.subarray(dataStart, dataStart + header.data_bytes));
+  const data = new DataView(bytes.buffer, start + offset);
+  L.forEach((value, i) => data.setFloat32(4 * i, value, true));
+  return bytes;
+}
+
+// The same model with `changes` merged into its header's provenance (the tensors untouched).
+export function withProvenance(modelBytes, changes) {
+  const { header, dataStart } = readModelHeader(modelBytes);
+  const next = structuredClone(header);
+  next.provenance = { ...next.provenance, ...changes };
+  return assemble(next, modelBytes.subarray(dataStart, dataStart + header.data_bytes)).bytes;
+}
+
+// A model file of `header` whose tensors start with `data` (header.data_bytes bytes in all).
+function assemble(header, data) {
+  const text = new TextEncoder().encode(JSON.stringify(header));
   const start = alignUp(16 + text.length);
-  const out = new Uint8Array(start + next.data_bytes);
-  out.set(new TextEncoder().encode(MAGIC), 0);
-  const view = new DataView(out.buffer);
+  const bytes = new Uint8Array(start + header.data_bytes);
+  bytes.set(new TextEncoder().encode(MAGIC), 0);
+  const view = new DataView(bytes.buffer);
   view.setUint32(8, 1, true);
   view.setUint32(12, text.length, true);
-  out.set(text, 16);
-  out.set(modelBytes.subarray(dataStart, dataStart + header.data_bytes), start);
-  const data = new DataView(out.buffer, start + offset);
-  L.forEach((value, i) => data.setFloat32(4 * i, value, true));
-  return out;
+  bytes.set(text, 16);
+  bytes.set(data, start);
+  return { bytes, start };
 }
