@@ -1,7 +1,7 @@
 #pragma once
 // The descriptor extractor settings a model was trained with, from its header: the same frame
-// rate, window, low-pass and oversampling, and a check that the model's descriptor layout is the one this
-// build computes. Training, `generate` and the page all build their extractor from this.
+// rate, window, low-pass and oversampling, and a check that the model's descriptor layout is the
+// one this build computes. Training, `generate` and the page all build their extractor from this.
 #include "audio/descriptor_config.hpp"
 #include "dance/foot_contact.hpp"
 #include "dance/motion_gain.hpp"

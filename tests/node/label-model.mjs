@@ -2,8 +2,9 @@
 // skeleton, motion normaliser and FCRBM weights, dims.labels = n, and a label matrix L (n x K)
 // whose row i is a fixed pseudo-random context: the label then stands in for a kind of music,
 // and each label gives its own dance. Written here, in the test, so that no label-mode model is
-// committed. The file format is core/model/model_file.hpp's: magic, version, header length, JSON
-// header, 64-byte aligned float32 tensors.
+// committed. withProvenance() rewrites a model's provenance the same way. The file format is
+// core/model/model_file.hpp's: magic, version, header length, JSON header, 64-byte aligned
+// float32 tensors.
 const MAGIC = 'GRVNFCRB';
 
 function alignUp(n) { return Math.ceil(n / 64) * 64; }

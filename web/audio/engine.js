@@ -20,8 +20,9 @@ export class AudioEngine {
     this.latencySeconds = 0;
   }
 
-  // The descriptor settings of the model that dances (fps, windowSeconds, lowpassHz, oversampling), and the
-  // extractor's latency: what is heard is delayed by it, so that dance and music stay in sync.
+  // The descriptor settings of the model that dances (fps, windowSeconds, lowpassHz,
+  // oversampling), and the extractor's latency: what is heard is delayed by it, so that dance and
+  // music stay in sync.
   configure(analysis, latencySeconds) {
     this.analysis = analysis;
     this.latencySeconds = latencySeconds;
