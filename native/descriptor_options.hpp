@@ -2,6 +2,8 @@
 // The descriptor extractor's oversampling, one option for every command that builds its own
 // extractor (train, features, bench-features, descriptor-stability); eval, generate and the page
 // take it from the model.
+#include "audio/descriptor_config.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstddef>
@@ -11,10 +13,10 @@ namespace groovenet::cli {
 inline CLI::Option* add_oversampling_option(CLI::App* command, std::size_t* oversampling) {
   return command
       ->add_option("--oversampling", *oversampling,
-                   "analysis windows per descriptor frame, 1..16: above 1 the 5 Hz low-pass runs at that many times the frame "
+                   "analysis windows per descriptor frame: above 1 the 5 Hz low-pass runs at that many times the frame "
                    "rate, so the descriptors do not depend on where the hop grid falls on the music (audio/descriptor_config.hpp; "
                    "1: one window per frame, the paper's)")
-      ->check(CLI::Range(1, 16))
+      ->check(CLI::Range(std::size_t(1), DescriptorConfig::kMaxOversampling))
       ->capture_default_str();
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 namespace groovenet {
 namespace {
@@ -30,7 +31,10 @@ void DescriptorConfig::validate() const {
   if (lowpass_delay_frames > 1000) {
     throw Error(field_error("lowpass_delay_frames", double(lowpass_delay_frames), "is above 1000"));
   }
-  if (oversampling < 1 || oversampling > 16) throw Error(field_error("oversampling", double(oversampling), "is outside 1..16"));
+  if (oversampling < 1 || oversampling > kMaxOversampling) {
+    const std::string range = "is outside 1.." + std::to_string(kMaxOversampling);
+    throw Error(field_error("oversampling", double(oversampling), range.c_str()));
+  }
   if (analysis_hop_samples() == 0) {
     throw Error(field_error("fps", fps, oversampling > 1 ? "gives an analysis hop of zero samples at that oversampling" : "gives a hop of zero samples"));
   }

@@ -14,13 +14,14 @@ struct DescriptorConfig {
   double lowpass_hz = 5.0;        // cut-off of the linear-phase FIR; <= 0 turns the filter off
   // Half-length of the FIR in frames = its group delay d; 0 picks ceil(fps / lowpass_hz).
   std::size_t lowpass_delay_frames = 0;
-  // Analysis frames per descriptor frame, 1..16. Above 1 the windows are analysed that many times
+  // Analysis frames per descriptor frame, 1..kMaxOversampling. Above 1 the windows are analysed that many times
   // per hop and low-passed at that rate before every oversampling-th frame is kept. A transient
   // moves the descriptors of the one or two windows over it, so sampled once per hop they hold
   // content far above half the frame rate, which folds below the 5 Hz cut-off: the same song
   // started 20 ms later gets other descriptors (at 25 fps about as far as Rubber Band's ±10%
   // moves them). 1: the paper's analysis, one window per hop.
   std::size_t oversampling = 1;
+  static constexpr std::size_t kMaxOversampling = 16;
 
   // Throws groovenet::Error naming the field for a value the extractor cannot work with.
   void validate() const;

@@ -13,6 +13,15 @@ nlohmann::json descriptor_layout_to_json(const DescriptorConfig& config) {
           {"names", DescriptorConfig::names()}};
 }
 
+std::optional<std::size_t> oversampling_from_json(const nlohmann::json& value) {
+  if (!value.is_number_unsigned()) return std::nullopt;
+  const auto oversampling = value.get<std::size_t>();
+  if (oversampling < 1 || oversampling > DescriptorConfig::kMaxOversampling) return std::nullopt;
+  return oversampling;
+}
+
+std::string oversampling_rule() { return "a whole number 1.." + std::to_string(DescriptorConfig::kMaxOversampling); }
+
 DescriptorConfig descriptor_layout_from_json(const nlohmann::json& layout, const std::string& source) {
   const std::string where = source + ": descriptor layout";
   if (!layout.is_object()) throw Error(where + " is not a JSON object");
@@ -33,11 +42,9 @@ DescriptorConfig descriptor_layout_from_json(const nlohmann::json& layout, const
   config.lowpass_delay_frames = std::size_t(delay);
   // Layouts written before oversampling existed analysed one window per frame.
   if (layout.contains("oversampling")) {
-    const auto& value = layout["oversampling"];
-    if (!value.is_number_unsigned() || value.get<std::size_t>() < 1 || value.get<std::size_t>() > 16) {
-      throw Error(where + ": field 'oversampling' must be a whole number 1..16");
-    }
-    config.oversampling = value.get<std::size_t>();
+    const std::optional<std::size_t> oversampling = oversampling_from_json(layout["oversampling"]);
+    if (!oversampling) throw Error(where + ": field 'oversampling' must be " + oversampling_rule());
+    config.oversampling = *oversampling;
   }
   try {
     config.validate();

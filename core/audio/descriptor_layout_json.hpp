@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 
 namespace groovenet {
@@ -17,5 +18,11 @@ nlohmann::json descriptor_layout_to_json(const DescriptorConfig& config);
 // source names the file in error messages ("model.gnm: descriptor 57 is 'pitch', this build
 // has 'pitch_salience' there"). Returns the config (sample_rate left at its default).
 DescriptorConfig descriptor_layout_from_json(const nlohmann::json& layout, const std::string& source);
+
+// An oversampling as a header stores it: a whole number 1..kMaxOversampling, or nullopt (the
+// layout's and the model provenance's readers each name the field in their message).
+std::optional<std::size_t> oversampling_from_json(const nlohmann::json& value);
+// "a whole number 1..16", for those messages.
+std::string oversampling_rule();
 
 }  // namespace groovenet

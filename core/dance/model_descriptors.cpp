@@ -1,5 +1,6 @@
 #include "dance/model_descriptors.hpp"
 
+#include "audio/descriptor_layout_json.hpp"
 #include "dance/beat_clock.hpp"
 #include "util/error.hpp"
 
@@ -40,10 +41,9 @@ DescriptorConfig recorded_descriptor_config(const ModelFile& file, const std::st
   config.lowpass_hz = provenance.value("lowpass_hz", config.lowpass_hz);
   // Models trained before oversampling existed analysed one window per frame.
   if (provenance.is_object() && provenance.contains(kOversampling)) {
-    const nlohmann::json& value = provenance[kOversampling];
-    if (!value.is_number_unsigned() || value.get<std::size_t>() < 1 || value.get<std::size_t>() > 16)
-      throw Error(source + ": provenance." + kOversampling + " must be a whole number 1..16");
-    config.oversampling = value.get<std::size_t>();
+    const std::optional<std::size_t> oversampling = oversampling_from_json(provenance[kOversampling]);
+    if (!oversampling) throw Error(source + ": provenance." + kOversampling + " must be " + oversampling_rule());
+    config.oversampling = *oversampling;
   }
   return config;
 }

@@ -4,6 +4,7 @@
 // moves one or two windows' descriptors, content far above half the frame rate that folds below
 // the cut-off; the same song started half a hop later then gets other descriptors.
 #include "allocation_counter.hpp"
+#include "descriptor_streaming.hpp"
 #include "audio/descriptor_extractor.hpp"
 #include "test_signals.hpp"
 #include "util/error.hpp"
@@ -103,14 +104,8 @@ TEST_CASE("oversampling: windows every hop / m samples, frames every hop, the fi
     DescriptorExtractor extractor(config_at(48000, m), 128);
     CHECK(extractor.delay_frames() == 5);
     CHECK(extractor.latency_seconds() == doctest::Approx((1601.0 + 5 * 1920.0) / 48000.0));
-    const auto x = rhythmic_signal(48000, 0.5);
-    std::size_t pushed = 0, first_frame_at = 0;
-    for (std::size_t start = 0; start + 128 <= x.size() && first_frame_at == 0; start += 128) {
-      std::copy_n(x.data() + start, 128, extractor.input());
-      pushed += 128;
-      if (extractor.push(128) > 0) first_frame_at = pushed;
-    }
-    CHECK(first_frame_at == 11264);  // 5 * 1920 + 1601 = 11201 samples, in the 88th block of 128
+    // 5 * 1920 + 1601 = 11201 samples, in the 88th block of 128
+    CHECK(groovenet::testing::samples_until_first_frame(extractor, rhythmic_signal(48000, 0.5), 128) == 11264);
   }
 }
 
@@ -137,18 +132,9 @@ TEST_CASE("oversampling: streamed in blocks of any size, the offline frames, one
     std::vector<float> frames;
     frames.reserve(offline.size());
     const std::size_t before = groovenet::testing::allocation_count();
-    std::size_t emitted = 0;
-    for (std::size_t start = 0; start < x.size(); start += block) {
-      const std::size_t n = std::min(block, x.size() - start);
-      std::copy_n(x.data() + start, n, extractor.input());
-      const std::size_t got = extractor.push(n);
-      emitted += got;
-      frames.insert(frames.end(), extractor.output(), extractor.output() + got * kDim);
-    }
-    const std::size_t got = extractor.finish();
-    frames.insert(frames.end(), extractor.output(), extractor.output() + got * kDim);
+    const std::size_t emitted = groovenet::testing::stream_through(extractor, x, block, frames);
     CHECK(groovenet::testing::allocation_count() == before);
-    CHECK(emitted + got == extractor.frames_emitted());
+    CHECK(emitted == extractor.frames_emitted());
     REQUIRE(frames.size() == offline.size());
     double worst = 0;
     for (std::size_t i = 0; i < frames.size(); ++i)

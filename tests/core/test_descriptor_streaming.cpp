@@ -1,6 +1,7 @@
 // Streaming and offline descriptor frames are the same frames; the 5 Hz FIR is linear phase with
 // the group delay it reports; pushing does not allocate.
 #include "allocation_counter.hpp"
+#include "descriptor_streaming.hpp"
 #include "audio/descriptor_extractor.hpp"
 #include "audio/lowpass_fir.hpp"
 #include "test_signals.hpp"
@@ -14,6 +15,8 @@
 #include <vector>
 
 using namespace groovenet;
+using groovenet::testing::samples_until_first_frame;
+using groovenet::testing::streamed;
 
 namespace {
 // A signal that changes over time: a tone gliding in pitch over noise that fades in.
@@ -26,20 +29,6 @@ std::vector<float> changing_signal(double rate, double seconds) {
     x[i] = float(x[i] * t / seconds + 0.4 * std::sin(phase) * (0.5 + 0.5 * std::sin(2 * M_PI * 2 * t)));
   }
   return x;
-}
-
-std::vector<float> streamed(const std::vector<float>& x, const DescriptorConfig& c, std::size_t block) {
-  DescriptorExtractor extractor(c, block);
-  std::vector<float> frames;
-  for (std::size_t start = 0; start < x.size(); start += block) {
-    const std::size_t n = std::min(block, x.size() - start);
-    std::copy_n(x.data() + start, n, extractor.input());
-    const std::size_t got = extractor.push(n);
-    frames.insert(frames.end(), extractor.output(), extractor.output() + got * extractor.dimension());
-  }
-  const std::size_t got = extractor.finish();
-  frames.insert(frames.end(), extractor.output(), extractor.output() + got * extractor.dimension());
-  return frames;
 }
 
 // Largest |a - b| / max(1, |b|) over all values.
@@ -73,14 +62,7 @@ TEST_CASE("descriptor streaming: frame k comes out once raw frame k + d is compl
   CHECK(extractor.latency_seconds() == doctest::Approx((1601.0 + 12 * 800.0) / 48000.0));
   // Raw frame j is complete after j*800 + 1601 samples; filtered frame 0 needs raw frame 12:
   // 11201 samples, i.e. within the 88th block of 128 (11264 samples).
-  const auto x = changing_signal(48000, 0.5);
-  std::size_t pushed = 0, first_frame_at = 0;
-  for (std::size_t start = 0; start + 128 <= x.size() && first_frame_at == 0; start += 128) {
-    std::copy_n(x.data() + start, 128, extractor.input());
-    pushed += 128;
-    if (extractor.push(128) > 0) first_frame_at = pushed;
-  }
-  CHECK(first_frame_at == 11264);
+  CHECK(samples_until_first_frame(extractor, changing_signal(48000, 0.5), 128) == 11264);
 }
 
 TEST_CASE("descriptor streaming: pushing and finishing allocate nothing") {
