@@ -32,11 +32,10 @@ std::string runner_up(const metrics::Periodicity& p) {
   return fixed(p.runner_up_period_s, 3) + " (" + fixed(p.runner_up_strength / p.strength, 2) + ")";
 }
 
-// A tempo change in percent: whole percents as they are (10), finer ones to a tenth (0.5).
-std::string percent(double fraction) {
-  const double value = 100 * fraction;
-  return fixed(value, std::abs(value - std::round(value)) < 1e-9 ? 0 : 1);
-}
+// Whole numbers as they are (10), others to a tenth (0.5).
+std::string whole_or_tenth(double value) { return fixed(value, std::abs(value - std::round(value)) < 1e-9 ? 0 : 1); }
+// A tempo change in percent.
+std::string percent(double fraction) { return whole_or_tenth(100 * fraction); }
 
 std::string markdown(const Table& table) {
   std::string out = "### " + table.title + "\n\n|";
@@ -79,6 +78,26 @@ std::string html(const Table& table) {
 
 double ratio(double value, double reference) { return reference > 0 ? value / reference : NAN; }
 
+const std::vector<TempoChange>& changes_of(const SongReport& song, TempoTest test) {
+  switch (test) {
+    case TempoTest::control: return song.control_changes;
+    case TempoTest::delay: return song.delay_changes;
+    case TempoTest::change: break;
+  }
+  return song.tempo_changes;
+}
+
+// " (control ±1%; the song heard 20 ms later)": the header's note of the controls that were run.
+std::string controls(const EvaluationReport& report) {
+  std::vector<std::string> parts;
+  if (report.control_stretch > 0) parts.push_back("control ±" + percent(report.control_stretch) + "%");
+  if (report.delay_control_ms > 0) parts.push_back("the song heard " + whole_or_tenth(report.delay_control_ms) + " ms later");
+  if (parts.empty()) return "";
+  std::string out = " (" + parts[0];
+  for (std::size_t i = 1; i < parts.size(); ++i) out += "; " + parts[i];
+  return out + ")";
+}
+
 std::vector<Table> tables(const EvaluationReport& report) {
   std::vector<Table> out;
   Table summary{"Summary over the unheard songs",
@@ -111,7 +130,7 @@ std::vector<Table> tables(const EvaluationReport& report) {
                       {{"real motion, its own song", std::to_string(c.own_matches) + " / " + std::to_string(c.takes), fixed(c.own_beat_align, 3)},
                        {"real motion, another take's song", std::to_string(c.other_matches) + " / " + std::to_string(c.takes), fixed(c.other_beat_align, 3)}}});
 
-  const auto tempo_table = [&](const std::string& title, bool control) {
+  const auto tempo_table = [&](const std::string& title, TempoTest test) {
     Table tempo{title, {"song", "tempo factor", "music period (s)", "changed", "motion period (s)", "changed", "expected", "follows (peak rule)",
                         "motion tempo ratio (fit r)", "follows (whole autocorrelation)", "the unchanged dance takes the music's period",
                         "the unchanged dance time-scaled: period (s)", "time-scaled: follows (peak rule)",
@@ -120,33 +139,41 @@ std::vector<Table> tables(const EvaluationReport& report) {
     for (const SongReport& song : report.songs) {
       const metrics::ClipMetrics& model = song.conditions.at("model");
       const double motion = model.motion_period.period_s;
-      for (const TempoChange& c : control ? song.control_changes : song.tempo_changes) {
+      for (const TempoChange& c : changes_of(song, test)) {
+        // The delay has no time-scaled dance to compare with (NaN): "—", not a "no".
+        const bool scaled = std::isfinite(c.exact_motion_period_s);
         tempo.rows.push_back({song.name, fixed(c.factor, 2), fixed(song.music_period_s, 3), fixed(c.music_period_s, 3), fixed(motion, 3),
                               fixed(c.motion_period.period_s, 3), fixed(motion / c.factor, 3),
                               follows_tempo(c.motion_period.period_s, motion, c.factor) ? "yes" : "no",
                               fixed(c.motion_ratio, 3) + " (" + fixed(c.motion_ratio_fit, 2) + ")",
                               ratio_follows_tempo(c.motion_ratio, c.factor) ? "yes" : "no", model.tempo_match ? "yes" : "no",
-                              fixed(c.exact_motion_period_s, 3), follows_tempo(c.exact_motion_period_s, motion, c.factor) ? "yes" : "no",
+                              fixed(c.exact_motion_period_s, 3), !scaled ? "—" : follows_tempo(c.exact_motion_period_s, motion, c.factor) ? "yes" : "no",
                               runner_up(model.motion_period) + " / " + runner_up(c.motion_period)});
       }
     }
-    const TempoFollowing counts = tempo_following(report, control);
+    const TempoFollowing counts = tempo_following(report, test);
     tempo.title += ": peak rule " + std::to_string(counts.peak_rule) + " of " + std::to_string(counts.changes) + ", whole autocorrelation " +
                    std::to_string(counts.whole_autocorrelation) + " of " + std::to_string(counts.changes) +
                    "; on the songs whose unchanged dance takes the music's period, peak rule " + std::to_string(counts.matched_peak_rule) +
-                   " of " + std::to_string(counts.matched_changes) +
-                   "; the unchanged dance time-scaled by the factor (a dance that follows exactly), peak rule " +
-                   std::to_string(counts.exact_peak_rule) + " of " + std::to_string(counts.changes);
+                   " of " + std::to_string(counts.matched_changes);
+    if (test != TempoTest::delay)
+      tempo.title += "; the unchanged dance time-scaled by the factor (a dance that follows exactly), peak rule " +
+                     std::to_string(counts.exact_peak_rule) + " of " + std::to_string(counts.changes);
     out.push_back(tempo);
   };
   tempo_table("Tempo following when the song is played faster or slower (peak rule: the motion's dominant period within 3% of the "
               "unchanged one / factor; whole autocorrelation: the motion's fitted tempo ratio within 3% of the factor)",
-              false);
+              TempoTest::change);
   if (report.control_stretch > 0)
     tempo_table("Control of that test: the same with the song ±" + percent(report.control_stretch) +
                     "% faster or slower, nearly the same dance and within 3% even unchanged, so a miss here is the dominant peak "
                     "jumping between near-equal peaks, not the dance failing to follow",
-                true);
+                TempoTest::control);
+  if (report.delay_control_ms > 0)
+    tempo_table("Second control: the song heard " + whole_or_tenth(report.delay_control_ms) +
+                    " ms later (silence in front), the same music with every descriptor window that much later, so a dance "
+                    "that keeps its period passes and a miss is the dance moved by where the descriptor frames fall",
+                TempoTest::delay);
 
   // The beat clock's own tempo, for a model that has one: whether a miss is the clock's or the dance's.
   Table clock{"Beat clock of the model's context: its median period against the music's (match: within 5% of 1/2, 1 or 2 times)",
@@ -241,7 +268,7 @@ std::string header(const EvaluationReport& report) {
               : std::string()) +
          (report.tempo_lock ? ", tempo lock (the dance retimed onto the beat clock)" : "") + "; clips of up to " +
          fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + percent(report.stretch) + "%" +
-         (report.control_stretch > 0 ? " (control ±" + percent(report.control_stretch) + "%)" : std::string()) +
+         controls(report) +
          (report.stretch_engine == kExactStretch ? std::string(" without a stretcher (the unchanged song's descriptors read at the changed times)")
                                            : " by Rubber Band's " + report.stretch_engine + " engine") +
          ", each danced over the span of music that the unchanged clip covers.\n\n";
@@ -281,14 +308,14 @@ bool ratio_follows_tempo(double motion_ratio, double factor, double tolerance) {
   return motion_ratio > 0 && factor > 0 && std::abs(motion_ratio - factor) <= tolerance * factor;
 }
 
-TempoFollowing tempo_following(const EvaluationReport& report, bool control) {
+TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test) {
   TempoFollowing counts;
   for (const SongReport& song : report.songs) {
     const auto model = song.conditions.find("model");
     const bool found = model != song.conditions.end();
     const double motion = found ? model->second.motion_period.period_s : 0.0;
     const bool matched = found && model->second.tempo_match;
-    for (const TempoChange& c : control ? song.control_changes : song.tempo_changes) {
+    for (const TempoChange& c : changes_of(song, test)) {
       const bool follows = follows_tempo(c.motion_period.period_s, motion, c.factor);
       ++counts.changes;
       counts.peak_rule += follows ? 1 : 0;
@@ -316,7 +343,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
             {"motion_gain", report.motion_gain.gain}, {"motion_gain_seconds", report.motion_gain.mean_seconds},
             {"motion_gain_per_dimension", report.motion_gain.per_dimension},
             {"foot_cleanup", {{"contact_height_m", report.foot_cleanup.contact_height}, {"turns", dance::turn_hold_name(report.foot_cleanup.turns)}}}, {"tempo_lock", report.tempo_lock}, {"seconds", report.seconds},
-            {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"control_stretch", report.control_stretch}, {"stretch_engine", report.stretch_engine}, {"real_foot_skating_m_per_s", report.real_foot_skating},
+            {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"control_stretch", report.control_stretch}, {"delay_control_ms", report.delay_control_ms}, {"stretch_engine", report.stretch_engine}, {"real_foot_skating_m_per_s", report.real_foot_skating},
             {"real_jerk_m_per_s3", report.real_jerk}, {"real_median_energy_m_per_s", report.real_median_energy},
             {"real_diversity", report.real_diversity},
             {"calibration", {{"takes", report.calibration.takes}, {"own_song_tempo_matches", report.calibration.own_matches},
@@ -345,6 +372,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
     };
     s["tempo_changes"] = changes_json(song.tempo_changes);
     s["control_tempo_changes"] = changes_json(song.control_changes);
+    s["delay_changes"] = changes_json(song.delay_changes);
     s["autocorrelations"] = json::array();
     for (const ChartSeries& curve : song.autocorrelations) s["autocorrelations"].push_back({{"name", curve.name}, {"lag_s", curve.x}, {"r", curve.y}});
     j["songs"].push_back(s);

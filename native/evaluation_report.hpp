@@ -40,6 +40,9 @@ struct SongReport {
   // The same test with a change too small to move a dance that follows (EvaluationReport::
   // control_stretch): a miss there is the dominant peak jumping, not the dance.
   std::vector<TempoChange> control_changes;
+  // The song heard EvaluationReport::delay_control_ms later (factor 1; no time-scaled dance, its
+  // exact_motion_period_s is NaN): the same music on another descriptor grid.
+  std::vector<TempoChange> delay_changes;
   std::vector<ChartSeries> autocorrelations;
 };
 
@@ -68,6 +71,10 @@ struct EvaluationReport {
   // a miss at +-10% says that the dance has no stable dominant period, not that it ignored
   // the change.
   double control_stretch = 0;
+  // The second control (0: none): the song with this many milliseconds of silence in front
+  // (eval_songs.hpp, heard_later). Nothing in the music changes, so a dance that keeps its
+  // period passes; a miss says that where the descriptor frames fall moves the dance.
+  double delay_control_ms = 0;
   // Rubber Band's engine for both (time_stretch.hpp), or kExactStretch: no stretcher.
   std::string stretch_engine = "finer";
   int gibbs = 0;
@@ -101,16 +108,19 @@ bool follows_tempo(double changed_period, double unchanged_period, double factor
 // tempo change: within 3% of the factor.
 bool ratio_follows_tempo(double motion_ratio, double factor, double tolerance = 0.03);
 
-// How many of the report's tempo changes (the control's, with `control`) the dance follows; and
+// How many of the report's tempo changes of one test the dance follows; and
 // of those on songs whose unchanged dance takes the music's period (ClipMetrics::tempo_match),
 // how many by the peak rule. A dance with a period of its own has no stable dominant peak to
 // follow, and the peak rule's misses gather there.
 struct TempoFollowing {
   int changes = 0, peak_rule = 0, whole_autocorrelation = 0;
   int matched_changes = 0, matched_peak_rule = 0;
-  int exact_peak_rule = 0;  // of the dance that follows exactly (TempoChange::exact_motion_period_s)
+  int exact_peak_rule = 0;  // of the dance that follows exactly (TempoChange::exact_motion_period_s); 0 for the delay
 };
-TempoFollowing tempo_following(const EvaluationReport& report, bool control = false);
+// Which of the report's tempo tests: the change (SongReport::tempo_changes), its control at
+// +-1% (control_changes) or the song heard later (delay_changes).
+enum class TempoTest { change, control, delay };
+TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test = TempoTest::change);
 
 std::string evaluation_summary_markdown(const EvaluationReport& report);
 // Writes report.md, report.json and report.html under folder (created), each atomically.

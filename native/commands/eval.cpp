@@ -4,16 +4,18 @@
 // baselines: the real motion, the real motion of another take set against the song, the model
 // driven by another song's descriptors, and the model with its context zeroed (the training
 // mean: a motion-only model). Also: stability over --long-seconds of generation per song, tempo
-// following when the song is played 10% faster and slower, and FID_k / Div_k against the real
+// following when the song is played 10% faster and slower (with two controls: the song 1% faster
+// and slower, and the song heard 20 ms later), and FID_k / Div_k against the real
 // data, beside the FID_k between two halves of the real data. Writes report.md, report.json and
 // report.html (tables and plots).
-#include "audio/descriptor_extractor.hpp"
+#include "audio/descriptor_config.hpp"
 #include "audio_file.hpp"
 #include "commands.hpp"
 #include "console_progress.hpp"
 #include "generation_options.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/performer.hpp"
+#include "eval_songs.hpp"
 #include "evaluation_report.hpp"
 #include "metrics/dance_evaluation.hpp"
 #include "metrics/beat_alignment.hpp"
@@ -45,6 +47,7 @@ struct EvalOptions {
   std::string data, model, output;
   std::vector<std::string> songs;  // extra audio files
   double seconds = 120, long_seconds = 600, stretch = 0.10, control_stretch = 0.01, window_s = 10.0;
+  double delay_control_ms = 20;  // half the 40-ms hop at 25 fps
   std::string stretch_engine = "finer";
   GenerationOptions generation;
   std::string cache = default_cache_folder();
@@ -94,47 +97,6 @@ MonoAudio take_audio(const std::string& data, const dance::DanceTake& take, doub
   const auto end = std::min(audio.samples.size(), begin + std::size_t(std::lround(double(take.motion.frames.rows()) / fps * audio.sample_rate)));
   audio.samples = std::vector<float>(audio.samples.begin() + std::ptrdiff_t(begin), audio.samples.begin() + std::ptrdiff_t(end));
   return audio;
-}
-
-struct Song {
-  std::string name;
-  std::vector<float> descriptors;  // raw, frames x K
-  std::size_t frames = 0;
-  std::vector<float> audio;        // the span the descriptors cover
-  double sample_rate = 0;
-  metrics::MusicAnalysis music;
-  const dance::DanceTake* take = nullptr;  // real motion, when the song has some
-};
-
-Song make_song(std::string name, std::vector<float> audio, double sample_rate, const DescriptorConfig& model_config) {
-  Song song;
-  song.name = std::move(name);
-  DescriptorConfig config = model_config;
-  config.sample_rate = sample_rate;
-  song.descriptors = extract_descriptors(audio.data(), audio.size(), config);
-  song.frames = song.descriptors.size() / DescriptorConfig::size();
-  song.music = metrics::analyse_music(audio.data(), audio.size(), sample_rate);
-  song.audio = std::move(audio);
-  song.sample_rate = sample_rate;
-  if (song.frames < 50) throw Error(song.name + ": shorter than 2 seconds; too short to evaluate a dance on");
-  return song;
-}
-
-// `--stretch-engine exact` (kExactStretch): no audio is stretched. The song played `factor` times as
-// fast is its own descriptor frames read at the changed times, and its music's period the unchanged
-// one over the factor: what a perfect stretcher would give the model. A dance that follows this
-// change and not Rubber Band's misses on what the stretcher does to the sound, not on the tempo.
-Song exactly_faster(const Song& song, double factor) {
-  Song changed;
-  changed.name = song.name;
-  changed.descriptors = metrics::time_scaled_frames(song.descriptors.data(), song.frames, DescriptorConfig::size(), factor,
-                                                    (song.name + ": exact tempo change").c_str());
-  changed.frames = changed.descriptors.size() / DescriptorConfig::size();
-  changed.sample_rate = song.sample_rate;
-  changed.music.period = song.music.period;
-  changed.music.period.period_s /= factor;
-  changed.music.period.runner_up_period_s /= factor;
-  return changed;
 }
 
 void run_eval(const EvalOptions& options) {
@@ -229,6 +191,7 @@ void run_eval(const EvalOptions& options) {
   report.long_seconds = options.long_seconds;
   report.stretch = options.stretch;
   report.control_stretch = options.control_stretch;
+  report.delay_control_ms = options.delay_control_ms;
   report.stretch_engine = options.stretch_engine;
   report.calibration = calibration;
   Eigen::MatrixXd model_windows, other_windows, zero_windows;
@@ -293,15 +256,13 @@ void run_eval(const EvalOptions& options) {
       row.long_run_energy_median = upper_median(metrics::motion_energy(long_run.view()));
     }
 
-    // Tempo following: the same song faster and slower, and the control (evaluation_report.hpp).
-    const auto tempo_change = [&](double factor, bool plotted) {
-      const Song stretched =
-          engine ? make_song(song.name, change_tempo(song.audio, song.sample_rate, factor, *engine), song.sample_rate, config)
-                 : exactly_faster(song, factor);
-      const Clip dance = perform(performer, changed_clip_frames(frames, stretched.frames, factor), looped(stretched));
+    // Tempo following: the same song faster and slower, and the controls (evaluation_report.hpp).
+    // The dance to `changed`, the song played `factor` times as fast, over `dance_frames`.
+    const auto measure_change = [&](const Song& changed, double factor, std::size_t dance_frames, bool plotted) {
+      const Clip dance = perform(performer, dance_frames, looped(changed));
       TempoChange change;
       change.factor = factor;
-      change.music_period_s = stretched.music.period.period_s;
+      change.music_period_s = changed.music.period.period_s;
       // The dance's period as measure_clip reads it, from the one envelope the tempo ratio reads too.
       const std::vector<double> envelope = metrics::kinematic_envelope(dance.view());
       change.motion_period = metrics::envelope_periodicity(envelope, fps);
@@ -314,6 +275,13 @@ void run_eval(const EvalOptions& options) {
       const metrics::TempoRatio ratio = metrics::tempo_ratio(model_envelope, envelope, fps, metrics::kMinPeriodS, metrics::kMaxPeriodS);
       change.motion_ratio = ratio.ratio;
       change.motion_ratio_fit = ratio.correlation;
+      return change;
+    };
+    const auto tempo_change = [&](double factor, bool plotted) {
+      const Song stretched =
+          engine ? make_song(song.name, change_tempo(song.audio, song.sample_rate, factor, *engine), song.sample_rate, config)
+                 : exactly_faster(song, factor);
+      TempoChange change = measure_change(stretched, factor, changed_clip_frames(frames, stretched.frames, factor), plotted);
       const Clip exact{metrics::time_scaled_positions(model.view(), factor), model.joints, fps};
       change.exact_motion_period_s = metrics::motion_periodicity(exact.view()).period_s;
       return change;
@@ -323,6 +291,13 @@ void run_eval(const EvalOptions& options) {
     if (options.control_stretch > 0)
       for (const double factor : {1.0 + options.control_stretch, 1.0 - options.control_stretch})
         row.control_changes.push_back(tempo_change(factor, false));
+    // The same music on another descriptor grid: the dance should keep its period. The unchanged
+    // dance time-scaled by 1 is the unchanged dance, so there is no positive control to give.
+    if (options.delay_control_ms > 0) {
+      const Song later = heard_later(song, options.delay_control_ms / 1000.0, config);
+      row.delay_changes.push_back(measure_change(later, 1.0, std::min(frames, later.frames), false));
+      row.delay_changes.back().exact_motion_period_s = NAN;
+    }
     report.songs.push_back(std::move(row));
   }
 
@@ -374,6 +349,12 @@ void register_eval(CLI::App& app) {
                       "tempo change of the test's control, too small to matter (0.01 = +-1%; 0: none): a miss there is the "
                       "measurement's, not the dance's")
       ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
+  command->add_option("--delay-control", options->delay_control_ms,
+                      "milliseconds of silence in front of the song for the second control: the same music with every "
+                      "descriptor window that much later (20: half the 40-ms hop at 25 fps), so a dance that keeps its period "
+                      "passes, and a miss is the dance moved by where the frames fall (0: none)")
+      ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();
   command->add_option("--stretch-engine", options->stretch_engine,
                       "Rubber Band's engine for the tempo changes: finer (R3; it moves the songs' descriptors about half as "

@@ -1,7 +1,7 @@
-// The tempo-following tables of `groovenet eval`: the test at +-10% and its control at +-1% are
-// counted by the same rules (the peak rule and the whole autocorrelation), each in its own table,
-// and the JSON report keeps both sets of changes, with the unchanged dance time-scaled by each
-// factor (the positive control) counted beside them.
+// The tempo-following tables of `groovenet eval`: the test at +-10%, its control at +-1% and the
+// control of the song heard later are counted by the same rules (the peak rule and the whole
+// autocorrelation), each in its own table, and the JSON report keeps every set of changes, with
+// the unchanged dance time-scaled by each factor (the positive control) counted beside them.
 #include "evaluation_report.hpp"
 #include "text_files.hpp"
 
@@ -90,7 +90,7 @@ TEST_CASE("the test and its control are counted apart by both rules") {
   CHECK(test.matched_changes == 2);  // B's
   CHECK(test.matched_peak_rule == 1);
   CHECK(test.exact_peak_rule == 3);  // all but A's at 0.9
-  const TempoFollowing control = tempo_following(report, true);
+  const TempoFollowing control = tempo_following(report, TempoTest::control);
   CHECK(control.changes == 4);
   CHECK(control.peak_rule == 3);
   CHECK(control.whole_autocorrelation == 4);
@@ -133,6 +133,49 @@ TEST_CASE("the report shows the control in its own table, and only when it was r
   CHECK(without.find("(control") == std::string::npos);
 }
 
+namespace {
+// The song heard 20 ms later: A keeps its period (1.01 s against 1.0), B's peak jumps to the
+// beat (1.0 s against 2.0); there is no time-scaled dance to compare with.
+EvaluationReport report_with_delay(double delay_ms) {
+  EvaluationReport report = report_with_control(0.01);
+  report.delay_control_ms = delay_ms;
+  report.songs[0].delay_changes = {change(1.0, 1.01, 1.0, NAN)};
+  report.songs[1].delay_changes = {change(1.0, 1.0, 0.99, NAN)};
+  return report;
+}
+}  // namespace
+
+TEST_CASE("the song heard later is counted as a third test, with no positive control") {
+  const EvaluationReport report = report_with_delay(20);
+  const TempoFollowing delay = tempo_following(report, TempoTest::delay);
+  CHECK(delay.changes == 2);
+  CHECK(delay.peak_rule == 1);              // A's 1.01 s is within 3% of 1.0; B's 1.0 s is not 2.0
+  CHECK(delay.whole_autocorrelation == 2);  // ratios 1.0 and 0.99
+  CHECK(delay.matched_changes == 1);        // B's
+  CHECK(delay.matched_peak_rule == 0);
+  CHECK(delay.exact_peak_rule == 0);
+  // The other tests' counts are not changed by it.
+  CHECK(tempo_following(report).peak_rule == 2);
+  CHECK(tempo_following(report, TempoTest::control).peak_rule == 3);
+
+  const std::string md = evaluation_summary_markdown(report);
+  CHECK(md.find("tempo changes of ±10% (control ±1%; the song heard 20 ms later) by Rubber Band's finer engine") != std::string::npos);
+  const std::size_t table = md.find("### Second control: the song heard 20 ms later (silence in front)");
+  REQUIRE(table != std::string::npos);
+  CHECK(md.find("where the descriptor frames fall: peak rule 1 of 2, whole autocorrelation 2 of 2; on the songs whose unchanged dance "
+                "takes the music's period, peak rule 0 of 1\n", table) != std::string::npos);
+  // B's row: expected 2.000 s, found 1.000 s; the time-scaled columns are empty, not a miss.
+  CHECK(md.find("| B | 1.00 | 0.500 | 0.500 | 2.000 | 1.000 | 2.000 | no | 0.990 (0.90) | yes | yes | — | — |", table) != std::string::npos);
+  // A delay finer than a whole millisecond is named to a tenth; without it there is no table.
+  CHECK(evaluation_summary_markdown(report_with_delay(2.5)).find("(control ±1%; the song heard 2.5 ms later)") != std::string::npos);
+  const std::string without = evaluation_summary_markdown(report_with_delay(0));
+  CHECK(without.find("Second control") == std::string::npos);
+  CHECK(without.find("ms later") == std::string::npos);
+  EvaluationReport delay_only = report_with_delay(20);
+  delay_only.control_stretch = 0;
+  CHECK(evaluation_summary_markdown(delay_only).find("tempo changes of ±10% (the song heard 20 ms later) by") != std::string::npos);
+}
+
 TEST_CASE("the report's first line says when the dance was tempo-locked") {
   EvaluationReport report = report_with_control(0.01);
   CHECK(evaluation_summary_markdown(report).find("tempo lock") == std::string::npos);
@@ -140,7 +183,7 @@ TEST_CASE("the report's first line says when the dance was tempo-locked") {
   CHECK(evaluation_summary_markdown(report).find(", tempo lock (the dance retimed onto the beat clock); clips of up to") != std::string::npos);
 }
 
-TEST_CASE("the JSON report keeps the control's changes beside the test's") {
+TEST_CASE("the JSON report keeps the controls' changes beside the test's") {
   char pattern[] = "/tmp/groovenet-eval-report-XXXXXX";
   REQUIRE(mkdtemp(pattern) != nullptr);
   const fs::path folder(pattern);
@@ -159,6 +202,16 @@ TEST_CASE("the JSON report keeps the control's changes beside the test's") {
   CHECK(a["tempo_changes"][1]["motion_period_s"].get<double>() == doctest::Approx(2.2));
   CHECK(a["tempo_changes"][1]["exact_motion_period_s"].get<double>() == doctest::Approx(2.2));
   CHECK(a["control_tempo_changes"][1]["exact_motion_period_s"].get<double>() == doctest::Approx(1.0 / 0.99));
+  CHECK(a["delay_changes"].empty());
+  CHECK(j["delay_control_ms"].get<double>() == 0.0);
+
+  write_evaluation_report(folder.string(), report_with_delay(20));
+  const nlohmann::json k = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  CHECK(k["delay_control_ms"].get<double>() == doctest::Approx(20));
+  REQUIRE(k["songs"][1]["delay_changes"].size() == 1);
+  CHECK(k["songs"][1]["delay_changes"][0]["factor"].get<double>() == doctest::Approx(1.0));
+  CHECK(k["songs"][1]["delay_changes"][0]["motion_period_s"].get<double>() == doctest::Approx(1.0));
+  CHECK(k["songs"][1]["delay_changes"][0]["exact_motion_period_s"].is_null());  // no time-scaled dance
   fs::remove_all(folder);
 }
 
