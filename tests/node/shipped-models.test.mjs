@@ -1,8 +1,9 @@
 // Tier 3: every model in models/ is one the page can offer: a card beside it, and it dances
 // through the page's Performer (the WASM core) with finite, moving poses. The tempo-warped one
-// carries its warp and clock settings in its header, so the page dances it as `eval` measured it;
-// the timbre one (the default), trained without 40 descriptors, does not hear them in the page
-// either, and carries the motion gains and smoothing it was measured with.
+// carries its warp and clock settings and its descriptors' oversampling in its header, so the page
+// dances it as `eval` measured it; the timbre one (the default), trained without 40 descriptors,
+// does not hear them in the page either, and carries the motion gains and smoothing it was
+// measured with.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
@@ -63,6 +64,11 @@ test('the tempo-warped model\'s header holds the settings it was measured with',
   assert.equal(warp.cubic_display, true);
   assert.equal(clock.octave_floor_seconds, 0.389);
   assert.equal(clock.period_memory_seconds, 1000000);
+  // Trained on descriptors analysed four windows per hop (models/tang-beat-warp.md, "The hop
+  // grid"): the page's Performer hands that to the worklet's extractor.
+  assert.equal(header.provenance.descriptor_oversampling, 4);
+  using(new gn.Performer(new Uint8Array(readFileSync(path.join(models, 'tang-beat-warp.gnm'))), 5, 1), (performer) =>
+    assert.equal(performer.oversampling, 4));
 });
 
 test('the default (timbre) model\'s header holds the gains and smoothing it was measured with', () => {
