@@ -141,13 +141,15 @@ std::vector<Table> tables(const EvaluationReport& report) {
       const double motion = model.motion_period.period_s;
       for (const TempoChange& c : changes_of(song, test)) {
         // The delay has no time-scaled dance to compare with (NaN): "—", not a "no".
-        const bool scaled = std::isfinite(c.exact_motion_period_s);
+        const char* scaled_follows = !std::isfinite(c.exact_motion_period_s)                     ? "—"
+                                     : follows_tempo(c.exact_motion_period_s, motion, c.factor) ? "yes"
+                                                                                                : "no";
         tempo.rows.push_back({song.name, fixed(c.factor, 2), fixed(song.music_period_s, 3), fixed(c.music_period_s, 3), fixed(motion, 3),
                               fixed(c.motion_period.period_s, 3), fixed(motion / c.factor, 3),
                               follows_tempo(c.motion_period.period_s, motion, c.factor) ? "yes" : "no",
                               fixed(c.motion_ratio, 3) + " (" + fixed(c.motion_ratio_fit, 2) + ")",
                               ratio_follows_tempo(c.motion_ratio, c.factor) ? "yes" : "no", model.tempo_match ? "yes" : "no",
-                              fixed(c.exact_motion_period_s, 3), !scaled ? "—" : follows_tempo(c.exact_motion_period_s, motion, c.factor) ? "yes" : "no",
+                              fixed(c.exact_motion_period_s, 3), scaled_follows,
                               runner_up(model.motion_period) + " / " + runner_up(c.motion_period)});
       }
     }
