@@ -20,6 +20,7 @@ struct Song {
   double sample_rate = 0;
   metrics::MusicAnalysis music;
   const dance::DanceTake* take = nullptr;  // real motion, when the song has some
+  bool given = false;                      // from `eval --song`, outside the data
 };
 
 // Describes the audio with the model's descriptor settings at the audio's sample rate, and

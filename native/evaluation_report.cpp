@@ -87,6 +87,21 @@ const std::vector<TempoChange>& changes_of(const SongReport& song, TempoTest tes
   return song.tempo_changes;
 }
 
+bool in_set(const SongReport& song, SongSet set) {
+  switch (set) {
+    case SongSet::data: return !song.given;
+    case SongSet::given: return song.given;
+    case SongSet::all: break;
+  }
+  return true;
+}
+
+bool has_given_songs(const EvaluationReport& report) {
+  for (const SongReport& song : report.songs)
+    if (song.given) return true;
+  return false;
+}
+
 // " (control ±1%; the song heard 20 ms later)": the header's note of the controls that were run.
 std::string controls(const EvaluationReport& report) {
   std::vector<std::string> parts;
@@ -100,29 +115,41 @@ std::string controls(const EvaluationReport& report) {
 
 std::vector<Table> tables(const EvaluationReport& report) {
   std::vector<Table> out;
-  Table summary{"Summary over the unheard songs",
-                {"condition", "songs", "tempo matches", "Beat Align Score", "foot skating (m/s)", "× real data", "jerk (m/s³)", "× real data"},
-                {}};
-  for (const std::string& condition : evaluation_conditions()) {
-    int songs = 0, matches = 0;
-    double bas = 0, skating = 0, jerk = 0;
-    for (const SongReport& song : report.songs) {
-      const auto it = song.conditions.find(condition);
-      if (it == song.conditions.end()) continue;
-      ++songs;
-      matches += it->second.tempo_match ? 1 : 0;
-      bas += it->second.beat_align;
-      skating += it->second.foot_skating;
-      jerk += it->second.jerk;
+  const bool given = has_given_songs(report);
+  // With songs given, the data's unheard songs (the set the targets are stated on) and
+  // the given ones are summed apart, so the first table reads as it would without them.
+  const auto summary_table = [&](const std::string& title, SongSet set) {
+    Table summary{title,
+                  {"condition", "songs", "tempo matches", "Beat Align Score", "foot skating (m/s)", "× real data", "jerk (m/s³)", "× real data"},
+                  {}};
+    for (const std::string& condition : evaluation_conditions()) {
+      int songs = 0, matches = 0;
+      double bas = 0, skating = 0, jerk = 0;
+      for (const SongReport& song : report.songs) {
+        if (!in_set(song, set)) continue;
+        const auto it = song.conditions.find(condition);
+        if (it == song.conditions.end()) continue;
+        ++songs;
+        matches += it->second.tempo_match ? 1 : 0;
+        bas += it->second.beat_align;
+        skating += it->second.foot_skating;
+        jerk += it->second.jerk;
+      }
+      if (songs == 0) continue;
+      summary.rows.push_back({condition, std::to_string(songs), std::to_string(matches) + " / " + std::to_string(songs), fixed(bas / songs, 3),
+                              fixed(skating / songs, 3), fixed(ratio(skating / songs, report.real_foot_skating), 2), fixed(jerk / songs, 1),
+                              fixed(ratio(jerk / songs, report.real_jerk), 2)});
     }
-    if (songs == 0) continue;
-    summary.rows.push_back({condition, std::to_string(songs), std::to_string(matches) + " / " + std::to_string(songs), fixed(bas / songs, 3),
-                            fixed(skating / songs, 3), fixed(ratio(skating / songs, report.real_foot_skating), 2), fixed(jerk / songs, 1),
-                            fixed(ratio(jerk / songs, report.real_jerk), 2)});
+    summary.rows.push_back({"real data, all 38 takes (reference)", "—", "—", "—", fixed(report.real_foot_skating, 3), "1.00",
+                            fixed(report.real_jerk, 1), "1.00"});
+    out.push_back(summary);
+  };
+  if (given) {
+    summary_table("Summary over the unheard songs of the data", SongSet::data);
+    summary_table("Summary over the songs given with --song (outside the data: no real motion of their own)", SongSet::given);
+  } else {
+    summary_table("Summary over the unheard songs", SongSet::all);
   }
-  summary.rows.push_back({"real data, all 38 takes (reference)", "—", "—", "—", fixed(report.real_foot_skating, 3), "1.00",
-                          fixed(report.real_jerk, 1), "1.00"});
-  out.push_back(summary);
 
   const TempoCalibration& c = report.calibration;
   out.push_back(Table{"Calibration on all " + std::to_string(c.takes) + " takes: real motion against its own song and against another take's song",
@@ -161,6 +188,14 @@ std::vector<Table> tables(const EvaluationReport& report) {
     if (test != TempoTest::delay)
       tempo.title += "; the unchanged dance time-scaled by the factor (a dance that follows exactly), peak rule " +
                      std::to_string(counts.exact_peak_rule) + " of " + std::to_string(counts.changes);
+    if (given) {
+      const auto apart = [&](SongSet set) {
+        const TempoFollowing c = tempo_following(report, test, set);
+        return "peak rule " + std::to_string(c.peak_rule) + " of " + std::to_string(c.changes) + ", whole autocorrelation " +
+               std::to_string(c.whole_autocorrelation) + " of " + std::to_string(c.changes);
+      };
+      tempo.title += "; of these, the data's unheard songs: " + apart(SongSet::data) + "; the songs given with --song: " + apart(SongSet::given);
+    }
     out.push_back(tempo);
   };
   tempo_table("Tempo following when the song is played faster or slower (peak rule: the motion's dominant period within 3% of the "
@@ -310,9 +345,10 @@ bool ratio_follows_tempo(double motion_ratio, double factor, double tolerance) {
   return motion_ratio > 0 && factor > 0 && std::abs(motion_ratio - factor) <= tolerance * factor;
 }
 
-TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test) {
+TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test, SongSet set) {
   TempoFollowing counts;
   for (const SongReport& song : report.songs) {
+    if (!in_set(song, set)) continue;
     const auto model = song.conditions.find("model");
     const bool found = model != song.conditions.end();
     const double motion = found ? model->second.motion_period.period_s : 0.0;
@@ -353,7 +389,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
                              {"own_song_beat_align", report.calibration.own_beat_align},
                              {"other_song_beat_align", report.calibration.other_beat_align}}}, {"real_windows", report.real_windows}, {"songs", json::array()}, {"distributions", json::array()}};
   for (const SongReport& song : report.songs) {
-    json s = {{"name", song.name}, {"seconds", song.seconds}, {"music_period_s", song.music_period_s}, {"music_bpm", song.music_bpm},
+    json s = {{"name", song.name}, {"given", song.given}, {"seconds", song.seconds}, {"music_period_s", song.music_period_s}, {"music_bpm", song.music_bpm},
               {"clock_period_s", song.clock_period_s}, {"conditions", json::object()}, {"tempo_changes", json::array()}};
     // null when no long run was made (--long-seconds 0), as the Markdown leaves out its table.
     s["long_run"] = nullptr;

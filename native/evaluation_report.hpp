@@ -31,6 +31,11 @@ struct TempoChange {
 
 struct SongReport {
   std::string name;
+  // A song given with `eval --song`, from outside the data: no real motion of its own, and not
+  // among the unheard songs of the data that the targets are stated on. The report
+  // counts the data's songs and the given ones apart as well as together, so adding songs of
+  // one's own does not change the figures read against those targets.
+  bool given = false;
   double seconds = 0, music_period_s = 0, music_bpm = 0;
   std::map<std::string, metrics::ClipMetrics> conditions;  // by condition name
   metrics::StabilityReport long_run;
@@ -120,7 +125,9 @@ struct TempoFollowing {
 // Which of the report's tempo tests: the change (SongReport::tempo_changes), its control at
 // +-1% (control_changes) or the song heard later (delay_changes).
 enum class TempoTest { change, control, delay };
-TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test = TempoTest::change);
+// Which songs to count: all, the data's unheard songs, or those given with --song (SongReport::given).
+enum class SongSet { all, data, given };
+TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test = TempoTest::change, SongSet songs = SongSet::all);
 
 std::string evaluation_summary_markdown(const EvaluationReport& report);
 // Writes report.md, report.json and report.html under folder (created), each atomically.

@@ -165,11 +165,12 @@ void run_eval(const EvalOptions& options) {
   std::vector<std::string> paths;
   for (const auto& name : folders.songs_only) paths.push_back((fs::path(options.data) / name / "audio.mp3").string());
   paths.insert(paths.end(), options.songs.begin(), options.songs.end());
-  for (const auto& path : paths) {
-    MonoAudio audio = read_mono_audio(path);
-    const fs::path p(path);
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    MonoAudio audio = read_mono_audio(paths[k]);
+    const fs::path p(paths[k]);
     const std::string name = p.filename() == "audio.mp3" ? p.parent_path().filename().string() : p.filename().string();
     songs.push_back(make_song(name, std::move(audio.samples), audio.sample_rate, config));
+    songs.back().given = k >= folders.songs_only.size();
     progress("describing songs", songs.size(), takes.validation.size() + paths.size());
   }
   if (songs.size() < 2) throw Error(options.data + ": the evaluation needs at least two songs");
@@ -206,11 +207,23 @@ void run_eval(const EvalOptions& options) {
   // The tempo changes' stretcher; none for the exact change.
   const std::optional<StretchEngine> engine =
       options.stretch_engine == kExactStretch ? std::nullopt : std::optional(stretch_engine_named(options.stretch_engine, "eval"));
+  // The baseline's other song: the next one of the same set (the data's unheard songs, or those
+  // given with --song), so that songs of one's own leave the data's figures as they were; the
+  // next song of all where its set has no other.
+  const auto other_song = [&](std::size_t i) -> const Song& {
+    for (std::size_t k = 1; k < songs.size(); ++k) {
+      const Song& next = songs[(i + k) % songs.size()];
+      if (next.given == songs[i].given) return next;
+    }
+    return songs[(i + 1) % songs.size()];
+  };
+  Eigen::MatrixXd given_model_windows;  // the dances to the songs given with --song, FID'd apart
   for (std::size_t i = 0; i < songs.size(); ++i) {
     const Song& song = songs[i];
-    const Song& other = songs[(i + 1) % songs.size()];
+    const Song& other = other_song(i);
     SongReport row;
     row.name = song.name;
+    row.given = song.given;
     row.music_period_s = song.music.period.period_s;
     row.music_bpm = song.music.beats.bpm;
     const std::size_t frames = clip_frames(song);
@@ -221,13 +234,13 @@ void run_eval(const EvalOptions& options) {
     const Clip model = perform(performer, frames, looped(song));
     row.conditions["model"] = measure(model);
     row.clock_period_s = model.clock_period_s;
-    append_rows(model_windows, metrics::windowed_kinetic_features(model.view(), options.window_s));
+    append_rows(song.given ? given_model_windows : model_windows, metrics::windowed_kinetic_features(model.view(), options.window_s));
     const Clip with_other = perform(performer, frames, looped(other));
     row.conditions["model, another song's descriptors"] = measure(with_other);
-    append_rows(other_windows, metrics::windowed_kinetic_features(with_other.view(), options.window_s));
+    if (!song.given) append_rows(other_windows, metrics::windowed_kinetic_features(with_other.view(), options.window_s));
     const Clip zero = perform(performer, frames, nullptr);
     row.conditions["model, context zeroed"] = measure(zero);
-    append_rows(zero_windows, metrics::windowed_kinetic_features(zero.view(), options.window_s));
+    if (!song.given) append_rows(zero_windows, metrics::windowed_kinetic_features(zero.view(), options.window_s));
     // Autocorrelations for the report's plots: where their peaks fall is the tempo.
     auto curve = [&](const std::string& name, const std::vector<double>& signal, double rate, double lag_scale = 1.0) {
       row.autocorrelations.push_back(autocorrelation_series(name, signal, rate, lag_scale));
@@ -317,6 +330,9 @@ void run_eval(const EvalOptions& options) {
       {"model, another song's descriptors", fid(real_windows, other_windows), div(other_windows), std::size_t(other_windows.rows())},
       {"model, context zeroed", fid(real_windows, zero_windows), div(zero_windows), std::size_t(zero_windows.rows())},
   };
+  if (given_model_windows.rows() > 1)
+    report.distributions.push_back({"model, the songs given with --song", fid(real_windows, given_model_windows), div(given_model_windows),
+                                    std::size_t(given_model_windows.rows())});
   report.real_diversity = div(real_windows);
   report.real_windows = std::size_t(real_windows.rows());
   double skating = 0, jerk = 0;
@@ -339,7 +355,8 @@ void register_eval(CLI::App& app) {
   command->add_option("data", options->data, "the Tang data folder (DANCE_* takes)")->required()->check(CLI::ExistingDirectory);
   command->add_option("-m,--model", options->model, "model file (.gnm)")->required();
   command->add_option("-o,--output", options->output, "report folder to write")->required();
-  command->add_option("--song", options->songs, "more songs to evaluate on (audio files)");
+  command->add_option("--song", options->songs,
+                      "more songs to evaluate on (audio files), summed apart from the data's unheard songs in the report");
   command->add_option("--seconds", options->seconds, "clip length per song and condition, seconds")->capture_default_str();
   command->add_option("--long-seconds", options->long_seconds, "length of the stability run per song, seconds (0: none)")->capture_default_str();
   command->add_option("--stretch", options->stretch, "tempo change for the tempo-following test (0.1 = +-10%; 0: none)")

@@ -314,3 +314,58 @@ TEST_CASE("the tempo table gives each dance's runner-up peak beside the one the 
   CHECK(j["songs"][0]["tempo_changes"][0]["motion_period_strength"].get<double>() == doctest::Approx(0.14));
   fs::remove_all(folder);
 }
+
+TEST_CASE("songs given with --song are counted apart from the data's unheard songs, and with them") {
+  EvaluationReport report = report_with_control(0.01);
+  // Without given songs the report reads as it always has: one summary over every song.
+  const std::string plain = evaluation_summary_markdown(report);
+  CHECK(plain.find("### Summary over the unheard songs\n") != std::string::npos);
+  CHECK(plain.find("songs given") == std::string::npos);
+
+  // C, a song of one's own: its dance follows at 1.1 and misses at 0.9 by the peak rule; it
+  // takes the music's period; the model danced it with a BAS of 0.4 (A and B: 0.2).
+  report.songs[0].conditions["model"].beat_align = 0.2;
+  report.songs[1].conditions["model"].beat_align = 0.2;
+  SongReport c = song("C", 0.5, true);
+  c.given = true;
+  c.conditions["model"].beat_align = 0.4;
+  c.tempo_changes = {change(1.1, 0.5 / 1.1, 1.1, 0.5 / 1.1), change(0.9, 0.25, 0.9, 0.5 / 0.9)};
+  c.control_changes = {change(1.01, 0.5 / 1.01, 1.01, 0.5 / 1.01), change(0.99, 0.5 / 0.99, 0.99, 0.5 / 0.99)};
+  report.songs.push_back(c);
+
+  const TempoFollowing all = tempo_following(report);
+  const TempoFollowing data = tempo_following(report, TempoTest::change, SongSet::data);
+  const TempoFollowing given = tempo_following(report, TempoTest::change, SongSet::given);
+  CHECK(all.changes == 6);
+  CHECK(all.peak_rule == 3);
+  CHECK(data.changes == 4);
+  CHECK(data.peak_rule == 2);  // as without C
+  CHECK(data.whole_autocorrelation == 3);
+  CHECK(given.changes == 2);
+  CHECK(given.peak_rule == 1);
+  CHECK(given.whole_autocorrelation == 2);
+  CHECK(tempo_following(report, TempoTest::control, SongSet::given).peak_rule == 2);
+
+  const std::string md = evaluation_summary_markdown(report);
+  // Two summaries: the data's songs (A and B, BAS 0.200) and the given one (C, BAS 0.400).
+  const std::size_t data_summary = md.find("### Summary over the unheard songs of the data\n");
+  const std::size_t given_summary = md.find("### Summary over the songs given with --song (outside the data: no real motion of their own)\n");
+  REQUIRE(data_summary != std::string::npos);
+  REQUIRE(given_summary != std::string::npos);
+  CHECK(md.find("| model | 2 | 1 / 2 | 0.200 |", data_summary) < given_summary);
+  CHECK(md.find("| model | 1 | 1 / 1 | 0.400 |", given_summary) != std::string::npos);
+  CHECK(md.find("### Summary over the unheard songs\n") == std::string::npos);
+  // The test's title gives the counts over all songs, then apart.
+  CHECK(md.find("exactly), peak rule 5 of 6; of these, the data's unheard songs: peak rule 2 of 4, whole autocorrelation 3 of 4; the "
+                "songs given with --song: peak rule 1 of 2, whole autocorrelation 2 of 2\n") != std::string::npos);
+
+  char pattern[] = "/tmp/groovenet-eval-given-XXXXXX";
+  REQUIRE(mkdtemp(pattern) != nullptr);
+  const fs::path folder(pattern);
+  write_evaluation_report(folder.string(), report);
+  const nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  REQUIRE(j["songs"].size() == 3);
+  CHECK(j["songs"][0]["given"].get<bool>() == false);
+  CHECK(j["songs"][2]["given"].get<bool>() == true);
+  fs::remove_all(folder);
+}
