@@ -194,7 +194,7 @@ std::vector<Table> tables(const EvaluationReport& report) {
         return "peak rule " + std::to_string(c.peak_rule) + " of " + std::to_string(c.changes) + ", whole autocorrelation " +
                std::to_string(c.whole_autocorrelation) + " of " + std::to_string(c.changes);
       };
-      tempo.title += "; of these, the data's unheard songs: " + apart(SongSet::data) + "; the songs given with --song: " + apart(SongSet::given);
+      tempo.title += "; apart, the data's unheard songs: " + apart(SongSet::data) + "; the songs given with --song: " + apart(SongSet::given);
     }
     out.push_back(tempo);
   };

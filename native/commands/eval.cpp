@@ -1,13 +1,13 @@
 // `groovenet eval <tang-dir> -m <model.gnm> -o <report-dir>`: measures a model's dances against
 // real ones on songs it was not trained on (the validation takes and the songs without motion,
-// plus any --song), with the metrics of ../shared/notes/references.md, every figure beside its
-// baselines: the real motion, the real motion of another take set against the song, the model
-// driven by another song's descriptors, and the model with its context zeroed (the training
-// mean: a motion-only model). Also: stability over --long-seconds of generation per song, tempo
-// following when the song is played 10% faster and slower (with two controls: the song 1% faster
-// and slower, and the song heard 20 ms later), and FID_k / Div_k against the real data, beside
-// the FID_k between two halves of the real data. Writes report.md, report.json and report.html
-// (tables and plots).
+// plus any --song, summed apart from the data's songs as well as with them), with the metrics
+// of ../shared/notes/references.md, every figure beside its baselines: the real motion, the
+// real motion of another take set against the song, the model driven by another song's
+// descriptors, and the model with its context zeroed (the training mean: a motion-only model).
+// Also: stability over --long-seconds of generation per song, tempo following when the song is
+// played 10% faster and slower (with two controls: the song 1% faster and slower, and the song
+// heard 20 ms later), and FID_k / Div_k against the real data, beside the FID_k between two
+// halves of the real data. Writes report.md, report.json and report.html (tables and plots).
 #include "audio/descriptor_config.hpp"
 #include "audio_file.hpp"
 #include "commands.hpp"

@@ -356,7 +356,7 @@ TEST_CASE("songs given with --song are counted apart from the data's unheard son
   CHECK(md.find("| model | 1 | 1 / 1 | 0.400 |", given_summary) != std::string::npos);
   CHECK(md.find("### Summary over the unheard songs\n") == std::string::npos);
   // The test's title gives the counts over all songs, then apart.
-  CHECK(md.find("exactly), peak rule 5 of 6; of these, the data's unheard songs: peak rule 2 of 4, whole autocorrelation 3 of 4; the "
+  CHECK(md.find("exactly), peak rule 5 of 6; apart, the data's unheard songs: peak rule 2 of 4, whole autocorrelation 3 of 4; the "
                 "songs given with --song: peak rule 1 of 2, whole autocorrelation 2 of 2\n") != std::string::npos);
 
   char pattern[] = "/tmp/groovenet-eval-given-XXXXXX";
