@@ -217,7 +217,7 @@ void run_eval(const EvalOptions& options) {
     }
     return songs[(i + 1) % songs.size()];
   };
-  Eigen::MatrixXd given_model_windows;  // the dances to the songs given with --song, FID'd apart
+  Eigen::MatrixXd given_model_windows;  // the dances to the songs given with --song: FID_k's row of their own
   for (std::size_t i = 0; i < songs.size(); ++i) {
     const Song& song = songs[i];
     const Song& other = other_song(i);
