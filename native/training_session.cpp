@@ -43,6 +43,7 @@ int run_training_session(const TrainingSession& session, const std::vector<Train
   }
   ModelFile finished;
   finished.model = model;
+  if (!trainer.average().empty()) finished.model.params = trainer.average().mean;
   finished.metadata = session.metadata;
   finished.metadata.provenance["epochs"] = trainer.epoch();
   finished.metadata.provenance["training_options"] = training_options_to_json(session.options);

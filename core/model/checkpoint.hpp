@@ -1,7 +1,8 @@
 #pragma once
 // Checkpoints: a model file that also carries the trainer's state (epochs done, options, momentum
-// increments). Because every random draw is derived from (seed, epoch, batch, shard), that state
-// is all a new process needs to continue exactly where the old one stopped.
+// increments, and the parameter average once it has started). Because every random draw is
+// derived from (seed, epoch, batch, shard), that state is all a new process needs to continue
+// exactly where the old one stopped.
 #include "model/cd_trainer.hpp"
 #include "model/model_file.hpp"
 

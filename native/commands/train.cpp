@@ -88,6 +88,9 @@ void run_train(const TrainCommandOptions& options) {
   // Options that contradict each other are refused before minutes of loading.
   if (options.tempo_warp_reference_s > 0 && !options.beat_clock) throw Error("train: --tempo-warp needs --beat-clock");
   if (options.tempo_lock && !options.beat_clock) throw Error("train: --tempo-lock needs --beat-clock");
+  if (options.training.average_from_epoch > options.training.epochs)
+    throw Error("train: --average-from " + std::to_string(options.training.average_from_epoch) + " is after the last epoch (" +
+                std::to_string(options.training.epochs) + "): no update would be averaged");
   if (options.foot_cleanup.turns != dance::TurnHold::none && !(options.foot_cleanup.contact_height > 0))
     throw Error("train: --foot-cleanup-turns needs --foot-cleanup");
   if (options.per_song_context && options.running_context_seconds > 0) throw Error("train: --per-song-context and --running-context exclude each other");
@@ -221,12 +224,14 @@ void run_train(const TrainCommandOptions& options) {
     }
     require_same_run(saved.training->options, training, checkpoint);
     // Checkpoints hold the model on the full context, as every model file does.
+    ParameterAverage average = saved.training->average;
     if (projected) {
       file.model.params = dance::fold_context_weights(saved.model.params, projection);
-      trainer.restore(saved.training->epochs_done, dance::fold_context_weights(saved.training->increments, projection));
+      if (!average.empty()) average.mean = dance::fold_context_weights(average.mean, projection);
+      trainer.restore(saved.training->epochs_done, dance::fold_context_weights(saved.training->increments, projection), average);
     } else {
       file.model.params = saved.model.params;
-      trainer.restore(saved.training->epochs_done, saved.training->increments);
+      trainer.restore(saved.training->epochs_done, saved.training->increments, average);
     }
     if (saved.metadata.provenance.contains("curve")) curve = saved.metadata.provenance["curve"];
     std::fprintf(stderr, "train: resuming %s after epoch %d\n", checkpoint.c_str(), saved.training->epochs_done);
@@ -254,11 +259,24 @@ void run_train(const TrainCommandOptions& options) {
     if (projected) {
       state.model = dance::unfold_context(file.model, projection);
       state.training->increments = dance::unfold_context_weights(trainer.increments(), projection);
+      if (!trainer.average().empty()) state.training->average.mean = dance::unfold_context_weights(trainer.average().mean, projection);
     }
     state.metadata.provenance["curve"] = curve;
     save_model_file(checkpoint, state);
   }
 
+  if (!trainer.average().empty()) {
+    // The model handed on is the mean of the parameters over the averaged epochs' updates; its
+    // own validation figure goes beside the last iterate's in the curve.
+    file.model.params = trainer.average().mean;
+    const ValidationReport averaged =
+        validation_sequences.empty() ? ValidationReport{} : evaluate(file.model, validation_sequences, options.validation_iterations);
+    file.metadata.provenance["parameter_average"] = {{"from_epoch", training.average_from_epoch},
+                                                     {"updates", trainer.average().updates},
+                                                     {"validation_one_step_mse", averaged.one_step_mse}};
+    std::fprintf(stderr, "train: the mean of the parameters over %ld updates from epoch %d: one-step val %.4f\n",
+                 trainer.average().updates, training.average_from_epoch, averaged.one_step_mse);
+  }
   file.metadata.provenance["curve"] = curve;
   file.metadata.provenance["epochs"] = epochs;
   file.metadata.provenance["training"] = training_options_to_json(training);
@@ -316,6 +334,11 @@ void register_train(CLI::App& app) {
   command->add_option("--seed", options->training.seed, "random seed")->capture_default_str();
   add_self_feeding_options(*command, options->training.self_feeding);
   add_learning_rate_decay_options(*command, options->training.lr_decay);
+  command->add_option("--average-from", options->training.average_from_epoch,
+                      "hand on the mean of the parameters over every update from this epoch on, not the last update's "
+                      "(Polyak averaging, model/parameter_average.hpp; 0: off)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   command->add_option("--threads", options->training.threads, "training threads")->capture_default_str();
   command->add_option("--init-scale", options->init_scale,
                       "std of the initial weights (Taylor: 0.01; three-way products of such small factors learn slowly)")

@@ -237,6 +237,7 @@ void run_train_patterns(const TrainPatternsOptions& options) {
   file.metadata.provenance["curve"] = curve;
   file.metadata.provenance["epochs"] = options.training.epochs;
   file.metadata.provenance["training"] = training_options_to_json(options.training);
+  if (!trainer.average().empty()) file.model.params = trainer.average().mean;
   save_model_file(options.output, file);
   std::fprintf(stderr, "train-patterns: wrote %s (%.1f min)\n", options.output.c_str(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60);
