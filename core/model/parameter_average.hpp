@@ -1,11 +1,11 @@
 #pragma once
 // The running mean of the parameters over CD's updates (Polyak-Ruppert averaging). CD's last
-// iterate carries the noise of its last mini-batches: each seed's run ends at another point of
-// the same neighbourhood, and its dance differs from the others' in which of near-equal
-// periodicities wins. The mean over the final epochs' updates sits nearer the centre of that
-// neighbourhood. Averaging the factors of a three-way model is not averaging its interactions,
-// but over epochs whose steps are capped at 1% of each tensor's norm the factors move little,
-// and the product of the means stays near the mean of the products.
+// iterate carries the noise of its last mini-batches, so runs of one recipe with other seeds end
+// at other points, and their dances differ in which of near-equal periodicities wins. The mean
+// over the final epochs' updates takes most of that noise out: with it the shipped recipes'
+// seeds dance nearly alike (models/tang-beat-timbre.md, "Parameter averaging, measured"). The
+// factors are averaged one by one, not their three-way products; with CD's steps capped at 1% of
+// each tensor's norm they move little over the epochs averaged.
 #include "model/fcrbm.hpp"
 
 namespace groovenet {
