@@ -45,6 +45,10 @@ void register_train_synthetic(CLI::App& app) {
   command->add_option("--seed", o->session.options.seed, "training seed")->capture_default_str();
   command->add_option("--threads", o->session.options.threads, "threads")->capture_default_str();
   command->add_option("--stop-after", o->session.stop_after_epochs, "stop after this many epochs, as if killed");
+  command->add_option("--average-from", o->session.options.average_from_epoch,
+                      "hand on the mean of the parameters over every update from this epoch on (0: off)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   command->add_flag("--labels", o->labels, "label mode (one-hot pattern labels) instead of a real-valued context");
   o->session.options.epochs = 40;
   o->session.options.threads = 2;  // the result does not depend on it (see CdTrainer)
