@@ -42,8 +42,7 @@ int run_training_session(const TrainingSession& session, const std::vector<Train
     if (on_epoch) on_epoch(report, validation.empty() ? nullptr : &validation_report);
   }
   ModelFile finished;
-  finished.model = model;
-  if (!trainer.average().empty()) finished.model.params = trainer.average().mean;
+  finished.model = Fcrbm{model.dims, trainer.finished_params()};  // the mean when averaging is on
   finished.metadata = session.metadata;
   finished.metadata.provenance["epochs"] = trainer.epoch();
   finished.metadata.provenance["training_options"] = training_options_to_json(session.options);
