@@ -82,10 +82,14 @@ const std::vector<TempoChange>& changes_of(const SongReport& song, TempoTest tes
   switch (test) {
     case TempoTest::control: return song.control_changes;
     case TempoTest::delay: return song.delay_changes;
+    case TempoTest::extra: return song.extra_changes;
     case TempoTest::change: break;
   }
   return song.tempo_changes;
 }
+
+// A change of `stretch` (1 + stretch or 1 - stretch), up to the rounding of the factor.
+bool of_stretch(const TempoChange& change, double stretch) { return std::abs(std::abs(change.factor - 1.0) - stretch) < 1e-9; }
 
 bool in_set(const SongReport& song, SongSet set) {
   switch (set) {
@@ -100,6 +104,14 @@ bool has_given_songs(const EvaluationReport& report) {
   for (const SongReport& song : report.songs)
     if (song.given) return true;
   return false;
+}
+
+// "±8% and ±12%": tempo changes as the report's titles name them.
+std::string plus_minus_percents(const std::vector<double>& stretches) {
+  std::string out;
+  for (std::size_t i = 0; i < stretches.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == stretches.size() ? " and " : ", ") + std::string("±") + percent(stretches[i]) + "%";
+  return out;
 }
 
 // " (control ±1%; the song heard 20 ms later)": the header's note of the controls that were run.
@@ -201,6 +213,25 @@ std::vector<Table> tables(const EvaluationReport& report) {
   tempo_table("Tempo following when the song is played faster or slower (peak rule: the motion's dominant period within 3% of the "
               "unchanged one / factor; whole autocorrelation: the motion's fitted tempo ratio within 3% of the factor)",
               TempoTest::change);
+  if (!report.extra_stretches.empty()) {
+    // Each change's own count, so that a model that follows at ±10% only shows as such.
+    const auto each = [&](SongSet set) {
+      std::string out;
+      for (const double stretch : report.extra_stretches) {
+        const TempoFollowing c = tempo_following(report, TempoTest::extra, set, stretch);
+        out += "; ±" + percent(stretch) + "%: peak rule " + std::to_string(c.peak_rule) + " of " + std::to_string(c.changes);
+      }
+      return out;
+    };
+    std::string title = "Tempo following at more tempo changes, counted apart" +
+                        (report.stretch > 0 ? " from the ±" + percent(report.stretch) + "% test" : std::string()) +
+                        " (the same rules; on these songs near-equal peaks decide the peak rule, so one change's count can be "
+                        "its draw, and what holds at the changes beside it too is the dance's)" +
+                        (given ? "; the data's unheard songs" + each(SongSet::data) + "; the songs given with --song" + each(SongSet::given)
+                               : each(SongSet::all)) +
+                        "; all of them";
+    tempo_table(title, TempoTest::extra);
+  }
   if (report.control_stretch > 0)
     tempo_table("Control of that test: the same with the song ±" + percent(report.control_stretch) +
                     "% faster or slower, nearly the same dance and within 3% even unchanged, so a miss here is the dominant peak "
@@ -305,6 +336,7 @@ std::string header(const EvaluationReport& report) {
               : std::string()) +
          (report.tempo_lock ? ", tempo lock (the dance retimed onto the beat clock)" : "") + "; clips of up to " +
          fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + percent(report.stretch) + "%" +
+         (report.extra_stretches.empty() ? std::string() : " and, counted apart, " + plus_minus_percents(report.extra_stretches)) +
          controls(report) +
          (report.stretch_engine == kExactStretch ? std::string(" without a stretcher (the unchanged song's descriptors read at the changed times)")
                                            : " by Rubber Band's " + report.stretch_engine + " engine") +
@@ -345,7 +377,7 @@ bool ratio_follows_tempo(double motion_ratio, double factor, double tolerance) {
   return motion_ratio > 0 && factor > 0 && std::abs(motion_ratio - factor) <= tolerance * factor;
 }
 
-TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test, SongSet set) {
+TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test, SongSet set, double stretch) {
   TempoFollowing counts;
   for (const SongReport& song : report.songs) {
     if (!in_set(song, set)) continue;
@@ -354,6 +386,7 @@ TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test, S
     const double motion = found ? model->second.motion_period.period_s : 0.0;
     const bool matched = found && model->second.tempo_match;
     for (const TempoChange& c : changes_of(song, test)) {
+      if (stretch > 0 && !of_stretch(c, stretch)) continue;
       const bool follows = follows_tempo(c.motion_period.period_s, motion, c.factor);
       ++counts.changes;
       counts.peak_rule += follows ? 1 : 0;
@@ -381,7 +414,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
             {"motion_gain", report.motion_gain.gain}, {"motion_gain_seconds", report.motion_gain.mean_seconds},
             {"motion_gain_per_dimension", report.motion_gain.per_dimension},
             {"foot_cleanup", {{"contact_height_m", report.foot_cleanup.contact_height}, {"turns", dance::turn_hold_name(report.foot_cleanup.turns)}}}, {"tempo_lock", report.tempo_lock}, {"seconds", report.seconds},
-            {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"control_stretch", report.control_stretch}, {"delay_control_ms", report.delay_control_ms}, {"stretch_engine", report.stretch_engine}, {"real_foot_skating_m_per_s", report.real_foot_skating},
+            {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"control_stretch", report.control_stretch}, {"delay_control_ms", report.delay_control_ms}, {"extra_stretches", report.extra_stretches}, {"stretch_engine", report.stretch_engine}, {"real_foot_skating_m_per_s", report.real_foot_skating},
             {"real_jerk_m_per_s3", report.real_jerk}, {"real_median_energy_m_per_s", report.real_median_energy},
             {"real_diversity", report.real_diversity},
             {"calibration", {{"takes", report.calibration.takes}, {"own_song_tempo_matches", report.calibration.own_matches},
@@ -411,6 +444,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
     s["tempo_changes"] = changes_json(song.tempo_changes);
     s["control_tempo_changes"] = changes_json(song.control_changes);
     s["delay_changes"] = changes_json(song.delay_changes);
+    s["extra_tempo_changes"] = changes_json(song.extra_changes);
     s["autocorrelations"] = json::array();
     for (const ChartSeries& curve : song.autocorrelations) s["autocorrelations"].push_back({{"name", curve.name}, {"lag_s", curve.x}, {"r", curve.y}});
     j["songs"].push_back(s);

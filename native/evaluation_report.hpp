@@ -48,6 +48,9 @@ struct SongReport {
   // The song heard EvaluationReport::delay_control_ms later (factor 1; no time-scaled dance, its
   // exact_motion_period_s is NaN): the same music on another descriptor grid.
   std::vector<TempoChange> delay_changes;
+  // The test at each of EvaluationReport::extra_stretches, faster then slower, stretch after
+  // stretch.
+  std::vector<TempoChange> extra_changes;
   std::vector<ChartSeries> autocorrelations;
 };
 
@@ -80,6 +83,12 @@ struct EvaluationReport {
   // (eval_songs.hpp, heard_later). Nothing in the music changes, so a dance that keeps its
   // period passes; a miss says that where the descriptor frames fall moves the dance.
   double delay_control_ms = 0;
+  // More tempo changes for the same test (`eval --extra-stretch`; none: not run), counted apart
+  // from `stretch`'s, which the target is stated on. On these songs the peak rule is
+  // decided by which of near-equal peaks wins, so a count at one change can be a good or a bad
+  // draw: what a dance reaches at +-8% and +-12% too is its own, and what it reaches at +-10%
+  // only is the test's.
+  std::vector<double> extra_stretches;
   // Rubber Band's engine for both (time_stretch.hpp), or kExactStretch: no stretcher.
   std::string stretch_engine = "finer";
   int gibbs = 0;
@@ -123,11 +132,14 @@ struct TempoFollowing {
   int exact_peak_rule = 0;  // of the dance that follows exactly (TempoChange::exact_motion_period_s); 0 for the delay
 };
 // Which of the report's tempo tests: the change (SongReport::tempo_changes), its control at
-// +-1% (control_changes) or the song heard later (delay_changes).
-enum class TempoTest { change, control, delay };
+// +-1% (control_changes), the song heard later (delay_changes) or the more changes
+// (extra_changes).
+enum class TempoTest { change, control, delay, extra };
 // Which songs to count: all, the data's unheard songs, or those given with --song (SongReport::given).
 enum class SongSet { all, data, given };
-TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test = TempoTest::change, SongSet songs = SongSet::all);
+// With `stretch` > 0, only the changes of that size (factors 1 +- stretch) are counted.
+TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test = TempoTest::change, SongSet songs = SongSet::all,
+                               double stretch = 0);
 
 std::string evaluation_summary_markdown(const EvaluationReport& report);
 // Writes report.md, report.json and report.html under folder (created), each atomically.

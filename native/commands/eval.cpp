@@ -48,6 +48,7 @@ struct EvalOptions {
   std::vector<std::string> songs;  // extra audio files
   double seconds = 120, long_seconds = 600, stretch = 0.10, control_stretch = 0.01, window_s = 10.0;
   double delay_control_ms = 20;  // half the 40-ms hop at 25 fps
+  std::vector<double> extra_stretches;  // none: the test at `stretch` only
   std::string stretch_engine = "finer";
   GenerationOptions generation;
   std::string cache = default_cache_folder();
@@ -193,6 +194,7 @@ void run_eval(const EvalOptions& options) {
   report.stretch = options.stretch;
   report.control_stretch = options.control_stretch;
   report.delay_control_ms = options.delay_control_ms;
+  report.extra_stretches = options.extra_stretches;
   report.stretch_engine = options.stretch_engine;
   report.calibration = calibration;
   Eigen::MatrixXd model_windows, other_windows, zero_windows;
@@ -301,6 +303,8 @@ void run_eval(const EvalOptions& options) {
     };
     if (options.stretch > 0)
       for (const double factor : {1.0 + options.stretch, 1.0 - options.stretch}) row.tempo_changes.push_back(tempo_change(factor, true));
+    for (const double stretch : options.extra_stretches)
+      for (const double factor : {1.0 + stretch, 1.0 - stretch}) row.extra_changes.push_back(tempo_change(factor, false));
     if (options.control_stretch > 0)
       for (const double factor : {1.0 + options.control_stretch, 1.0 - options.control_stretch})
         row.control_changes.push_back(tempo_change(factor, false));
@@ -362,6 +366,11 @@ void register_eval(CLI::App& app) {
   command->add_option("--stretch", options->stretch, "tempo change for the tempo-following test (0.1 = +-10%; 0: none)")
       ->check(CLI::Range(0.0, 0.5))
       ->capture_default_str();
+  command->add_option("--extra-stretch", options->extra_stretches,
+                      "more tempo changes for the same test, counted apart from --stretch's (0.08 0.12: also +-8% and +-12%): "
+                      "the peak rule is decided by near-equal peaks, so what a dance reaches at the changes beside the test's "
+                      "shows whether its count there is its own or the draw of that one change")
+      ->check(CLI::Range(0.001, 0.5));
   command->add_option("--control-stretch", options->control_stretch,
                       "tempo change of the test's control, too small to matter (0.01 = +-1%; 0: none): a miss there is the "
                       "measurement's, not the dance's")

@@ -1,5 +1,6 @@
-// The tempo-following tables of `groovenet eval`: the test at +-10%, its control at +-1% and the
-// control of the song heard later are counted by the same rules (the peak rule and the whole
+// The tempo-following tables of `groovenet eval`: the test at +-10%, the same at more changes
+// (--extra-stretch, each change counted on its own), its control at +-1% and the control of the
+// song heard later are counted by the same rules (the peak rule and the whole
 // autocorrelation), each in its own table, and the JSON report keeps every set of changes, with
 // the unchanged dance time-scaled by each factor (the positive control) counted beside them.
 #include "evaluation_report.hpp"
@@ -367,5 +368,69 @@ TEST_CASE("songs given with --song are counted apart from the data's unheard son
   REQUIRE(j["songs"].size() == 3);
   CHECK(j["songs"][0]["given"].get<bool>() == false);
   CHECK(j["songs"][2]["given"].get<bool>() == true);
+  fs::remove_all(folder);
+}
+
+namespace {
+// More tempo changes, ±8% and ±12%: A follows both ways at ±8% and misses at 0.88 (its peak
+// jumps to the bar); B follows at 1.08 only, and at ±12% both ways. So A and B follow 3 of 4 at
+// each change.
+EvaluationReport report_with_extra_changes() {
+  EvaluationReport report = report_with_control(0.01);
+  report.extra_stretches = {0.08, 0.12};
+  report.songs[0].extra_changes = {change(1.08, 1.0 / 1.08, 1.08, 1.0 / 1.08), change(0.92, 1.0 / 0.92, 0.92, 1.0 / 0.92),
+                                   change(1.12, 1.0 / 1.12, 1.12, 1.0 / 1.12), change(0.88, 2.0 / 0.88, 0.885, 1.0 / 0.88)};
+  report.songs[1].extra_changes = {change(1.08, 2.0 / 1.08, 1.08, 2.0 / 1.08), change(0.92, 1.0, 0.95, 2.0 / 0.92),
+                                   change(1.12, 2.0 / 1.12, 1.12, 2.0 / 1.12), change(0.88, 2.0 / 0.88, 0.88, 2.0 / 0.88)};
+  return report;
+}
+}  // namespace
+
+TEST_CASE("more tempo changes are counted apart from the test's, each change on its own") {
+  const EvaluationReport report = report_with_extra_changes();
+  const TempoFollowing all = tempo_following(report, TempoTest::extra);
+  CHECK(all.changes == 8);
+  CHECK(all.peak_rule == 6);
+  CHECK(all.whole_autocorrelation == 7);  // B's 0.95 at 0.92 is 3.3% off
+  CHECK(all.exact_peak_rule == 8);
+  const TempoFollowing at8 = tempo_following(report, TempoTest::extra, SongSet::all, 0.08);
+  CHECK(at8.changes == 4);
+  CHECK(at8.peak_rule == 3);  // B's 1.0 s at 0.92 is the beat, not the 2.17-s bar
+  const TempoFollowing at12 = tempo_following(report, TempoTest::extra, SongSet::all, 0.12);
+  CHECK(at12.changes == 4);
+  CHECK(at12.peak_rule == 3);  // A's 2.27 s at 0.88
+  CHECK(tempo_following(report, TempoTest::extra, SongSet::all, 0.1).changes == 0);
+  // The test's own count is not changed by them.
+  CHECK(tempo_following(report).changes == 4);
+  CHECK(tempo_following(report).peak_rule == 2);
+
+  const std::string md = evaluation_summary_markdown(report);
+  CHECK(md.find("tempo changes of ±10% and, counted apart, ±8% and ±12% (control ±1%) by Rubber Band's finer engine") != std::string::npos);
+  const std::size_t table = md.find("### Tempo following at more tempo changes, counted apart from the ±10% test");
+  REQUIRE(table != std::string::npos);
+  CHECK(md.find("; ±8%: peak rule 3 of 4; ±12%: peak rule 3 of 4; all of them: peak rule 6 of 8, whole autocorrelation 7 of 8", table) !=
+        std::string::npos);
+  // After the test's table, before the control's.
+  CHECK(md.find("### Tempo following when the song is played faster or slower") < table);
+  CHECK(md.find("### Control of that test") > table);
+  CHECK(md.find("| A | 0.88 | 0.500 | 0.568 | 1.000 | 2.273 | 1.136 | no | 0.885 (0.90) | yes | no | 1.136 | yes |", table) != std::string::npos);
+  // Three changes are listed with commas; none, and there is no table.
+  EvaluationReport three = report_with_extra_changes();
+  three.extra_stretches = {0.05, 0.08, 0.12};
+  CHECK(evaluation_summary_markdown(three).find("counted apart, ±5%, ±8% and ±12% (control") != std::string::npos);
+  const std::string without = evaluation_summary_markdown(report_with_control(0.01));
+  CHECK(without.find("more tempo changes") == std::string::npos);
+  CHECK(without.find("counted apart") == std::string::npos);
+
+  char pattern[] = "/tmp/groovenet-eval-extra-XXXXXX";
+  REQUIRE(mkdtemp(pattern) != nullptr);
+  const fs::path folder(pattern);
+  write_evaluation_report(folder.string(), report);
+  const nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  REQUIRE(j["extra_stretches"].size() == 2);
+  CHECK(j["extra_stretches"][1].get<double>() == doctest::Approx(0.12));
+  REQUIRE(j["songs"][1]["extra_tempo_changes"].size() == 4);
+  CHECK(j["songs"][1]["extra_tempo_changes"][1]["motion_period_s"].get<double>() == doctest::Approx(1.0));
+  CHECK(j["songs"][1]["tempo_changes"].size() == 2);
   fs::remove_all(folder);
 }
