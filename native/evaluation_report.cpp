@@ -219,7 +219,8 @@ std::vector<Table> tables(const EvaluationReport& report) {
       std::string out;
       for (const double stretch : report.extra_stretches) {
         const TempoFollowing c = tempo_following(report, TempoTest::extra, set, stretch);
-        out += "; ±" + percent(stretch) + "%: peak rule " + std::to_string(c.peak_rule) + " of " + std::to_string(c.changes);
+        out += std::string(out.empty() ? "" : ", ") + "at ±" + percent(stretch) + "%: peak rule " + std::to_string(c.peak_rule) + " of " +
+               std::to_string(c.changes);
       }
       return out;
     };
@@ -227,8 +228,8 @@ std::vector<Table> tables(const EvaluationReport& report) {
                         (report.stretch > 0 ? " from the ±" + percent(report.stretch) + "% test" : std::string()) +
                         " (the same rules; on these songs near-equal peaks decide the peak rule, so one change's count can be "
                         "its draw, and what holds at the changes beside it too is the dance's)" +
-                        (given ? "; the data's unheard songs" + each(SongSet::data) + "; the songs given with --song" + each(SongSet::given)
-                               : each(SongSet::all)) +
+                        (given ? ": the data's unheard songs " + each(SongSet::data) + "; the songs given with --song " + each(SongSet::given)
+                               : ": " + each(SongSet::all)) +
                         "; all of them";
     tempo_table(title, TempoTest::extra);
   }

@@ -408,12 +408,18 @@ TEST_CASE("more tempo changes are counted apart from the test's, each change on 
   CHECK(md.find("tempo changes of ±10% and, counted apart, ±8% and ±12% (control ±1%) by Rubber Band's finer engine") != std::string::npos);
   const std::size_t table = md.find("### Tempo following at more tempo changes, counted apart from the ±10% test");
   REQUIRE(table != std::string::npos);
-  CHECK(md.find("; ±8%: peak rule 3 of 4; ±12%: peak rule 3 of 4; all of them: peak rule 6 of 8, whole autocorrelation 7 of 8", table) !=
-        std::string::npos);
+  CHECK(md.find("the dance's): at ±8%: peak rule 3 of 4, at ±12%: peak rule 3 of 4; all of them: peak rule 6 of 8, whole autocorrelation 7 of 8",
+                table) != std::string::npos);
   // After the test's table, before the control's.
   CHECK(md.find("### Tempo following when the song is played faster or slower") < table);
   CHECK(md.find("### Control of that test") > table);
   CHECK(md.find("| A | 0.88 | 0.500 | 0.568 | 1.000 | 2.273 | 1.136 | no | 0.885 (0.90) | yes | no | 1.136 | yes |", table) != std::string::npos);
+  // With songs given, each change is counted on the data's songs and on the given ones apart.
+  EvaluationReport with_given = report_with_extra_changes();
+  with_given.songs[1].given = true;
+  CHECK(evaluation_summary_markdown(with_given)
+            .find("the dance's): the data's unheard songs at ±8%: peak rule 2 of 2, at ±12%: peak rule 1 of 2; the songs given with --song "
+                  "at ±8%: peak rule 1 of 2, at ±12%: peak rule 2 of 2; all of them: peak rule 6 of 8") != std::string::npos);
   // Three changes are listed with commas; none, and there is no table.
   EvaluationReport three = report_with_extra_changes();
   three.extra_stretches = {0.05, 0.08, 0.12};
