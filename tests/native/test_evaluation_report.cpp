@@ -4,6 +4,7 @@
 // autocorrelation), each in its own table, and the JSON report keeps every set of changes, with
 // the unchanged dance time-scaled by each factor (the positive control) counted beside them.
 #include "evaluation_report.hpp"
+#include "temporary_folder.hpp"
 #include "text_files.hpp"
 
 #include <doctest/doctest.h>
@@ -14,13 +15,15 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
-
 using namespace groovenet;
 using namespace groovenet::cli;
-namespace fs = std::filesystem;
 
 namespace {
+// The report.json that write_evaluation_report wrote into `folder`.
+nlohmann::json report_json(const test::TemporaryFolder& folder) {
+  return nlohmann::json::parse(read_text_file((folder.path / "report.json").string()));
+}
+
 // exact_period_s: the unchanged dance time-scaled by the factor, the test's positive control.
 TempoChange change(double factor, double motion_period_s, double motion_ratio, double exact_period_s) {
   TempoChange c;
@@ -185,11 +188,9 @@ TEST_CASE("the report's first line says when the dance was tempo-locked") {
 }
 
 TEST_CASE("the JSON report keeps the controls' changes beside the test's") {
-  char pattern[] = "/tmp/groovenet-eval-report-XXXXXX";
-  REQUIRE(mkdtemp(pattern) != nullptr);
-  const fs::path folder(pattern);
-  write_evaluation_report(folder.string(), report_with_control(0.01));
-  const nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  const test::TemporaryFolder folder("groovenet-eval-report");
+  write_evaluation_report(folder.path.string(), report_with_control(0.01));
+  const nlohmann::json j = report_json(folder);
   CHECK(j["stretch"].get<double>() == doctest::Approx(0.1));
   CHECK(j["control_stretch"].get<double>() == doctest::Approx(0.01));
   CHECK(j["stretch_engine"].get<std::string>() == "finer");
@@ -206,14 +207,13 @@ TEST_CASE("the JSON report keeps the controls' changes beside the test's") {
   CHECK(a["delay_changes"].empty());
   CHECK(j["delay_control_ms"].get<double>() == 0.0);
 
-  write_evaluation_report(folder.string(), report_with_delay(20));
-  const nlohmann::json k = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  write_evaluation_report(folder.path.string(), report_with_delay(20));
+  const nlohmann::json k = report_json(folder);
   CHECK(k["delay_control_ms"].get<double>() == doctest::Approx(20));
   REQUIRE(k["songs"][1]["delay_changes"].size() == 1);
   CHECK(k["songs"][1]["delay_changes"][0]["factor"].get<double>() == doctest::Approx(1.0));
   CHECK(k["songs"][1]["delay_changes"][0]["motion_period_s"].get<double>() == doctest::Approx(1.0));
   CHECK(k["songs"][1]["delay_changes"][0]["exact_motion_period_s"].is_null());  // no time-scaled dance
-  fs::remove_all(folder);
 }
 
 TEST_CASE("stability is reported only when long runs were made") {
@@ -227,18 +227,15 @@ TEST_CASE("stability is reported only when long runs were made") {
   CHECK(with.find("| A | yes | 0.00% | 2.50 | 0.000 | NO |") != std::string::npos);
   CHECK(with.find("| B | yes | 0.00% | 0.00 | 0.000 | yes |") != std::string::npos);
 
-  char pattern[] = "/tmp/groovenet-eval-stability-XXXXXX";
-  REQUIRE(mkdtemp(pattern) != nullptr);
-  const fs::path folder(pattern);
-  write_evaluation_report(folder.string(), report);
-  nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  const test::TemporaryFolder folder("groovenet-eval-stability");
+  write_evaluation_report(folder.path.string(), report);
+  nlohmann::json j = report_json(folder);
   CHECK(j["songs"][0]["long_run"]["stable"].get<bool>() == false);
   CHECK(j["songs"][0]["long_run"]["longest_freeze_s"].get<double>() == doctest::Approx(2.5));
   report.long_seconds = 0;
-  write_evaluation_report(folder.string(), report);
-  j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  write_evaluation_report(folder.path.string(), report);
+  j = report_json(folder);
   CHECK(j["songs"][0]["long_run"].is_null());
-  fs::remove_all(folder);
 }
 
 TEST_CASE("a changed dance's autocorrelation is drawn at its lags times the factor, and kept in the JSON report") {
@@ -271,11 +268,9 @@ TEST_CASE("a changed dance's autocorrelation is drawn at its lags times the fact
 
   EvaluationReport report = report_with_control(0.01);
   report.songs[0].autocorrelations = {a, b};
-  char pattern[] = "/tmp/groovenet-eval-curves-XXXXXX";
-  REQUIRE(mkdtemp(pattern) != nullptr);
-  const fs::path folder(pattern);
-  write_evaluation_report(folder.string(), report);
-  const nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  const test::TemporaryFolder folder("groovenet-eval-curves");
+  write_evaluation_report(folder.path.string(), report);
+  const nlohmann::json j = report_json(folder);
   const nlohmann::json& curves = j["songs"][0]["autocorrelations"];
   REQUIRE(curves.size() == 2);
   CHECK(curves[1]["name"].get<std::string>() == "faster");
@@ -283,7 +278,6 @@ TEST_CASE("a changed dance's autocorrelation is drawn at its lags times the fact
   CHECK(curves[1]["lag_s"][0].get<double>() == doctest::Approx(b.x[0]));
   CHECK(curves[1]["r"][3].get<double>() == doctest::Approx(b.y[3]));
   CHECK(j["songs"][1]["autocorrelations"].empty());
-  fs::remove_all(folder);
 }
 
 TEST_CASE("the tempo table gives each dance's runner-up peak beside the one the rule chose") {
@@ -305,15 +299,12 @@ TEST_CASE("the tempo table gives each dance's runner-up peak beside the one the 
   CHECK(md.find("| 2.000 (0.96) / — |") != std::string::npos);  // A at 0.9: no runner-up recorded
   CHECK(md.find("| — / — |") != std::string::npos);            // B
 
-  char pattern[] = "/tmp/groovenet-eval-runner-up-XXXXXX";
-  REQUIRE(mkdtemp(pattern) != nullptr);
-  const fs::path folder(pattern);
-  write_evaluation_report(folder.string(), report);
-  const nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  const test::TemporaryFolder folder("groovenet-eval-runner-up");
+  write_evaluation_report(folder.path.string(), report);
+  const nlohmann::json j = report_json(folder);
   CHECK(j["songs"][0]["conditions"]["model"]["motion_runner_up_period_s"].get<double>() == doctest::Approx(2.0));
   CHECK(j["songs"][0]["tempo_changes"][0]["motion_runner_up_strength"].get<double>() == doctest::Approx(0.126));
   CHECK(j["songs"][0]["tempo_changes"][0]["motion_period_strength"].get<double>() == doctest::Approx(0.14));
-  fs::remove_all(folder);
 }
 
 TEST_CASE("songs given with --song are counted apart from the data's unheard songs, and with them") {
@@ -360,15 +351,12 @@ TEST_CASE("songs given with --song are counted apart from the data's unheard son
   CHECK(md.find("exactly), peak rule 5 of 6; apart, the data's unheard songs: peak rule 2 of 4, whole autocorrelation 3 of 4; the "
                 "songs given with --song: peak rule 1 of 2, whole autocorrelation 2 of 2\n") != std::string::npos);
 
-  char pattern[] = "/tmp/groovenet-eval-given-XXXXXX";
-  REQUIRE(mkdtemp(pattern) != nullptr);
-  const fs::path folder(pattern);
-  write_evaluation_report(folder.string(), report);
-  const nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  const test::TemporaryFolder folder("groovenet-eval-given");
+  write_evaluation_report(folder.path.string(), report);
+  const nlohmann::json j = report_json(folder);
   REQUIRE(j["songs"].size() == 3);
   CHECK(j["songs"][0]["given"].get<bool>() == false);
   CHECK(j["songs"][2]["given"].get<bool>() == true);
-  fs::remove_all(folder);
 }
 
 namespace {
@@ -428,15 +416,12 @@ TEST_CASE("more tempo changes are counted apart from the test's, each change on 
   CHECK(without.find("more tempo changes") == std::string::npos);
   CHECK(without.find("counted apart") == std::string::npos);
 
-  char pattern[] = "/tmp/groovenet-eval-extra-XXXXXX";
-  REQUIRE(mkdtemp(pattern) != nullptr);
-  const fs::path folder(pattern);
-  write_evaluation_report(folder.string(), report);
-  const nlohmann::json j = nlohmann::json::parse(read_text_file((folder / "report.json").string()));
+  const test::TemporaryFolder folder("groovenet-eval-extra");
+  write_evaluation_report(folder.path.string(), report);
+  const nlohmann::json j = report_json(folder);
   REQUIRE(j["extra_stretches"].size() == 2);
   CHECK(j["extra_stretches"][1].get<double>() == doctest::Approx(0.12));
   REQUIRE(j["songs"][1]["extra_tempo_changes"].size() == 4);
   CHECK(j["songs"][1]["extra_tempo_changes"][1]["motion_period_s"].get<double>() == doctest::Approx(1.0));
   CHECK(j["songs"][1]["tempo_changes"].size() == 2);
-  fs::remove_all(folder);
 }
