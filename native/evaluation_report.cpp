@@ -170,7 +170,8 @@ std::vector<Table> tables(const EvaluationReport& report) {
                        {"real motion, another take's song", std::to_string(c.other_matches) + " / " + std::to_string(c.takes), fixed(c.other_beat_align, 3)}}});
 
   const auto tempo_table = [&](const std::string& title, TempoTest test) {
-    Table tempo{title, {"song", "tempo factor", "music period (s)", "changed", "motion period (s)", "changed", "expected", "follows (peak rule)",
+    Table tempo{title, {"song", "tempo factor", "music period (s)", "changed", "the music follows (peak rule)", "motion period (s)", "changed",
+                        "expected", "follows (peak rule)",
                         "motion tempo ratio (fit r)", "follows (whole autocorrelation)", "the unchanged dance takes the music's period",
                         "the unchanged dance time-scaled: period (s)", "time-scaled: follows (peak rule)",
                         "next peak, unchanged / changed: period (s), height over the chosen's"},
@@ -183,7 +184,8 @@ std::vector<Table> tables(const EvaluationReport& report) {
         const char* scaled_follows = !std::isfinite(c.exact_motion_period_s)                     ? "—"
                                      : follows_tempo(c.exact_motion_period_s, motion, c.factor) ? "yes"
                                                                                                 : "no";
-        tempo.rows.push_back({song.name, fixed(c.factor, 2), fixed(song.music_period_s, 3), fixed(c.music_period_s, 3), fixed(motion, 3),
+        tempo.rows.push_back({song.name, fixed(c.factor, 2), fixed(song.music_period_s, 3), fixed(c.music_period_s, 3),
+                              follows_tempo(c.music_period_s, song.music_period_s, c.factor) ? "yes" : "no", fixed(motion, 3),
                               fixed(c.motion_period.period_s, 3), fixed(motion / c.factor, 3),
                               follows_tempo(c.motion_period.period_s, motion, c.factor) ? "yes" : "no",
                               fixed(c.motion_ratio, 3) + " (" + fixed(c.motion_ratio_fit, 2) + ")",
@@ -200,11 +202,14 @@ std::vector<Table> tables(const EvaluationReport& report) {
     if (test != TempoTest::delay)
       tempo.title += "; the unchanged dance time-scaled by the factor (a dance that follows exactly), peak rule " +
                      std::to_string(counts.exact_peak_rule) + " of " + std::to_string(counts.changes);
+    tempo.title += "; the music's own period (its onset envelope's) by the peak rule " + std::to_string(counts.music_peak_rule) + " of " +
+                   std::to_string(counts.changes);
     if (given) {
       const auto apart = [&](SongSet set) {
         const TempoFollowing c = tempo_following(report, test, set);
         return "peak rule " + std::to_string(c.peak_rule) + " of " + std::to_string(c.changes) + ", whole autocorrelation " +
-               std::to_string(c.whole_autocorrelation) + " of " + std::to_string(c.changes);
+               std::to_string(c.whole_autocorrelation) + " of " + std::to_string(c.changes) + ", the music's own " +
+               std::to_string(c.music_peak_rule) + " of " + std::to_string(c.changes);
       };
       tempo.title += "; apart, the data's unheard songs: " + apart(SongSet::data) + "; the songs given with --song: " + apart(SongSet::given);
     }
@@ -220,7 +225,7 @@ std::vector<Table> tables(const EvaluationReport& report) {
       for (const double stretch : report.extra_stretches) {
         const TempoFollowing c = tempo_following(report, TempoTest::extra, set, stretch);
         out += std::string(out.empty() ? "" : ", ") + "at ±" + percent(stretch) + "%: peak rule " + std::to_string(c.peak_rule) + " of " +
-               std::to_string(c.changes);
+               std::to_string(c.changes) + " (the music's own " + std::to_string(c.music_peak_rule) + ")";
       }
       return out;
     };
@@ -395,6 +400,7 @@ TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test, S
       counts.matched_changes += matched ? 1 : 0;
       counts.matched_peak_rule += matched && follows ? 1 : 0;
       counts.exact_peak_rule += follows_tempo(c.exact_motion_period_s, motion, c.factor) ? 1 : 0;
+      counts.music_peak_rule += follows_tempo(c.music_period_s, song.music_period_s, c.factor) ? 1 : 0;
     }
   }
   return counts;

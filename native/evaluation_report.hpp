@@ -130,6 +130,11 @@ struct TempoFollowing {
   int changes = 0, peak_rule = 0, whole_autocorrelation = 0;
   int matched_changes = 0, matched_peak_rule = 0;
   int exact_peak_rule = 0;  // of the dance that follows exactly (TempoChange::exact_motion_period_s); 0 for the delay
+  // The music's own dominant period (its onset envelope's, TempoChange::music_period_s) by the
+  // same rule: the test's calibration on the music. Its onset envelope has near-equal peaks at
+  // the beat and the bar too, so where even its period jumps to another of them, a dance that
+  // took the music's periodicity would jump with it.
+  int music_peak_rule = 0;
 };
 // Which of the report's tempo tests: the change (SongReport::tempo_changes), its control at
 // +-1% (control_changes), the song heard later (delay_changes) or the more changes

@@ -25,11 +25,12 @@ nlohmann::json report_json(const test::TemporaryFolder& folder) {
 }
 
 // exact_period_s: the unchanged dance time-scaled by the factor, the test's positive control.
-TempoChange change(double factor, double motion_period_s, double motion_ratio, double exact_period_s) {
+// The music's period (0.5 s unchanged) follows unless music_period_s is given.
+TempoChange change(double factor, double motion_period_s, double motion_ratio, double exact_period_s, double music_period_s = 0) {
   TempoChange c;
   c.exact_motion_period_s = exact_period_s;
   c.factor = factor;
-  c.music_period_s = 0.5 / factor;
+  c.music_period_s = music_period_s > 0 ? music_period_s : 0.5 / factor;
   c.motion_period.period_s = motion_period_s;
   c.motion_ratio = motion_ratio;
   c.motion_ratio_fit = 0.9;
@@ -49,7 +50,8 @@ SongReport song(const std::string& name, double motion_period_s, bool takes_musi
 // follows at 1.1 by both rules; at 0.9 its peak jumps to the bar (2.2 s) while its whole
 // autocorrelation follows; B follows at 1.1 and misses at 0.9 by both. The control: A's peak
 // jumps at 0.99 (0.5 s), the rest follow. The unchanged dances time-scaled follow, except A's at
-// 0.9, whose peak jumps to the bar as well.
+// 0.9, whose peak jumps to the bar as well. The music's own period follows everywhere but in B's
+// song at 0.9, where its onset envelope's peak jumps to the bar (1.111 s against 0.556).
 EvaluationReport report_with_control(double control_stretch) {
   EvaluationReport report;
   report.model = "m.gnm";
@@ -60,7 +62,7 @@ EvaluationReport report_with_control(double control_stretch) {
   a.tempo_changes = {change(1.1, 1.0 / 1.1, 1.1, 1.0 / 1.1), change(0.9, 2.2, 0.905, 2.2)};
   a.control_changes = {change(1.01, 0.99, 1.01, 1.0 / 1.01), change(0.99, 0.5, 0.99, 1.0 / 0.99)};
   SongReport b = song("B", 2.0, true);
-  b.tempo_changes = {change(1.1, 1.83, 1.09, 2.0 / 1.1), change(0.9, 2.0, 1.0, 2.0 / 0.9)};
+  b.tempo_changes = {change(1.1, 1.83, 1.09, 2.0 / 1.1), change(0.9, 2.0, 1.0, 2.0 / 0.9, 1.0 / 0.9)};
   b.control_changes = {change(1.01, 1.985, 1.012, 2.0 / 1.01), change(0.99, 2.01, 0.992, 2.0 / 0.99)};
   report.songs = {a, b};
   return report;
@@ -94,6 +96,7 @@ TEST_CASE("the test and its control are counted apart by both rules") {
   CHECK(test.matched_changes == 2);  // B's
   CHECK(test.matched_peak_rule == 1);
   CHECK(test.exact_peak_rule == 3);  // all but A's at 0.9
+  CHECK(test.music_peak_rule == 3);  // all but B's song at 0.9
   const TempoFollowing control = tempo_following(report, TempoTest::control);
   CHECK(control.changes == 4);
   CHECK(control.peak_rule == 3);
@@ -101,6 +104,7 @@ TEST_CASE("the test and its control are counted apart by both rules") {
   CHECK(control.matched_changes == 2);
   CHECK(control.matched_peak_rule == 2);
   CHECK(control.exact_peak_rule == 4);
+  CHECK(control.music_peak_rule == 4);
 }
 
 TEST_CASE("the report shows the control in its own table, and only when it was run") {
@@ -109,18 +113,21 @@ TEST_CASE("the report shows the control in its own table, and only when it was r
                   "unchanged clip covers.") != std::string::npos);
   CHECK(with.find("within 3% of the factor): peak rule 2 of 4, whole autocorrelation 3 of 4; on the songs whose unchanged dance "
                   "takes the music's period, peak rule 1 of 2; the unchanged dance time-scaled by the factor (a dance that follows "
-                  "exactly), peak rule 3 of 4") != std::string::npos);
+                  "exactly), peak rule 3 of 4; the music's own period (its onset envelope's) by the peak rule 3 of 4\n") != std::string::npos);
   const std::size_t control = with.find("### Control of that test: the same with the song ±1% faster or slower");
   REQUIRE(control != std::string::npos);
   CHECK(with.find("not the dance failing to follow: peak rule 3 of 4, whole autocorrelation 4 of 4; on the songs whose unchanged "
                   "dance takes the music's period, peak rule 2 of 2; the unchanged dance time-scaled by the factor (a dance that "
-                  "follows exactly), peak rule 4 of 4", control) != std::string::npos);
+                  "follows exactly), peak rule 4 of 4; the music's own period (its onset envelope's) by the peak rule 4 of 4\n", control) !=
+        std::string::npos);
   // A's jump at 0.99 is a row of the control's table: expected 1.010 s, found 0.500 s; the
   // unchanged dance time-scaled peaks at 1.010 s and follows.
-  CHECK(with.find("| A | 0.99 | 0.500 | 0.505 | 1.000 | 0.500 | 1.010 | no | 0.990 (0.90) | yes | no | 1.010 | yes |", control) !=
+  CHECK(with.find("| A | 0.99 | 0.500 | 0.505 | yes | 1.000 | 0.500 | 1.010 | no | 0.990 (0.90) | yes | no | 1.010 | yes |", control) !=
         std::string::npos);
   // A's time-scaled dance at 0.9 misses with it: a row of the test's table.
-  CHECK(with.find("| A | 0.90 | 0.500 | 0.556 | 1.000 | 2.200 | 1.111 | no | 0.905 (0.90) | yes | no | 2.200 | no |") < control);
+  CHECK(with.find("| A | 0.90 | 0.500 | 0.556 | yes | 1.000 | 2.200 | 1.111 | no | 0.905 (0.90) | yes | no | 2.200 | no |") < control);
+  // B's song at 0.9: the music's own period jumps to the bar, and the row says so.
+  CHECK(with.find("| B | 0.90 | 0.500 | 1.111 | no | 2.000 | 2.000 | 2.222 | no |") < control);
 
   // A change finer than a whole percent is named to a tenth.
   CHECK(evaluation_summary_markdown(report_with_control(0.005)).find("tempo changes of ±10% (control ±0.5%) by Rubber Band's") != std::string::npos);
@@ -167,9 +174,10 @@ TEST_CASE("the song heard later is counted as a third test, with no positive con
   const std::size_t table = md.find("### Second control: the song heard 20 ms later (silence in front)");
   REQUIRE(table != std::string::npos);
   CHECK(md.find("where the descriptor frames fall: peak rule 1 of 2, whole autocorrelation 2 of 2; on the songs whose unchanged dance "
-                "takes the music's period, peak rule 0 of 1\n", table) != std::string::npos);
+                "takes the music's period, peak rule 0 of 1; the music's own period (its onset envelope's) by the peak rule 2 of 2\n",
+                table) != std::string::npos);
   // B's row: expected 2.000 s, found 1.000 s; the time-scaled columns are empty, not a miss.
-  CHECK(md.find("| B | 1.00 | 0.500 | 0.500 | 2.000 | 1.000 | 2.000 | no | 0.990 (0.90) | yes | yes | — | — |", table) != std::string::npos);
+  CHECK(md.find("| B | 1.00 | 0.500 | 0.500 | yes | 2.000 | 1.000 | 2.000 | no | 0.990 (0.90) | yes | yes | — | — |", table) != std::string::npos);
   // A delay finer than a whole millisecond is named to a tenth; without it there is no table.
   CHECK(evaluation_summary_markdown(report_with_delay(2.5)).find("(control ±1%; the song heard 2.5 ms later)") != std::string::npos);
   const std::string without = evaluation_summary_markdown(report_with_delay(0));
@@ -348,8 +356,9 @@ TEST_CASE("songs given with --song are counted apart from the data's unheard son
   CHECK(md.find("| model | 1 | 1 / 1 | 0.400 |", given_summary) != std::string::npos);
   CHECK(md.find("### Summary over the unheard songs\n") == std::string::npos);
   // The test's title gives the counts over all songs, then apart.
-  CHECK(md.find("exactly), peak rule 5 of 6; apart, the data's unheard songs: peak rule 2 of 4, whole autocorrelation 3 of 4; the "
-                "songs given with --song: peak rule 1 of 2, whole autocorrelation 2 of 2\n") != std::string::npos);
+  CHECK(md.find("exactly), peak rule 5 of 6; the music's own period (its onset envelope's) by the peak rule 5 of 6; apart, the data's "
+                "unheard songs: peak rule 2 of 4, whole autocorrelation 3 of 4, the music's own 3 of 4; the songs given with --song: peak "
+                "rule 1 of 2, whole autocorrelation 2 of 2, the music's own 2 of 2\n") != std::string::npos);
 
   const test::TemporaryFolder folder("groovenet-eval-given");
   write_evaluation_report(folder.path.string(), report);
@@ -362,14 +371,15 @@ TEST_CASE("songs given with --song are counted apart from the data's unheard son
 namespace {
 // More tempo changes, ±8% and ±12%: A follows both ways at ±8% and misses at 0.88 (its peak
 // jumps to the bar); B follows at 1.08 only, and at ±12% both ways. So A and B follow 3 of 4 at
-// each change.
+// each change. The music's own period follows everywhere but in B's song at 1.12, where its
+// onset envelope's peak jumps to the half beat.
 EvaluationReport report_with_extra_changes() {
   EvaluationReport report = report_with_control(0.01);
   report.extra_stretches = {0.08, 0.12};
   report.songs[0].extra_changes = {change(1.08, 1.0 / 1.08, 1.08, 1.0 / 1.08), change(0.92, 1.0 / 0.92, 0.92, 1.0 / 0.92),
                                    change(1.12, 1.0 / 1.12, 1.12, 1.0 / 1.12), change(0.88, 2.0 / 0.88, 0.885, 1.0 / 0.88)};
   report.songs[1].extra_changes = {change(1.08, 2.0 / 1.08, 1.08, 2.0 / 1.08), change(0.92, 1.0, 0.95, 2.0 / 0.92),
-                                   change(1.12, 2.0 / 1.12, 1.12, 2.0 / 1.12), change(0.88, 2.0 / 0.88, 0.88, 2.0 / 0.88)};
+                                   change(1.12, 2.0 / 1.12, 1.12, 2.0 / 1.12, 0.25 / 1.12), change(0.88, 2.0 / 0.88, 0.88, 2.0 / 0.88)};
   return report;
 }
 }  // namespace
@@ -381,6 +391,7 @@ TEST_CASE("more tempo changes are counted apart from the test's, each change on 
   CHECK(all.peak_rule == 6);
   CHECK(all.whole_autocorrelation == 7);  // B's 0.95 at 0.92 is 3.3% off
   CHECK(all.exact_peak_rule == 8);
+  CHECK(all.music_peak_rule == 7);
   const TempoFollowing at8 = tempo_following(report, TempoTest::extra, SongSet::all, 0.08);
   CHECK(at8.changes == 4);
   CHECK(at8.peak_rule == 3);  // B's 1.0 s at 0.92 is the beat, not the 2.17-s bar
@@ -396,18 +407,20 @@ TEST_CASE("more tempo changes are counted apart from the test's, each change on 
   CHECK(md.find("tempo changes of ±10% and, counted apart, ±8% and ±12% (control ±1%) by Rubber Band's finer engine") != std::string::npos);
   const std::size_t table = md.find("### Tempo following at more tempo changes, counted apart from the ±10% test");
   REQUIRE(table != std::string::npos);
-  CHECK(md.find("the dance's): at ±8%: peak rule 3 of 4, at ±12%: peak rule 3 of 4; all of them: peak rule 6 of 8, whole autocorrelation 7 of 8",
+  CHECK(md.find("the dance's): at ±8%: peak rule 3 of 4 (the music's own 4), at ±12%: peak rule 3 of 4 (the music's own 3); all of "
+                "them: peak rule 6 of 8, whole autocorrelation 7 of 8",
                 table) != std::string::npos);
   // After the test's table, before the control's.
   CHECK(md.find("### Tempo following when the song is played faster or slower") < table);
   CHECK(md.find("### Control of that test") > table);
-  CHECK(md.find("| A | 0.88 | 0.500 | 0.568 | 1.000 | 2.273 | 1.136 | no | 0.885 (0.90) | yes | no | 1.136 | yes |", table) != std::string::npos);
+  CHECK(md.find("| A | 0.88 | 0.500 | 0.568 | yes | 1.000 | 2.273 | 1.136 | no | 0.885 (0.90) | yes | no | 1.136 | yes |", table) != std::string::npos);
   // With songs given, each change is counted on the data's songs and on the given ones apart.
   EvaluationReport with_given = report_with_extra_changes();
   with_given.songs[1].given = true;
   CHECK(evaluation_summary_markdown(with_given)
-            .find("the dance's): the data's unheard songs at ±8%: peak rule 2 of 2, at ±12%: peak rule 1 of 2; the songs given with --song "
-                  "at ±8%: peak rule 1 of 2, at ±12%: peak rule 2 of 2; all of them: peak rule 6 of 8") != std::string::npos);
+            .find("the dance's): the data's unheard songs at ±8%: peak rule 2 of 2 (the music's own 2), at ±12%: peak rule 1 of 2 (the "
+                  "music's own 2); the songs given with --song at ±8%: peak rule 1 of 2 (the music's own 2), at ±12%: peak rule 2 of 2 (the "
+                  "music's own 1); all of them: peak rule 6 of 8") != std::string::npos);
   // Three changes are listed with commas; none, and there is no table.
   EvaluationReport three = report_with_extra_changes();
   three.extra_stretches = {0.05, 0.08, 0.12};
