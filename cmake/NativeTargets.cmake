@@ -76,3 +76,7 @@ option(GROOVENET_FUZZ "Build the libFuzzer targets (clang, ASan + UBSan)" OFF)
 if(GROOVENET_FUZZ)
   include(FuzzTargets)
 endif()
+
+# What a user gets must not change by accident: `generate` writes the recorded BVH bit for bit.
+add_test(NAME native:golden-bvh COMMAND ${CMAKE_SOURCE_DIR}/scripts/golden-bvh --cli $<TARGET_FILE:groovenet>)
+set_tests_properties(native:golden-bvh PROPERTIES LABELS native)
