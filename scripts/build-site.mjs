@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // Assembles the static site: web/ as it is, the WASM modules and their JS facade under wasm/,
-// Three.js from node_modules under vendor/three/, and the shipped models under models/. The
+// Three.js from node_modules under vendor/three/, and the default model under models/. The
 // result is a folder of static files that any static host can serve.
 // With esbuild (Debian's `esbuild`, which scripts/setup installs) the page's modules, Three.js and
 // the WASM loader are bundled, tree-shaken and minified into main.js, and the worklet with its
@@ -28,11 +28,17 @@ const out = path.resolve(values.out);
 const wasmDir = path.resolve(values['wasm-dir']);
 const three = path.join(root, 'node_modules', 'three', 'build');
 
+const defaultModel = 'tang-beat-timbre.gnm';
+const defaultPath = path.join(root, 'models', defaultModel);
 for (const [what, file] of [['the WASM build', path.join(wasmDir, 'groovenet.mjs')], ['Three.js (npm ci)', path.join(three, 'three.module.js')]]) {
   if (!existsSync(file)) {
     console.error(`build-site: ${file} is missing: run scripts/setup and build ${what} first`);
     process.exit(1);
   }
+}
+if (!existsSync(defaultPath)) {
+  console.error(`build-site: ${defaultPath} is missing: the site ships it as the page's default model`);
+  process.exit(1);
 }
 
 // Build beside the destination, then swap, so a half-built site is never served.
@@ -48,19 +54,11 @@ cpSync(path.join(root, 'wasm', 'groovenet.js'), path.join(staging, 'wasm', 'groo
 mkdirSync(path.join(staging, 'vendor', 'three'), { recursive: true });
 for (const file of ['three.module.js', 'three.core.js']) cpSync(path.join(three, file), path.join(staging, 'vendor', 'three', file));
 cpSync(path.join(root, 'node_modules', 'three', 'LICENSE'), path.join(staging, 'vendor', 'three', 'LICENSE'));
-// models/: every shipped model with its card, and an index the page reads to offer the choice.
-// The page starts with the index's first model: the default (README.md, "The shipped model"),
-// then the others by name.
-const defaultModel = 'tang-beat-timbre.gnm';
+// models/: the default model alone, and the index the page reads its model list from. Cards,
+// reports and the other models stay out of the site; a visitor drops any other .gnm on the page.
 mkdirSync(path.join(staging, 'models'));
-const models = [];
-if (existsSync(path.join(root, 'models'))) {
-  for (const file of readdirSync(path.join(root, 'models')).sort()) {
-    cpSync(path.join(root, 'models', file), path.join(staging, 'models', file), { recursive: true });
-    if (file.endsWith('.gnm')) models.push({ file, name: file.replace(/\.gnm$/, ''), bytes: statSync(path.join(root, 'models', file)).size });
-  }
-}
-models.sort((a, b) => (b.file === defaultModel) - (a.file === defaultModel));
+cpSync(defaultPath, path.join(staging, 'models', defaultModel));
+const models = [{ file: defaultModel, name: defaultModel.replace(/\.gnm$/, ''), bytes: statSync(defaultPath).size }];
 writeFileSync(path.join(staging, 'models', 'index.json'), `${JSON.stringify(models, null, 1)}\n`);
 
 function findEsbuild() {

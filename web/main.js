@@ -67,8 +67,8 @@ stage.onFrame(() => {
   plot.draw();
 });
 
-// The models the page can dance with: those shipped in models/ (fetched when first chosen) and
-// any the visitor dropped (a .gnm file), by the key of their <select> option.
+// The models the page can dance with: the site's default (models/index.json) and any the
+// visitor dropped (a .gnm file), by the key of their <select> option.
 const modelBytes = new Map();
 async function modelBytesFor(key) {
   if (!modelBytes.has(key)) {
@@ -127,8 +127,8 @@ function choosePattern(label) {
 // context's rate (one hour of 8 kHz WAV becomes 635 MB and takes 10 s here), so files longer
 // than MAX_SECONDS are refused, by their header when it tells (WAV), else after decoding, and
 // files over MAX_BYTES before reading them at all.
-export const MAX_SECONDS = 15 * 60;
-export const MAX_BYTES = 150 * 1024 * 1024;
+const MAX_SECONDS = 15 * 60;
+const MAX_BYTES = 150 * 1024 * 1024;
 const MODEL_MAGIC = 'GRVNFCRB';
 
 // Duration in seconds from a PCM WAV header (the first kilobytes of the file), or null.
@@ -159,7 +159,7 @@ function isSilent(buffer) {
 const megabytes = (bytes) => `${(bytes / 1e6).toFixed(bytes < 1e7 ? 1 : 0)} MB`;
 const minutes = (seconds) => `${Math.round(seconds / 60)} min`;
 
-// Timestamps (performance.now(), ms) of the latest drop, for the HUD's budgets and the tests.
+// Timestamps (performance.now(), ms) of the latest drop, for the end-to-end tests' budgets.
 const timeline = { name: null, dropped: null, decoded: null, playing: null, firstStep: null, firstDrawn: null };
 
 // Only the newest drop plays: a slow decode of an earlier file must not start after it.
@@ -290,130 +290,13 @@ $('download-bvh').addEventListener('click', () => {
   }
 });
 
-// A small surface for the end-to-end tests and for people poking at the page in devtools.
-window.grooveNetDebug = {
-  ready: ready.then((grooveNet) => ({ version: grooveNet.version() })),
-  // Resolves true once the service worker holds the site's files (and controls this page).
-  offlineReady: async () => {
-    if (!(await offline)) return false;
-    if (!navigator.serviceWorker.controller) await new Promise((resolve) => navigator.serviceWorker.addEventListener('controllerchange', resolve, { once: true }));
-    return true;
+// The end-to-end harness injects its test hooks (tests/e2e/page-hooks.js) before this module
+// runs, and they ask for the page's parts through this event: nothing of the page is global.
+window.dispatchEvent(new CustomEvent('groovenet:page', {
+  detail: {
+    ready, offline, stage, engine, timeline, DanceLoop,
+    dance: () => dance,
+    trails: () => trails,
+    meter: () => ({ framesReceived, rms: latestRms }),
   },
-  fps: () => stage.fps,
-  pose: () => Array.from(stage.avatar.positions),
-  danceFrames: () => dance?.frames ?? 0,
-  bvh: () => dance.bvh(),
-  model: () => (dance ? { fps: dance.fps, joints: dance.skeleton.names.length, gibbs: dance.gibbs, stepMs: dance.medianStepMs(), syncMs: dance.medianSyncMs(), latency: engine.latencySeconds } : null),
-  state: () => ({ playback: engine.state, source: engine.sourceKind, framesReceived, rms: latestRms, status: statusLine.textContent, error: statusLine.classList.contains('error') }),
-  // Label mode: the pattern names (empty for a music-driven model), the chosen one, choosing one.
-  patterns: () => (dance?.labelMode ? { names: dance.labels, label: dance.label, fed: [...dance.fed] } : { names: [], label: null, fed: [] }),
-  // The joint positions of `frames` steps of the current model for one pattern, from a fresh
-  // Performer with the page's seed: the same label gives the same stream, another label another.
-  async poseStream(label, frames = 25) {
-    const probe = new DanceLoop(await ready, dance.bytes, { gibbs: dance.gibbs });
-    try {
-      probe.setLabel(label);
-      const out = [];
-      for (let t = 0; t < frames; ++t) out.push(...probe.stepOnce(null));
-      return out;
-    } finally {
-      probe.dispose();
-    }
-  },
-  // Drop to first danced frame, in ms since the drop: decoded, playing, first model step, first
-  // frame drawn with a danced pose.
-  timeline: () => {
-    const since = (t) => (t === null || timeline.dropped === null ? null : t - timeline.dropped);
-    return { name: timeline.name, decoded: since(timeline.decoded), playing: since(timeline.playing), firstStep: since(dance?.firstFrameAt ?? null), firstDrawn: since(timeline.firstDrawn) };
-  },
-  wasmMemoryBytes: async () => (await ready).HEAP8.buffer.byteLength,
-  // The audio clock (AudioContext.currentTime, s): on a starved machine it falls behind the wall
-  // clock, and the descriptor frames, hence the dance, with it.
-  audioTime: () => engine.context?.currentTime ?? 0,
-  // Bytes of the decoded song that plays (float32 samples at the context's rate): the browser holds
-  // them outside the JS heap, and they differ from song to song; the page soak sets them apart
-  // from Chromium's resident memory.
-  songBufferBytes: () => {
-    const buffer = engine.source?.source?.buffer;
-    return buffer ? 4 * buffer.length * buffer.numberOfChannels : 0;
-  },
-  // The descriptor worklet's cost per 128-sample block: renders `seconds` of a test signal
-  // offline through it and without it (best of `repeats`), and returns ms per block and the
-  // share of the real-time budget of a block (128 / sampleRate). Medians of `repeats` runs.
-  async measureWorklet({ seconds = 20, repeats = 3 } = {}) {
-    await engine.start();
-    const rate = engine.sampleRate;
-    const length = Math.round(seconds * rate);
-    const render = async (withWorklet) => {
-      const offline = new OfflineAudioContext({ numberOfChannels: 2, length, sampleRate: rate });
-      const buffer = offline.createBuffer(2, length, rate);
-      for (let c = 0; c < 2; ++c) {
-        const data = buffer.getChannelData(c);
-        let noise = 12345 + c;
-        for (let i = 0; i < length; ++i) {
-          noise = (Math.imul(noise, 1103515245) + 12345) >>> 0;
-          const beat = (i / rate) % 0.5 < 0.05 ? 0.5 : 0;
-          data[i] = 0.2 * Math.sin(2 * Math.PI * 220 * i / rate) + beat * (noise / 2 ** 32 - 0.5);
-        }
-      }
-      const source = new AudioBufferSourceNode(offline, { buffer });
-      if (withWorklet) {
-        await offline.audioWorklet.addModule(new URL('audio/descriptor-worklet.js', document.baseURI));
-        const node = new AudioWorkletNode(offline, 'groovenet-descriptors', {
-          numberOfInputs: 1, numberOfOutputs: 1, outputChannelCount: [1],
-          processorOptions: { wasmModule: engine.wasmModule, ...engine.analysis },
-        });
-        let frames = 0;
-        node.port.onmessage = (event) => { if (event.data.type === 'frame') frames += 1; };
-        source.connect(node).connect(offline.destination);
-        source.start();
-        const started = performance.now();
-        await offline.startRendering();
-        return { ms: performance.now() - started, frames };
-      }
-      source.connect(offline.destination);
-      source.start();
-      const started = performance.now();
-      await offline.startRendering();
-      return { ms: performance.now() - started, frames: 0 };
-    };
-    const withIt = [], without = [];
-    for (let r = 0; r < repeats; ++r) { withIt.push(await render(true)); without.push((await render(false)).ms); }
-    const blocks = length / 128;
-    const middle = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
-    const best = middle(withIt.map((x) => x.ms)), baseline = middle(without);
-    const msPerBlock = Math.max(0, best - baseline) / blocks;
-    return { sampleRate: rate, blocks, renderMs: best, baselineMs: baseline, msPerBlock, budgetPercent: 100 * msPerBlock / (1000 * 128 / rate), frames: withIt[0].frames };
-  },
-  setAvatarVisible: (visible) => { stage.avatar.group.visible = visible; trails.group.visible = visible; },
-  // Plays a tone through a fresh descriptor worklet for `seconds`, then stops it. With
-  // fedAfterStop > 0 the tone stays connected that many seconds after the stop message, as when
-  // the message reaches the audio thread before a disconnect does: Chrome then calls process()
-  // again although it returned false. Returns the RMS frames, the 'stopped' messages and any
-  // processor errors.
-  async probeWorklet({ frequency = 440, amplitude = 0.5, seconds = 0.5, fedAfterStop = 0 } = {}) {
-    await engine.start();
-    await engine.context.resume();
-    const frames = [];
-    let stopped = 0;
-    const node = await engine.createDescriptorNode((message) => {
-      if (message.type === 'frame') frames.push(message.values[0]);
-      if (message.type === 'stopped') stopped += 1;
-    });
-    const errors = [];
-    node.onprocessorerror = (event) => errors.push(event.message ?? 'processor error');
-    const gain = new GainNode(engine.context, { gain: amplitude });
-    const tone = new OscillatorNode(engine.context, { frequency });
-    tone.connect(gain).connect(node);
-    tone.start();
-    const wait = (s) => new Promise((resolve) => setTimeout(resolve, s * 1000));
-    await wait(seconds);
-    node.port.postMessage({ type: 'stop' });
-    await wait(fedAfterStop);
-    tone.stop();
-    tone.disconnect();
-    node.disconnect();
-    await wait(0.1);  // the last messages from the audio thread
-    return { frames, stopped, errors, sampleRate: engine.context.sampleRate };
-  },
-};
+}));

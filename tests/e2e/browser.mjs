@@ -37,6 +37,8 @@ export async function launchBrowser() {
 
 export async function openPage(browser, url) {
   const context = await browser.newContext({ viewport: { width: 800, height: 500 } });
+  // The page's test hooks (window.grooveNetDebug): injected here, so the site never ships them.
+  await context.addInitScript({ path: path.join(root, 'tests', 'e2e', 'page-hooks.js') });
   const page = await context.newPage();
   const errors = [];
   // Every request the page, its workers and its service worker make: the privacy tests read it.

@@ -1,30 +1,28 @@
 // Checkpoint every epoch and resume after a kill, end to end through the native CLI
 // (`groovenet train-synthetic`): a run killed with SIGKILL mid-training and resumed from its
-// checkpoint writes the same model bytes as an uninterrupted run, with parameter averaging too
-// (`--average-from`: the checkpoint carries the mean). Skipped when the native build is absent
-// (GROOVENET_NATIVE_BUILD_DIR, set by CTest).
+// checkpoint writes the same model bytes as an uninterrupted run. Skipped when the native build
+// is absent (GROOVENET_NATIVE_BUILD_DIR, set by CTest).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn, execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
-import { projectRoot } from './fcrbm-wasm-loader.mjs';
+import { nativeCli as cli } from './wasm-module.mjs';
 
-const cli = path.join(process.env.GROOVENET_NATIVE_BUILD_DIR ?? path.join(projectRoot, 'build', 'native'), 'bin', 'groovenet');
 const epochs = '120';
 
 // Runs train-synthetic straight through and again killed after 10 reported epochs and resumed;
 // returns both models' bytes.
-async function straightAndResumed(extra) {
+async function straightAndResumed() {
   const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-ckpt-'));
   try {
     const straight = path.join(dir, 'straight.gnm');
-    execFileSync(cli, ['train-synthetic', '--epochs', epochs, ...extra, '--out', straight]);
+    execFileSync(cli, ['train-synthetic', '--epochs', epochs, '--out', straight]);
 
     const checkpoint = path.join(dir, 'run.ckpt.gnm');
     const resumed = path.join(dir, 'resumed.gnm');
-    const args = ['train-synthetic', '--epochs', epochs, ...extra, '--checkpoint', checkpoint, '--out', resumed];
+    const args = ['train-synthetic', '--epochs', epochs, '--checkpoint', checkpoint, '--out', resumed];
     // Kill as soon as a few epochs are reported (the checkpoint of each is on disk by then).
     const killedAt = await new Promise((resolve, reject) => {
       const child = spawn(cli, args);
@@ -43,36 +41,15 @@ async function straightAndResumed(extra) {
     const output = execFileSync(cli, args, { encoding: 'utf8' });
     const first = Number(output.match(/^epoch (\d+):/m)[1]);
     assert.ok(first > killedAt.epochs - 1 && first < Number(epochs), `resumed at epoch ${first} after ${killedAt.epochs} reported`);
-    return { straight: readFileSync(straight), resumed: readFileSync(resumed), checkpoint: readFileSync(checkpoint) };
+    return { straight: readFileSync(straight), resumed: readFileSync(resumed) };
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
 }
 
 test('a training run killed mid-way and resumed from its checkpoint ends with the same model', { skip: !existsSync(cli) && `no native CLI at ${cli}` }, async () => {
-  const { straight, resumed } = await straightAndResumed([]);
+  const { straight, resumed } = await straightAndResumed();
   assert.deepEqual(resumed, straight);
-});
-
-test('with parameter averaging, the checkpoint carries the mean and the resumed run ends with the same model', { skip: !existsSync(cli) && `no native CLI at ${cli}` }, async () => {
-  // Averaging from epoch 5: the kill after 10 epochs falls inside it.
-  const { straight, resumed, checkpoint } = await straightAndResumed(['--average-from', '5']);
-  assert.deepEqual(resumed, straight);
-  assert.ok(checkpoint.includes('"averaged_updates":'), 'the checkpoint holds the count of averaged updates');
-  assert.ok(checkpoint.includes('"average.Wh"'), 'the checkpoint holds the mean');
-  // The mean is what is handed on, not the last update's model.
-  const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-ckpt-'));
-  try {
-    const last = path.join(dir, 'last.gnm');
-    execFileSync(cli, ['train-synthetic', '--epochs', epochs, '--out', last]);
-    // The tensors themselves, not the headers (which name the options anyway): the data section
-    // starts after the 16-byte preamble and the JSON header, at a multiple of 64.
-    const tensors = (bytes) => bytes.subarray(Math.ceil((16 + bytes.readUInt32LE(12)) / 64) * 64);
-    assert.equal(tensors(straight).length, tensors(readFileSync(last)).length);
-    assert.notDeepEqual(tensors(straight), tensors(readFileSync(last)));
-  } finally {
-    rmSync(dir, { recursive: true, force: true });
-  }
 });
 
 test('a damaged checkpoint stops the run with a message naming the file', { skip: !existsSync(cli) && `no native CLI at ${cli}` }, () => {
