@@ -1,8 +1,8 @@
-// Tier 4: a label-mode model ("patterns"). The test makes one from the shipped model
+// Tier 4: a label-mode model ("patterns"). The test makes one from the default model
 // (tests/node/label-model.mjs: same weights, a label matrix added), drops it on the page, and
 // checks that one button per pattern appears with the model's names, that the default names
 // are "pattern 1..n", and that choosing a pattern changes what the Performer is fed and so the
-// pose stream.
+// pose stream; then drops the shipped pattern model, which the site does not carry.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync, writeFileSync } from 'node:fs';
@@ -13,7 +13,7 @@ import { labelModelFrom } from '../node/label-model.mjs';
 import { songSample, writeWav } from './wav.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-const shipped = path.join(root, 'models', 'tang-interim-small.gnm');
+const shipped = path.join(root, 'models', 'tang-beat-timbre.gnm');
 
 let session, page, errors, scratch, named, unnamed, song;
 
@@ -78,9 +78,20 @@ test('a label-mode model without names gets "pattern 1..n"; the shipped model hi
   await page.setInputFiles('#file-input', unnamed);
   await page.waitForFunction(() => window.grooveNetDebug.patterns().names.length === 4, null, { timeout: 10000 });
   assert.deepEqual((await buttons()).map((b) => b.text), ['pattern 1', 'pattern 2', 'pattern 3', 'pattern 4']);
-  await page.selectOption('#model-select', 'tang-interim-small.gnm');
+  await page.selectOption('#model-select', 'tang-beat-timbre.gnm');
   await page.waitForFunction(() => window.grooveNetDebug.patterns().names.length === 0, null, { timeout: 10000 });
   assert.equal(await page.isHidden('#patterns'), true);
+});
+
+// The site ships only the default model: the pattern model reaches the page the way any other
+// .gnm does, dropped by the visitor.
+test('the shipped pattern model, dropped on the page, offers its parts as patterns', async () => {
+  await page.setInputFiles('#file-input', path.join(root, 'models', 'tang-patterns-R_7.gnm'));
+  await page.waitForFunction(() => window.grooveNetDebug.patterns().names.length === 3, null, { timeout: 20000 });
+  assert.match((await debug('state')).status, /Dancing with your model tang-patterns-R_7\.gnm: 3 patterns/);
+  assert.deepEqual((await buttons()).map((b) => b.text), ['part 1 (0:00-0:34)', 'part 2 (0:34-1:35)', 'part 3 (1:35-1:50)']);
+  assert.deepEqual(await page.$$eval('#model-select option', (list) => list.map((o) => o.value)),
+    ['tang-beat-timbre.gnm', 'dropped:ballroom-patterns.gnm', 'dropped:four-patterns.gnm', 'dropped:tang-patterns-R_7.gnm']);
 });
 
 test('a damaged model file gets a message naming it, and the page goes on working', async () => {

@@ -1,9 +1,7 @@
-// Tier 3: every model in models/ is one the page can offer: a card beside it, and it dances
-// through the page's Performer (the WASM core) with finite, moving poses. The tempo-warped one
-// carries its warp and clock settings and its descriptors' oversampling in its header, so the page
-// dances it as `eval` measured it; the timbre one (the default), trained without 40 descriptors,
-// does not hear them in the page either, and carries the motion gains and smoothing it was
-// measured with.
+// Tier 3: the models in models/ are the two the project ships, each with its card, and each
+// dances through the page's Performer (the WASM core) with finite, moving poses. The default
+// (timbre) one carries the motion gains and smoothing it was measured with, and does not hear
+// the descriptors it was trained without.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
@@ -15,8 +13,8 @@ const gn = await loadGrooveNet();
 const models = path.join(projectRoot, 'models');
 const shipped = readdirSync(models).filter((file) => file.endsWith('.gnm')).sort();
 
-// Ten seconds of a steady beat: every descriptor swells on each 0.5-s beat, so the beat clock
-// has onsets to follow and the normaliser sees values around the training range's middle.
+// Ten seconds of a steady beat (every descriptor swells on each 0.5-s beat, so the beat clock
+// has onsets to follow), or of the first pattern for a pattern model.
 function danceTenSeconds(performer) {
   const frames = 10 * performer.fps, joints = performer.positionsView().length / 3;
   const first = [], last = [];
@@ -41,8 +39,8 @@ function danceTenSeconds(performer) {
   return { finite, travelled };
 }
 
-test('every shipped model has its card and dances in the page\'s Performer', () => {
-  for (const name of ['tang-beat-clock.gnm', 'tang-beat-timbre.gnm', 'tang-beat-warp.gnm']) assert.ok(shipped.includes(name), shipped.join(', '));
+test('the shipped models have their cards and dance in the page\'s Performer', () => {
+  assert.deepEqual(shipped, ['tang-beat-timbre.gnm', 'tang-patterns-R_7.gnm']);
   for (const file of shipped) {
     const card = path.join(models, file.replace(/\.gnm$/, '.md'));
     assert.ok(existsSync(card), `${file} has no model card (${path.basename(card)})`);
@@ -56,21 +54,6 @@ test('every shipped model has its card and dances in the page\'s Performer', () 
   }
 });
 
-test('the tempo-warped model\'s header holds the settings it was measured with', () => {
-  const { header } = readModelHeader(new Uint8Array(readFileSync(path.join(models, 'tang-beat-warp.gnm'))));
-  const { tempo_warp: warp, beat_clock: clock } = header.provenance;
-  assert.equal(warp.reference_period_s, 0.55);
-  assert.equal(warp.context_between_frames, true);
-  assert.equal(warp.cubic_display, true);
-  assert.equal(clock.octave_floor_seconds, 0.389);
-  assert.equal(clock.period_memory_seconds, 1000000);
-  // Trained on descriptors analysed four windows per hop (models/tang-beat-warp.md, "The hop
-  // grid"): the page's Performer hands that to the worklet's extractor.
-  assert.equal(header.provenance.descriptor_oversampling, 4);
-  using(new gn.Performer(new Uint8Array(readFileSync(path.join(models, 'tang-beat-warp.gnm'))), 5, 1), (performer) =>
-    assert.equal(performer.oversampling, 4));
-});
-
 test('the default (timbre) model\'s header holds the gains and smoothing it was measured with', () => {
   const { header } = readModelHeader(new Uint8Array(readFileSync(path.join(models, 'tang-beat-timbre.gnm'))));
   const p = header.provenance;
@@ -80,7 +63,7 @@ test('the default (timbre) model\'s header holds the gains and smoothing it was 
   assert.equal(gains.length, header.dims.visible);
   assert.ok(gains.every((g) => g >= 1.9 && g <= 2.5), gains.join(', '));
   assert.equal(p.motion_gain_fit.max_gain, 2.5);
-  // The fit's own figures on the training songs, by which the smoothing was chosen (models/tang-beat-timbre.md).
+  // The fit's own figures on the training songs, by which the smoothing was chosen.
   const fit = p.motion_gain_fit;
   assert.equal(fit.max_jerk_ratio, 1.25);
   assert.ok(fit.with_gain.mean_jerk_m_per_s3 / fit.real.mean_jerk_m_per_s3 <= 1.25);
