@@ -68,6 +68,7 @@ test('the Performer dances a song as `groovenet generate` does, frame for frame'
       });
     }
     assert.ok(moved > 1, 'the native dance does not move');
+    console.log(`# native/WASM: largest difference ${worst.toExponential(2)} of a channel's range over ${wasm.frames.length} frames`);
     assert.ok(worst < 1e-3, `largest native/WASM difference ${worst} of a channel's range (${worstAt})`);
   } finally {
     rmSync(dir, { recursive: true, force: true });
@@ -92,6 +93,7 @@ test('damaged model bytes and wrong calls throw JS Errors with the core\'s messa
   assert.throws(() => new gn.Performer(modelBytes, -1, 1), /gibbs_iterations must be >= 0/);
   using(new gn.Performer(modelBytes, 3, 1), (performer) => {
     assert.throws(() => performer.bvh(), { message: 'no dance recorded yet: play a song first' });
-    assert.throws(() => performer.stepLabel(0), /not labels|no labels|driven by/);
+    // A music model has no pattern labels to step by.
+    assert.throws(() => performer.stepLabel(0), /label 0 is not one of the model's 0/);
   });
 });
