@@ -123,10 +123,8 @@ function choosePattern(label) {
   for (const button of $('patterns').querySelectorAll('button')) button.setAttribute('aria-pressed', String(Number(button.dataset.label) === label));
 }
 
-// Limits on what the page decodes: WebAudio decodes a whole file into float samples at the
-// context's rate (one hour of 8 kHz WAV becomes 635 MB and takes 10 s here), so files longer
-// than MAX_SECONDS are refused, by their header when it tells (WAV), else after decoding, and
-// files over MAX_BYTES before reading them at all.
+// WebAudio decodes a whole file into float samples, so long files cost a lot of memory: they are
+// refused by size before reading, by a WAV header's duration before decoding, else after it.
 const MAX_SECONDS = 15 * 60;
 const MAX_BYTES = 150 * 1024 * 1024;
 const MODEL_MAGIC = 'GRVNFCRB';

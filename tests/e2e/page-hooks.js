@@ -93,7 +93,13 @@ window.addEventListener('groovenet:page', ({ detail: page }) => {
           source.start();
           const started = performance.now();
           await offline.startRendering();
-          return { ms: performance.now() - started, frames };
+          const ms = performance.now() - started;
+          // The render can end before the audio thread's last messages arrive: count them all.
+          for (let seen = -1; seen !== frames;) {
+            seen = frames;
+            await new Promise((resolve) => setTimeout(resolve, 100));
+          }
+          return { ms, frames };
         }
         source.connect(offline.destination);
         source.start();
