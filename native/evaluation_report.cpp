@@ -32,6 +32,10 @@ std::string runner_up(const metrics::Periodicity& p) {
   return fixed(p.runner_up_period_s, 3) + " (" + fixed(p.runner_up_strength / p.strength, 2) + ")";
 }
 
+std::string yes_no(bool value) { return value ? "yes" : "no"; }
+// A verdict that may not have been made: "—", not a "no".
+std::string yes_no(std::optional<bool> value) { return value ? yes_no(*value) : "—"; }
+
 // Whole numbers as they are (10), others to a tenth (0.5).
 std::string whole_or_tenth(double value) { return fixed(value, std::abs(value - std::round(value)) < 1e-9 ? 0 : 1); }
 // A tempo change in percent.
@@ -78,7 +82,7 @@ std::string html(const Table& table) {
 
 double ratio(double value, double reference) { return reference > 0 ? value / reference : NAN; }
 
-const std::vector<TempoChange>& changes_of(const SongReport& song, TempoTest test) {
+const std::vector<metrics::TempoChange>& changes_of(const SongReport& song, TempoTest test) {
   switch (test) {
     case TempoTest::control: return song.control_changes;
     case TempoTest::delay: return song.delay_changes;
@@ -87,9 +91,6 @@ const std::vector<TempoChange>& changes_of(const SongReport& song, TempoTest tes
   }
   return song.tempo_changes;
 }
-
-// A change of `stretch` (1 + stretch or 1 - stretch), up to the rounding of the factor.
-bool of_stretch(const TempoChange& change, double stretch) { return std::abs(std::abs(change.factor - 1.0) - stretch) < 1e-9; }
 
 bool in_set(const SongReport& song, SongSet set) {
   switch (set) {
@@ -152,7 +153,7 @@ std::vector<Table> tables(const EvaluationReport& report) {
                               fixed(skating / songs, 3), fixed(ratio(skating / songs, report.real_foot_skating), 2), fixed(jerk / songs, 1),
                               fixed(ratio(jerk / songs, report.real_jerk), 2)});
     }
-    summary.rows.push_back({"real data, all 38 takes (reference)", "—", "—", "—", fixed(report.real_foot_skating, 3), "1.00",
+    summary.rows.push_back({"real data, all " + std::to_string(report.calibration.takes) + " takes (reference)", "—", "—", "—", fixed(report.real_foot_skating, 3), "1.00",
                             fixed(report.real_jerk, 1), "1.00"});
     out.push_back(summary);
   };
@@ -179,34 +180,29 @@ std::vector<Table> tables(const EvaluationReport& report) {
     for (const SongReport& song : report.songs) {
       const metrics::ClipMetrics& model = song.conditions.at("model");
       const double motion = model.motion_period.period_s;
-      for (const TempoChange& c : changes_of(song, test)) {
-        // The delay has no time-scaled dance to compare with (NaN): "—", not a "no".
-        const char* scaled_follows = !std::isfinite(c.exact_motion_period_s)                     ? "—"
-                                     : follows_tempo(c.exact_motion_period_s, motion, c.factor) ? "yes"
-                                                                                                : "no";
+      for (const metrics::TempoChange& c : changes_of(song, test)) {
         tempo.rows.push_back({song.name, fixed(c.factor, 2), fixed(song.music_period_s, 3), fixed(c.music_period_s, 3),
-                              follows_tempo(c.music_period_s, song.music_period_s, c.factor) ? "yes" : "no", fixed(motion, 3),
-                              fixed(c.motion_period.period_s, 3), fixed(motion / c.factor, 3),
-                              follows_tempo(c.motion_period.period_s, motion, c.factor) ? "yes" : "no",
+                              yes_no(c.verdict.music_follows), fixed(motion, 3), fixed(c.motion_period.period_s, 3),
+                              fixed(motion / c.factor, 3), yes_no(c.verdict.peak_rule),
                               fixed(c.motion_ratio, 3) + " (" + fixed(c.motion_ratio_fit, 2) + ")",
-                              ratio_follows_tempo(c.motion_ratio, c.factor) ? "yes" : "no", model.tempo_match ? "yes" : "no",
-                              fixed(c.exact_motion_period_s, 3), scaled_follows,
+                              yes_no(c.verdict.whole_autocorrelation), yes_no(model.tempo_match), fixed(c.exact_motion_period_s, 3),
+                              yes_no(c.verdict.time_scaled),
                               runner_up(model.motion_period) + " / " + runner_up(c.motion_period)});
       }
     }
-    const TempoFollowing counts = tempo_following(report, test);
+    const metrics::TempoFollowing counts = tempo_following(report, test);
     tempo.title += ": peak rule " + std::to_string(counts.peak_rule) + " of " + std::to_string(counts.changes) + ", whole autocorrelation " +
                    std::to_string(counts.whole_autocorrelation) + " of " + std::to_string(counts.changes) +
                    "; on the songs whose unchanged dance takes the music's period, peak rule " + std::to_string(counts.matched_peak_rule) +
                    " of " + std::to_string(counts.matched_changes);
     if (test != TempoTest::delay)
       tempo.title += "; the unchanged dance time-scaled by the factor (a dance that follows exactly), peak rule " +
-                     std::to_string(counts.exact_peak_rule) + " of " + std::to_string(counts.changes);
+                     std::to_string(counts.time_scaled_peak_rule) + " of " + std::to_string(counts.changes);
     tempo.title += "; the music's own period (its onset envelope's) by the peak rule " + std::to_string(counts.music_peak_rule) + " of " +
                    std::to_string(counts.changes);
     if (given) {
       const auto apart = [&](SongSet set) {
-        const TempoFollowing c = tempo_following(report, test, set);
+        const metrics::TempoFollowing c = tempo_following(report, test, set);
         return "peak rule " + std::to_string(c.peak_rule) + " of " + std::to_string(c.changes) + ", whole autocorrelation " +
                std::to_string(c.whole_autocorrelation) + " of " + std::to_string(c.changes) + ", the music's own " +
                std::to_string(c.music_peak_rule) + " of " + std::to_string(c.changes);
@@ -223,7 +219,7 @@ std::vector<Table> tables(const EvaluationReport& report) {
     const auto each = [&](SongSet set) {
       std::string out;
       for (const double stretch : report.extra_stretches) {
-        const TempoFollowing c = tempo_following(report, TempoTest::extra, set, stretch);
+        const metrics::TempoFollowing c = tempo_following(report, TempoTest::extra, set, stretch);
         out += std::string(out.empty() ? "" : ", ") + "at ±" + percent(stretch) + "%: peak rule " + std::to_string(c.peak_rule) + " of " +
                std::to_string(c.changes) + " (the music's own " + std::to_string(c.music_peak_rule) + ")";
       }
@@ -256,24 +252,20 @@ std::vector<Table> tables(const EvaluationReport& report) {
               {}};
   int clock_matches = 0, clock_rows = 0, clock_follows = 0, clock_changes = 0;
   for (const SongReport& song : report.songs) {
-    if (song.clock_period_s <= 0) continue;
-    auto add = [&](double factor, double music, double clock_period, double motion) {
-      const bool ok = metrics::period_matches(clock_period, music);
-      clock_matches += ok ? 1 : 0;
+    if (!song.clock_matches_music) continue;
+    const auto add = [&](double factor, double music, double clock_period, bool matches, std::optional<bool> follows, double motion) {
+      clock_matches += matches ? 1 : 0;
       ++clock_rows;
-      // The clock's own following, by the rule the motion is held to: where the clock slips an
-      // octave, a dance that follows the clock cannot follow the song.
-      std::string follows = "—";
-      if (factor != 1.0) {
-        const bool kept = follows_tempo(clock_period, song.clock_period_s, factor);
-        clock_follows += kept ? 1 : 0;
+      if (follows) {
+        clock_follows += *follows ? 1 : 0;
         ++clock_changes;
-        follows = kept ? "yes" : "no";
       }
-      clock.rows.push_back({song.name, fixed(factor, 2), fixed(music, 3), fixed(clock_period, 3), ok ? "yes" : "no", follows, fixed(motion, 3)});
+      clock.rows.push_back({song.name, fixed(factor, 2), fixed(music, 3), fixed(clock_period, 3), yes_no(matches), yes_no(follows), fixed(motion, 3)});
     };
-    add(1.0, song.music_period_s, song.clock_period_s, song.conditions.at("model").motion_period.period_s);
-    for (const TempoChange& c : song.tempo_changes) add(c.factor, c.music_period_s, c.clock_period_s, c.motion_period.period_s);
+    add(1.0, song.music_period_s, song.clock_period_s, *song.clock_matches_music, std::nullopt, song.conditions.at("model").motion_period.period_s);
+    for (const metrics::TempoChange& c : song.tempo_changes)
+      add(c.factor, c.music_period_s, c.clock_period_s, c.verdict.clock_matches_music.value_or(false), c.verdict.clock_follows,
+          c.motion_period.period_s);
   }
   if (clock_rows) {
     clock.title += ": " + std::to_string(clock_matches) + " of " + std::to_string(clock_rows);
@@ -334,13 +326,9 @@ std::string header(const EvaluationReport& report) {
                     (report.motion_gain.per_dimension.empty() ? std::string() : " times gains fitted per dimension") + " about a " +
                     fixed(report.motion_gain.mean_seconds, 1) + "-s mean"
               : std::string()) +
-         (report.foot_cleanup.contact_height > 0
-              ? ", foot-contact clean-up below " + fixed(100 * report.foot_cleanup.contact_height, 1) + " cm" +
-                    (report.foot_cleanup.turns == dance::TurnHold::always     ? " holding turns"
-                     : report.foot_cleanup.turns == dance::TurnHold::two_feet ? " holding turns on two feet"
-                                                                              : "")
-              : std::string()) +
-         (report.tempo_lock ? ", tempo lock (the dance retimed onto the beat clock)" : "") + "; clips of up to " +
+         (report.foot_contact_height_m > 0 ? ", foot-contact clean-up below " + fixed(100 * report.foot_contact_height_m, 1) + " cm"
+                                           : std::string()) +
+         "; clips of up to " +
          fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + percent(report.stretch) + "%" +
          (report.extra_stretches.empty() ? std::string() : " and, counted apart, " + plus_minus_percents(report.extra_stretches)) +
          controls(report) +
@@ -350,58 +338,20 @@ std::string header(const EvaluationReport& report) {
 }
 }  // namespace
 
-ChartSeries autocorrelation_series(const std::string& name, const std::vector<double>& signal, double rate, double lag_scale) {
-  if (!(rate > 0) || !(lag_scale > 0)) throw Error("autocorrelation plot: the rate and the lag scale must be positive");
-  const std::vector<double> r = metrics::autocorrelation(signal, std::size_t(metrics::kMaxPeriodS * rate / lag_scale) + 1);
-  ChartSeries series{name, {}, {}};
-  for (std::size_t lag = 0; lag < r.size(); ++lag) {
-    // From the shortest period the rules read: r(0) = 1 would squash the peaks into the floor.
-    if (lag_scale * double(lag) / rate < metrics::kMinPeriodS) continue;
-    series.x.push_back(lag_scale * double(lag) / rate);
-    series.y.push_back(r[lag]);
-  }
-  return series;
-}
-
 const std::vector<std::string>& evaluation_conditions() {
   static const std::vector<std::string> names = {"real motion", "real motion of another take", "model", "model, another song's descriptors",
                                                  "model, context zeroed"};
   return names;
 }
 
-std::size_t changed_clip_frames(std::size_t unchanged_frames, std::size_t changed_song_frames, double factor) {
-  if (!(factor > 0)) throw Error("tempo change: factor " + std::to_string(factor) + " is not positive");
-  return std::min(changed_song_frames, std::size_t(std::lround(double(unchanged_frames) / factor)));
-}
-
-bool follows_tempo(double changed_period, double unchanged_period, double factor, double tolerance) {
-  if (!(changed_period > 0) || !(unchanged_period > 0) || !(factor > 0)) return false;
-  return std::abs(changed_period * factor / unchanged_period - 1.0) <= tolerance;
-}
-
-bool ratio_follows_tempo(double motion_ratio, double factor, double tolerance) {
-  return motion_ratio > 0 && factor > 0 && std::abs(motion_ratio - factor) <= tolerance * factor;
-}
-
-TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test, SongSet set, double stretch) {
-  TempoFollowing counts;
+metrics::TempoFollowing tempo_following(const EvaluationReport& report, TempoTest test, SongSet set, double stretch) {
+  metrics::TempoFollowing counts;
   for (const SongReport& song : report.songs) {
     if (!in_set(song, set)) continue;
     const auto model = song.conditions.find("model");
-    const bool found = model != song.conditions.end();
-    const double motion = found ? model->second.motion_period.period_s : 0.0;
-    const bool matched = found && model->second.tempo_match;
-    for (const TempoChange& c : changes_of(song, test)) {
-      if (stretch > 0 && !of_stretch(c, stretch)) continue;
-      const bool follows = follows_tempo(c.motion_period.period_s, motion, c.factor);
-      ++counts.changes;
-      counts.peak_rule += follows ? 1 : 0;
-      counts.whole_autocorrelation += ratio_follows_tempo(c.motion_ratio, c.factor) ? 1 : 0;
-      counts.matched_changes += matched ? 1 : 0;
-      counts.matched_peak_rule += matched && follows ? 1 : 0;
-      counts.exact_peak_rule += follows_tempo(c.exact_motion_period_s, motion, c.factor) ? 1 : 0;
-      counts.music_peak_rule += follows_tempo(c.music_period_s, song.music_period_s, c.factor) ? 1 : 0;
-    }
+    const bool matched = model != song.conditions.end() && model->second.tempo_match;
+    for (const metrics::TempoChange& c : changes_of(song, test))
+      if (!(stretch > 0) || metrics::is_change_of(c.factor, stretch)) counts.add(c.verdict, matched);
   }
   return counts;
 }
@@ -420,7 +370,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
   json j = {{"model", report.model}, {"fps", report.fps}, {"gibbs", report.gibbs}, {"output_smoothing", report.smoothing.amount}, {"output_smoothing_order", report.smoothing.order},
             {"motion_gain", report.motion_gain.gain}, {"motion_gain_seconds", report.motion_gain.mean_seconds},
             {"motion_gain_per_dimension", report.motion_gain.per_dimension},
-            {"foot_cleanup", {{"contact_height_m", report.foot_cleanup.contact_height}, {"turns", dance::turn_hold_name(report.foot_cleanup.turns)}}}, {"tempo_lock", report.tempo_lock}, {"seconds", report.seconds},
+            {"foot_cleanup", {{"contact_height_m", report.foot_contact_height_m}}}, {"seconds", report.seconds},
             {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"control_stretch", report.control_stretch}, {"delay_control_ms", report.delay_control_ms}, {"extra_stretches", report.extra_stretches}, {"stretch_engine", report.stretch_engine}, {"real_foot_skating_m_per_s", report.real_foot_skating},
             {"real_jerk_m_per_s3", report.real_jerk}, {"real_median_energy_m_per_s", report.real_median_energy},
             {"real_diversity", report.real_diversity},
@@ -438,9 +388,9 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
                        {"longest_freeze_s", song.long_run.longest_freeze_s}, {"median_energy_m_per_s", song.long_run_energy_median},
                        {"stable", song.long_run.stable()}};
     for (const auto& [name, m] : song.conditions) s["conditions"][name] = clip_json(m);
-    const auto changes_json = [](const std::vector<TempoChange>& changes) {
+    const auto changes_json = [](const std::vector<metrics::TempoChange>& changes) {
       json out = json::array();
-      for (const TempoChange& c : changes)
+      for (const metrics::TempoChange& c : changes)
         out.push_back({{"factor", c.factor}, {"music_period_s", c.music_period_s}, {"motion_period_s", c.motion_period.period_s},
                        {"motion_tempo_ratio", c.motion_ratio}, {"motion_tempo_ratio_fit", c.motion_ratio_fit},
                        {"clock_period_s", c.clock_period_s}, {"exact_motion_period_s", c.exact_motion_period_s},

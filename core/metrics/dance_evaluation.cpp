@@ -3,6 +3,7 @@
 #include "metrics/beat_alignment.hpp"
 #include "metrics/kinetic_features.hpp"
 #include "metrics/onset_envelope.hpp"
+#include "util/error.hpp"
 
 #include <cmath>
 
@@ -37,6 +38,19 @@ ClipMetrics measure_clip(const JointPositions& motion, const MusicAnalysis& musi
   m.foot_skating = foot_skating(motion, foot_joints);
   m.jerk = mean_jerk(motion);
   return m;
+}
+
+LagCurve autocorrelation_curve(const std::vector<double>& signal, double rate, double lag_scale) {
+  if (!(rate > 0) || !(lag_scale > 0)) throw Error("autocorrelation plot: the rate and the lag scale must be positive");
+  const std::vector<double> r = autocorrelation(signal, std::size_t(kMaxPeriodS * rate / lag_scale) + 1);
+  LagCurve curve;
+  for (std::size_t lag = 0; lag < r.size(); ++lag) {
+    // From the shortest period the rules read: r(0) = 1 would squash the peaks into the floor.
+    if (lag_scale * double(lag) / rate < kMinPeriodS) continue;
+    curve.lag_s.push_back(lag_scale * double(lag) / rate);
+    curve.r.push_back(r[lag]);
+  }
+  return curve;
 }
 
 Eigen::MatrixXd windowed_kinetic_features(const JointPositions& motion, double window_s) {

@@ -1,5 +1,5 @@
 #pragma once
-// The figures of one dance clip set against one piece of music (issue 8's evaluation): Beat
+// The figures of one dance clip set against one piece of music (`groovenet eval`'s): Beat
 // Align Score against the music's tracked beats, the motion's dominant period against the
 // music's, foot skating, jerk, stability and the kinetic features for FID_k / Div_k. The
 // evaluation command runs this on real motion, on generated motion and on the baselines alike,
@@ -17,10 +17,9 @@
 namespace groovenet::metrics {
 
 // Periods are searched between these bounds, for music and motion alike: from a fast beat
-// (240 BPM) to a slow bar. Waltz motion repeats once per bar, 2.0-2.2 s on these songs, so an
-// upper bound of 2 s finds no period at all in most waltz takes. Calibrated on the 38 takes
-// (`groovenet eval` prints it): with 3 s, real motion matches its own song on 17 and another
-// take's song on 11, the "about half" and "about a quarter" that issue 8 states.
+// (240 BPM) to a slow bar. Waltz motion repeats once per bar, just over 2 s on these songs, so
+// an upper bound of 2 s would find no period in most waltz takes; with 3 s, real motion matches
+// its own song about half the time and another take's song about a quarter (eval's calibration).
 constexpr double kMinPeriodS = 0.25;
 constexpr double kMaxPeriodS = 3.0;
 
@@ -50,6 +49,15 @@ struct ClipMetrics {
 // The motion starts at music time 0.
 ClipMetrics measure_clip(const JointPositions& motion, const MusicAnalysis& music, const std::vector<std::size_t>& foot_joints,
                          const StabilityReference& reference);
+
+// The autocorrelation of `signal` (sampled at `rate` per second) over the lags the periodicity
+// rules read, kMinPeriodS to kMaxPeriodS, with the lags in seconds times lag_scale: the dance to a
+// song played f times as fast, drawn with lag_scale f, peaks where the unchanged dance does if it
+// followed. Throws groovenet::Error unless the rate and the lag scale are positive.
+struct LagCurve {
+  std::vector<double> lag_s, r;
+};
+LagCurve autocorrelation_curve(const std::vector<double>& signal, double rate, double lag_scale = 1.0);
 
 // Kinetic features (kinetic_features.hpp) of consecutive windows of window_s seconds, one row
 // each; a last partial window shorter than half a window is dropped.

@@ -1,13 +1,13 @@
 // `groovenet eval <tang-dir> -m <model.gnm> -o <report-dir>`: measures a model's dances against
 // real ones on songs it was not trained on (the validation takes and the songs without motion,
-// plus any --song, summed apart from the data's songs as well as with them), with the metrics
-// of ../shared/notes/references.md, every figure beside its baselines: the real motion, the
-// real motion of another take set against the song, the model driven by another song's
-// descriptors, and the model with its context zeroed (the training mean: a motion-only model).
-// Also: stability over --long-seconds of generation per song, tempo following when the song is
-// played 10% faster and slower (with two controls: the song 1% faster and slower, and the song
-// heard 20 ms later), and FID_k / Div_k against the real data, beside the FID_k between two
-// halves of the real data. Writes report.md, report.json and report.html (tables and plots).
+// plus any --song, summed apart from the data's songs as well as with them), every figure beside
+// its baselines: the real motion, the real motion of another take set against the song, the
+// model driven by another song's descriptors, and the model with its context zeroed (the
+// training mean: a motion-only model). Also: stability over --long-seconds of generation per
+// song, tempo following when the song is played faster and slower (with two controls: a change
+// too small to matter, and the song heard later), and FID_k / Div_k against the real data,
+// beside the FID_k between two halves of the real data. One function per measurement below; the
+// rules that judge them are core/metrics', the report (evaluation_report.hpp) only formats.
 #include "audio/descriptor_config.hpp"
 #include "audio_file.hpp"
 #include "commands.hpp"
@@ -17,10 +17,11 @@
 #include "dance/performer.hpp"
 #include "eval_songs.hpp"
 #include "evaluation_report.hpp"
-#include "metrics/dance_evaluation.hpp"
 #include "metrics/beat_alignment.hpp"
+#include "metrics/dance_evaluation.hpp"
 #include "metrics/periodicity.hpp"
 #include "metrics/kinetic_features.hpp"
+#include "metrics/tempo_following.hpp"
 #include "metrics/time_scaling.hpp"
 #include "model_io.hpp"
 #include "motion/kinematics.hpp"
@@ -35,6 +36,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 
@@ -100,68 +102,97 @@ MonoAudio take_audio(const std::string& data, const dance::DanceTake& take, doub
   return audio;
 }
 
-void run_eval(const EvalOptions& options) {
-  const ModelFile file = load_model_file(options.model);
-  const std::unique_ptr<dance::Performer> performer_owner = make_performer(file, options.model, options.generation);
-  dance::Performer& performer = *performer_owner;
-  const DescriptorConfig config = dance::descriptor_config_for(file, options.model);
-  const double fps = performer.fps();
-  const std::size_t dimension = DescriptorConfig::size();
-  if (performer.descriptor_dimension() != dimension) throw Error(options.model + ": the model's descriptors are not the extractor's layout");
+// Frame t of a song's descriptors, the song looped.
+std::function<const float*(std::size_t)> looped(const Song& song) {
+  return [&song](std::size_t t) { return song.descriptors.data() + (t % song.frames) * DescriptorConfig::size(); };
+}
 
-  const Progress progress = console_progress("eval");
+ChartSeries autocorrelation_plot(const std::string& name, const std::vector<double>& signal, double rate, double lag_scale = 1.0) {
+  metrics::LagCurve curve = metrics::autocorrelation_curve(signal, rate, lag_scale);
+  return {name, std::move(curve.lag_s), std::move(curve.r)};
+}
+
+void append_rows(Eigen::MatrixXd& all, const Eigen::MatrixXd& rows) {
+  if (rows.rows() == 0) return;
+  Eigen::MatrixXd merged(all.rows() + rows.rows(), rows.cols());
+  if (all.rows()) merged.topRows(all.rows()) = all;
+  merged.bottomRows(rows.rows()) = rows;
+  all = std::move(merged);
+}
+
+// Every take's real motion, on the model's skeleton: what the figures are measured against.
+struct RealData {
+  LoadedTakes takes;
+  std::vector<Clip> clips;  // the training takes, then the validation takes
+  std::vector<JointPositions> views;
+  metrics::StabilityReference reference;
+  std::vector<std::size_t> feet;
+  double units_per_metre = 1;
+};
+
+RealData load_real_data(const EvalOptions& options, const dance::Performer& performer, const DescriptorConfig& config,
+                        const Progress& progress) {
+  RealData real;
   DescriptorConfig take_config = config;
-  const LoadedTakes takes = load_tang_takes(options.data, take_config, {}, progress, options.no_cache ? "" : options.cache);
-  const double units = performer.motion_block().units_per_metre;
-  std::vector<std::size_t> feet(performer.motion_block().foot_joints.begin(), performer.motion_block().foot_joints.end());
-
-  // The real data: every take, for the reference figures, stability bounds and FID_k.
-  std::vector<Clip> real_all;
-  for (const auto* set : {&takes.train, &takes.validation})
-    for (const auto& take : *set) real_all.push_back(real_clip(take, units, fps, std::size_t(-1)));
-  if (real_all.front().joints != performer.joint_count())
+  real.takes = load_tang_takes(options.data, take_config, {}, progress, options.no_cache ? "" : options.cache);
+  real.units_per_metre = performer.motion_block().units_per_metre;
+  real.feet.assign(performer.motion_block().foot_joints.begin(), performer.motion_block().foot_joints.end());
+  for (const auto* set : {&real.takes.train, &real.takes.validation})
+    for (const auto& take : *set) real.clips.push_back(real_clip(take, real.units_per_metre, performer.fps(), std::size_t(-1)));
+  if (real.clips.empty()) throw Error(options.data + ": no takes with motion");
+  if (real.clips.front().joints != performer.joint_count())
     throw Error(options.model + ": its skeleton has " + std::to_string(performer.joint_count()) + " joints, the data's " +
-                std::to_string(real_all.front().joints) + "; was it trained on this data?");
-  std::vector<JointPositions> real_views;
-  for (const Clip& c : real_all) real_views.push_back(c.view());
-  const metrics::StabilityReference reference = metrics::stability_reference(real_views);
-  TempoCalibration calibration;
-  std::vector<MonoAudio> validation_audio;  // in takes.validation's order
+                std::to_string(real.clips.front().joints) + "; was it trained on this data?");
+  for (const Clip& c : real.clips) real.views.push_back(c.view());
+  real.reference = metrics::stability_reference(real.views);
+  return real;
+}
 
-  // Calibration on every take: how often real motion matches its own song's tempo, and how
-  // often the motion of another take does (the chance level of the tempo test).
-  {
-    std::vector<const dance::DanceTake*> all;
-    for (const auto* set : {&takes.train, &takes.validation})
-      for (const auto& take : *set) all.push_back(&take);
-    std::vector<metrics::MusicAnalysis> music;
-    for (const auto* take : all) {
-      MonoAudio audio = take_audio(options.data, *take, fps);
-      music.push_back(metrics::analyse_music(audio.samples.data(), audio.samples.size(), audio.sample_rate));
-      // The validation songs are described below: kept so they are not decoded again.
-      if (music.size() > takes.train.size()) validation_audio.push_back(std::move(audio));
-      progress("analysing every take", music.size(), all.size());
-    }
-    for (std::size_t i = 0; i < all.size(); ++i) {
-      const metrics::ClipMetrics own = metrics::measure_clip(real_views[i], music[i], feet, reference);
-      const metrics::ClipMetrics other = metrics::measure_clip(real_views[i], music[(i + 1) % all.size()], feet, reference);
-      calibration.takes += 1;
-      calibration.own_matches += own.tempo_match ? 1 : 0;
-      calibration.other_matches += other.tempo_match ? 1 : 0;
-      calibration.own_beat_align += own.beat_align / double(all.size());
-      calibration.other_beat_align += other.beat_align / double(all.size());
-    }
+// How often real motion matches its own song's tempo, and how often the motion of another take
+// does (the chance level of the tempo test), on every take. The validation songs' audio is
+// kept, in takes.validation's order, so that it is not decoded again.
+struct Calibration {
+  TempoCalibration figures;
+  std::vector<MonoAudio> validation_audio;
+};
+
+Calibration calibrate_on_real_motion(const EvalOptions& options, const RealData& real, double fps, const Progress& progress) {
+  Calibration calibration;
+  std::vector<const dance::DanceTake*> all;
+  for (const auto* set : {&real.takes.train, &real.takes.validation})
+    for (const auto& take : *set) all.push_back(&take);
+  std::vector<metrics::MusicAnalysis> music;
+  for (const auto* take : all) {
+    MonoAudio audio = take_audio(options.data, *take, fps);
+    music.push_back(metrics::analyse_music(audio.samples.data(), audio.samples.size(), audio.sample_rate));
+    if (music.size() > real.takes.train.size()) calibration.validation_audio.push_back(std::move(audio));
+    progress("analysing every take", music.size(), all.size());
   }
+  TempoCalibration& c = calibration.figures;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const metrics::ClipMetrics own = metrics::measure_clip(real.views[i], music[i], real.feet, real.reference);
+    const metrics::ClipMetrics other = metrics::measure_clip(real.views[i], music[(i + 1) % all.size()], real.feet, real.reference);
+    c.takes += 1;
+    c.own_matches += own.tempo_match ? 1 : 0;
+    c.other_matches += other.tempo_match ? 1 : 0;
+    c.own_beat_align += own.beat_align / double(all.size());
+    c.other_beat_align += other.beat_align / double(all.size());
+  }
+  return calibration;
+}
 
-  // The songs it was not trained on.
+// The songs it was not trained on: the validation takes' (with their real motion), the data's
+// songs without motion, then those given with --song.
+std::vector<Song> unheard_songs(const EvalOptions& options, const RealData& real, std::vector<MonoAudio> validation_audio,
+                                const DescriptorConfig& config, const Progress& progress) {
   std::vector<Song> songs;
   const TangFolders folders = list_tang_folders(options.data);
-  for (std::size_t i = 0; i < takes.validation.size(); ++i) {
-    const dance::DanceTake& take = takes.validation[i];
+  for (std::size_t i = 0; i < real.takes.validation.size(); ++i) {
+    const dance::DanceTake& take = real.takes.validation[i];
     MonoAudio& audio = validation_audio[i];
     songs.push_back(make_song(take.name, std::move(audio.samples), audio.sample_rate, config));
     songs.back().take = &take;
-    progress("describing songs", songs.size(), takes.validation.size() + folders.songs_only.size() + options.songs.size());
+    progress("describing songs", songs.size(), real.takes.validation.size() + folders.songs_only.size() + options.songs.size());
   }
   std::vector<std::string> paths;
   for (const auto& name : folders.songs_only) paths.push_back((fs::path(options.data) / name / "audio.mp3").string());
@@ -172,23 +203,230 @@ void run_eval(const EvalOptions& options) {
     const std::string name = p.filename() == "audio.mp3" ? p.parent_path().filename().string() : p.filename().string();
     songs.push_back(make_song(name, std::move(audio.samples), audio.sample_rate, config));
     songs.back().given = k >= folders.songs_only.size();
-    progress("describing songs", songs.size(), takes.validation.size() + paths.size());
+    progress("describing songs", songs.size(), real.takes.validation.size() + paths.size());
   }
   if (songs.size() < 2) throw Error(options.data + ": the evaluation needs at least two songs");
+  return songs;
+}
 
-  const auto clip_frames = [&](const Song& s) { return std::min(s.frames, std::size_t(std::lround(options.seconds * fps))); };
-  const auto looped = [&](const Song& s) {
-    return [&s, dimension](std::size_t t) { return s.descriptors.data() + (t % s.frames) * dimension; };
+// The baseline's other song: the next one of the same set (the data's unheard songs, or those
+// given with --song), so that songs of one's own leave the data's figures as they were; the next
+// song of all where its set has no other.
+const Song& other_song(const std::vector<Song>& songs, std::size_t i) {
+  for (std::size_t k = 1; k < songs.size(); ++k) {
+    const Song& next = songs[(i + k) % songs.size()];
+    if (next.given == songs[i].given) return next;
+  }
+  return songs[(i + 1) % songs.size()];
+}
+
+// The next song with real motion after song i: its take is the baseline "real motion of another
+// take" (none when no song has motion).
+const Song* next_song_with_motion(const std::vector<Song>& songs, std::size_t i) {
+  for (std::size_t k = 1; k < songs.size(); ++k)
+    if (songs[(i + k) % songs.size()].take) return &songs[(i + k) % songs.size()];
+  return nullptr;
+}
+
+// The kinetic-feature windows of the dances, for FID_k / Div_k.
+struct DanceWindows {
+  Eigen::MatrixXd model, other, zero;
+  Eigen::MatrixXd given_model;  // the dances to the songs given with --song: a row of their own
+};
+
+// Quality and beat alignment of the dance against real motion and the baselines, on one song:
+// every condition measured the same way (metrics::measure_clip). Returns the model's dance, the
+// reference of the tempo tests.
+struct SongDances {
+  Clip model;
+  std::map<std::string, metrics::ClipMetrics> conditions;
+};
+
+SongDances dance_conditions(dance::Performer& performer, const std::vector<Song>& songs, std::size_t i, const RealData& real,
+                            std::size_t frames, double window_s, DanceWindows& windows) {
+  const Song& song = songs[i];
+  const auto measure = [&](const Clip& clip) { return metrics::measure_clip(clip.view(), song.music, real.feet, real.reference); };
+  SongDances dances;
+  dances.model = perform(performer, frames, looped(song));
+  dances.conditions["model"] = measure(dances.model);
+  append_rows(song.given ? windows.given_model : windows.model, metrics::windowed_kinetic_features(dances.model.view(), window_s));
+  const Clip with_other = perform(performer, frames, looped(other_song(songs, i)));
+  dances.conditions["model, another song's descriptors"] = measure(with_other);
+  if (!song.given) append_rows(windows.other, metrics::windowed_kinetic_features(with_other.view(), window_s));
+  const Clip zero = perform(performer, frames, nullptr);
+  dances.conditions["model, context zeroed"] = measure(zero);
+  if (!song.given) append_rows(windows.zero, metrics::windowed_kinetic_features(zero.view(), window_s));
+  if (song.take) dances.conditions["real motion"] = measure(real_clip(*song.take, real.units_per_metre, performer.fps(), frames));
+  if (const Song* donor = next_song_with_motion(songs, i))
+    dances.conditions["real motion of another take"] = measure(real_clip(*donor->take, real.units_per_metre, performer.fps(), frames));
+  return dances;
+}
+
+// Stability over a long run, the song looped.
+struct LongRun {
+  metrics::StabilityReport stability;
+  double median_energy = 0;
+};
+
+LongRun long_run(dance::Performer& performer, const Song& song, double seconds, const metrics::StabilityReference& reference) {
+  const Clip clip = perform(performer, std::size_t(std::lround(seconds * performer.fps())), looped(song));
+  return {metrics::stability(clip.view(), reference), upper_median(metrics::motion_energy(clip.view()))};
+}
+
+// The dance to `changed`, the song played `factor` times as fast, over `frames`, against the
+// unchanged dance's kinematic envelope; its envelope is given back for the plots.
+metrics::TempoChange dance_to_changed_song(dance::Performer& performer, const Song& changed, double factor, std::size_t frames,
+                                           const std::vector<double>& unchanged_envelope, std::vector<double>& envelope) {
+  const double fps = performer.fps();
+  const Clip dance = perform(performer, frames, looped(changed));
+  metrics::TempoChange change;
+  change.factor = factor;
+  change.music_period_s = changed.music.period.period_s;
+  // The dance's period as measure_clip reads it, from the one envelope the tempo ratio reads too.
+  envelope = metrics::kinematic_envelope(dance.view());
+  change.motion_period = metrics::envelope_periodicity(envelope, fps);
+  change.clock_period_s = dance.clock_period_s;
+  const metrics::TempoRatio ratio = metrics::tempo_ratio(unchanged_envelope, envelope, fps, metrics::kMinPeriodS, metrics::kMaxPeriodS);
+  change.motion_ratio = ratio.ratio;
+  change.motion_ratio_fit = ratio.correlation;
+  return change;
+}
+
+// The tempo tests of one song: the change at +-stretch (plotted), the more changes, the control
+// and the song heard later, each judged against the unchanged dance (metrics::judge_tempo_change).
+struct TempoTests {
+  std::vector<metrics::TempoChange> change, extra, control, delay;
+  std::vector<ChartSeries> plots;
+};
+
+TempoTests tempo_tests(const EvalOptions& options, dance::Performer& performer, const Song& song, const Clip& model,
+                       const std::vector<double>& model_envelope, const metrics::UnchangedTempo& unchanged, std::size_t frames,
+                       const std::optional<StretchEngine>& engine, const DescriptorConfig& config) {
+  const double fps = performer.fps();
+  TempoTests tests;
+  const auto tempo_change = [&](double factor, bool plotted) {
+    const Song stretched = engine ? make_song(song.name, change_tempo(song.audio, song.sample_rate, factor, *engine), song.sample_rate, config)
+                                  : exactly_faster(song, factor);
+    std::vector<double> envelope;
+    metrics::TempoChange change = dance_to_changed_song(performer, stretched, factor,
+                                                        metrics::changed_clip_frames(frames, stretched.frames, factor), model_envelope, envelope);
+    if (plotted) {
+      char name[96];
+      std::snprintf(name, sizeof name, "model, song %.2fx as fast: kinematic envelope, lag x %.2f", factor, factor);
+      tests.plots.push_back(autocorrelation_plot(name, envelope, fps, factor));
+    }
+    const Clip exact{metrics::time_scaled_positions(model.view(), factor), model.joints, fps};
+    change.exact_motion_period_s = metrics::motion_periodicity(exact.view()).period_s;
+    change.verdict = metrics::judge_tempo_change(change, unchanged);
+    return change;
   };
+  if (options.stretch > 0)
+    for (const double factor : {1.0 + options.stretch, 1.0 - options.stretch}) tests.change.push_back(tempo_change(factor, true));
+  for (const double stretch : options.extra_stretches)
+    for (const double factor : {1.0 + stretch, 1.0 - stretch}) tests.extra.push_back(tempo_change(factor, false));
+  if (options.control_stretch > 0)
+    for (const double factor : {1.0 + options.control_stretch, 1.0 - options.control_stretch})
+      tests.control.push_back(tempo_change(factor, false));
+  // The same music on another descriptor grid: the dance should keep its period. The unchanged
+  // dance time-scaled by 1 is the unchanged dance, so there is no positive control to give.
+  if (options.delay_control_ms > 0) {
+    const Song later = heard_later(song, options.delay_control_ms / 1000.0, config);
+    std::vector<double> envelope;
+    metrics::TempoChange change = dance_to_changed_song(performer, later, 1.0, std::min(frames, later.frames), model_envelope, envelope);
+    change.exact_motion_period_s = NAN;
+    change.verdict = metrics::judge_tempo_change(change, unchanged);
+    tests.delay.push_back(change);
+  }
+  return tests;
+}
 
+// Every measurement of one song, in the order the Performer dances them.
+SongReport evaluate_song(const EvalOptions& options, dance::Performer& performer, const DescriptorConfig& config, const RealData& real,
+                         const std::vector<Song>& songs, std::size_t i, const std::optional<StretchEngine>& engine, DanceWindows& windows) {
+  const double fps = performer.fps();
+  const Song& song = songs[i];
+  SongReport row;
+  row.name = song.name;
+  row.given = song.given;
+  row.music_period_s = song.music.period.period_s;
+  row.music_bpm = song.music.beats.bpm;
+  const std::size_t frames = std::min(song.frames, std::size_t(std::lround(options.seconds * fps)));
+  row.seconds = double(frames) / fps;
+  std::fprintf(stderr, "eval: %s (%.0f s, music period %.3f s)\n", song.name.c_str(), row.seconds, row.music_period_s);
+
+  const SongDances dances = dance_conditions(performer, songs, i, real, frames, options.window_s, windows);
+  row.conditions = dances.conditions;
+  row.clock_period_s = dances.model.clock_period_s;
+  if (row.clock_period_s > 0) row.clock_matches_music = metrics::period_matches(row.clock_period_s, row.music_period_s);
+  // Autocorrelations for the report's plots: where their peaks fall is the tempo.
+  row.autocorrelations.push_back(autocorrelation_plot("music: onset envelope", song.music.onset, song.music.onset_fps));
+  if (song.take)
+    row.autocorrelations.push_back(autocorrelation_plot(
+        "real motion: kinematic envelope",
+        metrics::kinematic_envelope(real_clip(*song.take, real.units_per_metre, fps, frames).view()), fps));
+  const std::vector<double> model_envelope = metrics::kinematic_envelope(dances.model.view());
+  row.autocorrelations.push_back(autocorrelation_plot("model: kinematic envelope", model_envelope, fps));
+
+  if (options.long_seconds > 0) {
+    const LongRun run = long_run(performer, song, options.long_seconds, real.reference);
+    row.long_run = run.stability;
+    row.long_run_energy_median = run.median_energy;
+  }
+
+  const metrics::UnchangedTempo unchanged{dances.conditions.at("model").motion_period.period_s, row.music_period_s, row.clock_period_s};
+  TempoTests tests = tempo_tests(options, performer, song, dances.model, model_envelope, unchanged, frames, engine, config);
+  row.tempo_changes = std::move(tests.change);
+  row.extra_changes = std::move(tests.extra);
+  row.control_changes = std::move(tests.control);
+  row.delay_changes = std::move(tests.delay);
+  for (ChartSeries& plot : tests.plots) row.autocorrelations.push_back(std::move(plot));
+  return row;
+}
+
+// FID_k and Div_k against the real data, normalised by the real data's statistics, beside the
+// FID_k between two halves of the real takes.
+struct Distributions {
+  std::vector<DistributionRow> rows;
+  double real_diversity = 0;
+  std::size_t real_windows = 0;
+};
+
+Distributions distributions(const RealData& real, const DanceWindows& windows, double window_s) {
+  Eigen::MatrixXd real_windows, half_a, half_b;
+  for (std::size_t i = 0; i < real.clips.size(); ++i) {
+    const Eigen::MatrixXd rows = metrics::windowed_kinetic_features(real.clips[i].view(), window_s);
+    append_rows(real_windows, rows);
+    append_rows(i % 2 == 0 ? half_a : half_b, rows);
+  }
+  const metrics::FeatureNormaliser normaliser(real_windows);
+  const auto fid = [&](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    return metrics::frechet_distance(normaliser.apply(a), normaliser.apply(b));
+  };
+  const auto div = [&](const Eigen::MatrixXd& a) { return metrics::diversity(normaliser.apply(a)); };
+  Distributions out;
+  out.rows = {
+      {"real motion, one half of the takes vs the other", fid(half_a, half_b), div(half_a), std::size_t(half_a.rows())},
+      {"model", fid(real_windows, windows.model), div(windows.model), std::size_t(windows.model.rows())},
+      {"model, another song's descriptors", fid(real_windows, windows.other), div(windows.other), std::size_t(windows.other.rows())},
+      {"model, context zeroed", fid(real_windows, windows.zero), div(windows.zero), std::size_t(windows.zero.rows())},
+  };
+  if (windows.given_model.rows() > 1)
+    out.rows.push_back({"model, the songs given with --song", fid(real_windows, windows.given_model), div(windows.given_model),
+                        std::size_t(windows.given_model.rows())});
+  out.real_diversity = div(real_windows);
+  out.real_windows = std::size_t(real_windows.rows());
+  return out;
+}
+
+// The settings the dances were made and tested with, as the report's first line gives them.
+EvaluationReport report_settings(const EvalOptions& options, const dance::Performer& performer) {
   EvaluationReport report;
   report.model = options.model;
-  report.fps = fps;
+  report.fps = performer.fps();
   report.gibbs = options.generation.gibbs;
   report.smoothing = performer.output_smoothing();
   report.motion_gain = performer.motion_gain();
-  report.foot_cleanup = performer.foot_cleanup();
-  report.tempo_lock = performer.tempo_lock() != nullptr;
+  report.foot_contact_height_m = performer.foot_cleanup().contact_height;
   report.seconds = options.seconds;
   report.long_seconds = options.long_seconds;
   report.stretch = options.stretch;
@@ -196,157 +434,40 @@ void run_eval(const EvalOptions& options) {
   report.delay_control_ms = options.delay_control_ms;
   report.extra_stretches = options.extra_stretches;
   report.stretch_engine = options.stretch_engine;
-  report.calibration = calibration;
-  Eigen::MatrixXd model_windows, other_windows, zero_windows;
-  auto append_rows = [](Eigen::MatrixXd& all, const Eigen::MatrixXd& rows) {
-    if (rows.rows() == 0) return;
-    Eigen::MatrixXd merged(all.rows() + rows.rows(), rows.cols());
-    if (all.rows()) merged.topRows(all.rows()) = all;
-    merged.bottomRows(rows.rows()) = rows;
-    all = std::move(merged);
-  };
+  return report;
+}
 
+void run_eval(const EvalOptions& options) {
+  const ModelFile file = load_model_file(options.model);
+  const std::unique_ptr<dance::Performer> performer = make_performer(file, options.model, options.generation);
+  const DescriptorConfig config = dance::descriptor_config_for(file, options.model);
+  if (performer->descriptor_dimension() != DescriptorConfig::size()) throw Error(options.model + ": the model's descriptors are not the extractor's layout");
   // The tempo changes' stretcher; none for the exact change.
   const std::optional<StretchEngine> engine =
       options.stretch_engine == kExactStretch ? std::nullopt : std::optional(stretch_engine_named(options.stretch_engine, "eval"));
-  // The baseline's other song: the next one of the same set (the data's unheard songs, or those
-  // given with --song), so that songs of one's own leave the data's figures as they were; the
-  // next song of all where its set has no other.
-  const auto other_song = [&](std::size_t i) -> const Song& {
-    for (std::size_t k = 1; k < songs.size(); ++k) {
-      const Song& next = songs[(i + k) % songs.size()];
-      if (next.given == songs[i].given) return next;
-    }
-    return songs[(i + 1) % songs.size()];
-  };
-  Eigen::MatrixXd given_model_windows;  // the dances to the songs given with --song: FID_k's row of their own
-  for (std::size_t i = 0; i < songs.size(); ++i) {
-    const Song& song = songs[i];
-    const Song& other = other_song(i);
-    SongReport row;
-    row.name = song.name;
-    row.given = song.given;
-    row.music_period_s = song.music.period.period_s;
-    row.music_bpm = song.music.beats.bpm;
-    const std::size_t frames = clip_frames(song);
-    row.seconds = double(frames) / fps;
-    auto measure = [&](const Clip& clip) { return metrics::measure_clip(clip.view(), song.music, feet, reference); };
+  const Progress progress = console_progress("eval");
 
-    std::fprintf(stderr, "eval: %s (%.0f s, music period %.3f s)\n", song.name.c_str(), row.seconds, row.music_period_s);
-    const Clip model = perform(performer, frames, looped(song));
-    row.conditions["model"] = measure(model);
-    row.clock_period_s = model.clock_period_s;
-    append_rows(song.given ? given_model_windows : model_windows, metrics::windowed_kinetic_features(model.view(), options.window_s));
-    const Clip with_other = perform(performer, frames, looped(other));
-    row.conditions["model, another song's descriptors"] = measure(with_other);
-    if (!song.given) append_rows(other_windows, metrics::windowed_kinetic_features(with_other.view(), options.window_s));
-    const Clip zero = perform(performer, frames, nullptr);
-    row.conditions["model, context zeroed"] = measure(zero);
-    if (!song.given) append_rows(zero_windows, metrics::windowed_kinetic_features(zero.view(), options.window_s));
-    // Autocorrelations for the report's plots: where their peaks fall is the tempo.
-    auto curve = [&](const std::string& name, const std::vector<double>& signal, double rate, double lag_scale = 1.0) {
-      row.autocorrelations.push_back(autocorrelation_series(name, signal, rate, lag_scale));
-    };
-    curve("music: onset envelope", song.music.onset, song.music.onset_fps);
-    if (song.take) {
-      const Clip real = real_clip(*song.take, units, fps, frames);
-      row.conditions["real motion"] = measure(real);
-      curve("real motion: kinematic envelope", metrics::kinematic_envelope(real.view()), fps);
-    }
-    // Also the reference of the tempo-change test below.
-    const std::vector<double> model_envelope = metrics::kinematic_envelope(model.view());
-    curve("model: kinematic envelope", model_envelope, fps);
-    // The real motion of another take with motion, set against this song.
-    for (std::size_t k = 1; k < songs.size(); ++k) {
-      const Song& donor = songs[(i + k) % songs.size()];
-      if (!donor.take) continue;
-      row.conditions["real motion of another take"] = measure(real_clip(*donor.take, units, fps, frames));
-      break;
-    }
+  const RealData real = load_real_data(options, *performer, config, progress);
+  Calibration calibration = calibrate_on_real_motion(options, real, performer->fps(), progress);
+  const std::vector<Song> songs = unheard_songs(options, real, std::move(calibration.validation_audio), config, progress);
 
-    // Stability over a long run: the song looped.
-    if (options.long_seconds > 0) {
-      const Clip long_run = perform(performer, std::size_t(std::lround(options.long_seconds * fps)), looped(song));
-      row.long_run = metrics::stability(long_run.view(), reference);
-      row.long_run_energy_median = upper_median(metrics::motion_energy(long_run.view()));
-    }
-
-    // Tempo following: the same song faster and slower, and the controls (evaluation_report.hpp).
-    // The dance to `changed`, the song played `factor` times as fast, over `dance_frames`.
-    const auto measure_change = [&](const Song& changed, double factor, std::size_t dance_frames, bool plotted) {
-      const Clip dance = perform(performer, dance_frames, looped(changed));
-      TempoChange change;
-      change.factor = factor;
-      change.music_period_s = changed.music.period.period_s;
-      // The dance's period as measure_clip reads it, from the one envelope the tempo ratio reads too.
-      const std::vector<double> envelope = metrics::kinematic_envelope(dance.view());
-      change.motion_period = metrics::envelope_periodicity(envelope, fps);
-      if (plotted) {
-        char name[96];
-        std::snprintf(name, sizeof name, "model, song %.2fx as fast: kinematic envelope, lag x %.2f", factor, factor);
-        curve(name, envelope, fps, factor);
-      }
-      change.clock_period_s = dance.clock_period_s;
-      const metrics::TempoRatio ratio = metrics::tempo_ratio(model_envelope, envelope, fps, metrics::kMinPeriodS, metrics::kMaxPeriodS);
-      change.motion_ratio = ratio.ratio;
-      change.motion_ratio_fit = ratio.correlation;
-      return change;
-    };
-    const auto tempo_change = [&](double factor, bool plotted) {
-      const Song stretched =
-          engine ? make_song(song.name, change_tempo(song.audio, song.sample_rate, factor, *engine), song.sample_rate, config)
-                 : exactly_faster(song, factor);
-      TempoChange change = measure_change(stretched, factor, changed_clip_frames(frames, stretched.frames, factor), plotted);
-      const Clip exact{metrics::time_scaled_positions(model.view(), factor), model.joints, fps};
-      change.exact_motion_period_s = metrics::motion_periodicity(exact.view()).period_s;
-      return change;
-    };
-    if (options.stretch > 0)
-      for (const double factor : {1.0 + options.stretch, 1.0 - options.stretch}) row.tempo_changes.push_back(tempo_change(factor, true));
-    for (const double stretch : options.extra_stretches)
-      for (const double factor : {1.0 + stretch, 1.0 - stretch}) row.extra_changes.push_back(tempo_change(factor, false));
-    if (options.control_stretch > 0)
-      for (const double factor : {1.0 + options.control_stretch, 1.0 - options.control_stretch})
-        row.control_changes.push_back(tempo_change(factor, false));
-    // The same music on another descriptor grid: the dance should keep its period. The unchanged
-    // dance time-scaled by 1 is the unchanged dance, so there is no positive control to give.
-    if (options.delay_control_ms > 0) {
-      const Song later = heard_later(song, options.delay_control_ms / 1000.0, config);
-      row.delay_changes.push_back(measure_change(later, 1.0, std::min(frames, later.frames), false));
-      row.delay_changes.back().exact_motion_period_s = NAN;
-    }
-    report.songs.push_back(std::move(row));
-  }
-
-  // FID_k and Div_k against the real data, normalised by the real data's statistics.
-  Eigen::MatrixXd real_windows, half_a, half_b;
-  for (std::size_t i = 0; i < real_all.size(); ++i) {
-    const Eigen::MatrixXd rows = metrics::windowed_kinetic_features(real_all[i].view(), options.window_s);
-    append_rows(real_windows, rows);
-    append_rows(i % 2 == 0 ? half_a : half_b, rows);
-  }
-  const metrics::FeatureNormaliser normaliser(real_windows);
-  auto fid = [&](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return metrics::frechet_distance(normaliser.apply(a), normaliser.apply(b)); };
-  auto div = [&](const Eigen::MatrixXd& a) { return metrics::diversity(normaliser.apply(a)); };
-  report.distributions = {
-      {"real motion, one half of the takes vs the other", fid(half_a, half_b), div(half_a), std::size_t(half_a.rows())},
-      {"model", fid(real_windows, model_windows), div(model_windows), std::size_t(model_windows.rows())},
-      {"model, another song's descriptors", fid(real_windows, other_windows), div(other_windows), std::size_t(other_windows.rows())},
-      {"model, context zeroed", fid(real_windows, zero_windows), div(zero_windows), std::size_t(zero_windows.rows())},
-  };
-  if (given_model_windows.rows() > 1)
-    report.distributions.push_back({"model, the songs given with --song", fid(real_windows, given_model_windows), div(given_model_windows),
-                                    std::size_t(given_model_windows.rows())});
-  report.real_diversity = div(real_windows);
-  report.real_windows = std::size_t(real_windows.rows());
+  EvaluationReport report = report_settings(options, *performer);
+  report.calibration = calibration.figures;
+  DanceWindows windows;
+  for (std::size_t i = 0; i < songs.size(); ++i)
+    report.songs.push_back(evaluate_song(options, *performer, config, real, songs, i, engine, windows));
+  Distributions d = distributions(real, windows, options.window_s);
+  report.distributions = std::move(d.rows);
+  report.real_diversity = d.real_diversity;
+  report.real_windows = d.real_windows;
   double skating = 0, jerk = 0;
-  for (const JointPositions& v : real_views) {
-    skating += metrics::foot_skating(v, feet);
+  for (const JointPositions& v : real.views) {
+    skating += metrics::foot_skating(v, real.feet);
     jerk += metrics::mean_jerk(v);
   }
-  report.real_foot_skating = skating / double(real_views.size());
-  report.real_jerk = jerk / double(real_views.size());
-  report.real_median_energy = reference.median_energy;
+  report.real_foot_skating = skating / double(real.views.size());
+  report.real_jerk = jerk / double(real.views.size());
+  report.real_median_energy = real.reference.median_energy;
 
   write_evaluation_report(options.output, report);
   std::fprintf(stderr, "eval: wrote %s/report.md, report.json, report.html\n", options.output.c_str());

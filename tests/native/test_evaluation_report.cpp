@@ -1,8 +1,8 @@
-// The tempo-following tables of `groovenet eval`: the test at +-10%, the same at more changes
+// The report of `groovenet eval`: the tempo test at +-10%, the same at more changes
 // (--extra-stretch, each change counted on its own), its control at +-1% and the control of the
-// song heard later are counted by the same rules (the peak rule and the whole
-// autocorrelation), each in its own table, and the JSON report keeps every set of changes, with
-// the unchanged dance time-scaled by each factor (the positive control) counted beside them.
+// song heard later, each in its own table with the verdicts that core/metrics' rules gave
+// (tests/core/test_metrics_tempo_following.cpp tests the rules), and the JSON report keeps every
+// set of changes, with the unchanged dance time-scaled by each factor counted beside them.
 #include "evaluation_report.hpp"
 #include "temporary_folder.hpp"
 #include "text_files.hpp"
@@ -26,8 +26,8 @@ nlohmann::json report_json(const test::TemporaryFolder& folder) {
 
 // exact_period_s: the unchanged dance time-scaled by the factor, the test's positive control.
 // The music's period (0.5 s unchanged) follows unless music_period_s is given.
-TempoChange change(double factor, double motion_period_s, double motion_ratio, double exact_period_s, double music_period_s = 0) {
-  TempoChange c;
+metrics::TempoChange change(double factor, double motion_period_s, double motion_ratio, double exact_period_s, double music_period_s = 0) {
+  metrics::TempoChange c;
   c.exact_motion_period_s = exact_period_s;
   c.factor = factor;
   c.music_period_s = music_period_s > 0 ? music_period_s : 0.5 / factor;
@@ -44,6 +44,16 @@ SongReport song(const std::string& name, double motion_period_s, bool takes_musi
   s.conditions["model"].motion_period.period_s = motion_period_s;
   s.conditions["model"].tempo_match = takes_music_period;
   return s;
+}
+
+// Every change of the report judged against its song's unchanged dance, as eval judges them.
+EvaluationReport& judged(EvaluationReport& report) {
+  for (SongReport& s : report.songs) {
+    const metrics::UnchangedTempo unchanged{s.conditions["model"].motion_period.period_s, s.music_period_s, s.clock_period_s};
+    for (auto* changes : {&s.tempo_changes, &s.control_changes, &s.delay_changes, &s.extra_changes})
+      for (metrics::TempoChange& c : *changes) c.verdict = metrics::judge_tempo_change(c, unchanged);
+  }
+  return report;
 }
 
 // Two songs whose dances are at 1.0 s and 2.0 s; only B's takes the music's period. At +-10%: A
@@ -65,45 +75,27 @@ EvaluationReport report_with_control(double control_stretch) {
   b.tempo_changes = {change(1.1, 1.83, 1.09, 2.0 / 1.1), change(0.9, 2.0, 1.0, 2.0 / 0.9, 1.0 / 0.9)};
   b.control_changes = {change(1.01, 1.985, 1.012, 2.0 / 1.01), change(0.99, 2.01, 0.992, 2.0 / 0.99)};
   report.songs = {a, b};
-  return report;
+  return judged(report);
 }
 }  // namespace
 
-TEST_CASE("the tempo-following rules count a follow within 3 percent of the changed tempo") {
-  CHECK(follows_tempo(1.0 / 1.1, 1.0, 1.1));
-  CHECK(follows_tempo(1.0 / 1.1 * 1.029, 1.0, 1.1));
-  CHECK_FALSE(follows_tempo(1.0 / 1.1 * 1.031, 1.0, 1.1));
-  CHECK_FALSE(follows_tempo(0.0, 1.0, 1.1));  // no peak found
-  CHECK(ratio_follows_tempo(0.9 * 1.029, 0.9));
-  CHECK_FALSE(ratio_follows_tempo(0.9 * 1.031, 0.9));
-  CHECK_FALSE(ratio_follows_tempo(0.0, 1.0));  // no fit
-}
-
-TEST_CASE("the dance to a changed song covers the music that the unchanged dance covered") {
-  CHECK(changed_clip_frames(3000, 4000, 1.1) == 2727);  // 120 s at 25 fps: 109.1 s at 1.1x
-  CHECK(changed_clip_frames(3000, 4000, 0.9) == 3333);  // 133.3 s at 0.9x
-  CHECK(changed_clip_frames(3000, 3100, 0.9) == 3100);  // a song shorter than that: all of it
-  CHECK(changed_clip_frames(2075, 1886, 1.1) == 1886);  // a whole 83-s song, played faster
-  CHECK_THROWS_WITH(changed_clip_frames(3000, 4000, 0.0), "tempo change: factor 0.000000 is not positive");
-}
-
 TEST_CASE("the test and its control are counted apart by both rules") {
   const EvaluationReport report = report_with_control(0.01);
-  const TempoFollowing test = tempo_following(report);
+  const metrics::TempoFollowing test = tempo_following(report);
   CHECK(test.changes == 4);
   CHECK(test.peak_rule == 2);
   CHECK(test.whole_autocorrelation == 3);
   CHECK(test.matched_changes == 2);  // B's
   CHECK(test.matched_peak_rule == 1);
-  CHECK(test.exact_peak_rule == 3);  // all but A's at 0.9
+  CHECK(test.time_scaled_peak_rule == 3);  // all but A's at 0.9
   CHECK(test.music_peak_rule == 3);  // all but B's song at 0.9
-  const TempoFollowing control = tempo_following(report, TempoTest::control);
+  const metrics::TempoFollowing control = tempo_following(report, TempoTest::control);
   CHECK(control.changes == 4);
   CHECK(control.peak_rule == 3);
   CHECK(control.whole_autocorrelation == 4);
   CHECK(control.matched_changes == 2);
   CHECK(control.matched_peak_rule == 2);
-  CHECK(control.exact_peak_rule == 4);
+  CHECK(control.time_scaled_peak_rule == 4);
   CHECK(control.music_peak_rule == 4);
 }
 
@@ -152,19 +144,19 @@ EvaluationReport report_with_delay(double delay_ms) {
   report.delay_control_ms = delay_ms;
   report.songs[0].delay_changes = {change(1.0, 1.01, 1.0, NAN)};
   report.songs[1].delay_changes = {change(1.0, 1.0, 0.99, NAN)};
-  return report;
+  return judged(report);
 }
 }  // namespace
 
 TEST_CASE("the song heard later is counted as a third test, with no positive control") {
   const EvaluationReport report = report_with_delay(20);
-  const TempoFollowing delay = tempo_following(report, TempoTest::delay);
+  const metrics::TempoFollowing delay = tempo_following(report, TempoTest::delay);
   CHECK(delay.changes == 2);
   CHECK(delay.peak_rule == 1);              // A's 1.01 s is within 3% of 1.0; B's 1.0 s is not 2.0
   CHECK(delay.whole_autocorrelation == 2);  // ratios 1.0 and 0.99
   CHECK(delay.matched_changes == 1);        // B's
   CHECK(delay.matched_peak_rule == 0);
-  CHECK(delay.exact_peak_rule == 0);
+  CHECK(delay.time_scaled_peak_rule == 0);
   // The other tests' counts are not changed by it.
   CHECK(tempo_following(report).peak_rule == 2);
   CHECK(tempo_following(report, TempoTest::control).peak_rule == 3);
@@ -188,13 +180,6 @@ TEST_CASE("the song heard later is counted as a third test, with no positive con
   CHECK(evaluation_summary_markdown(delay_only).find("tempo changes of ±10% (the song heard 20 ms later) by") != std::string::npos);
 }
 
-TEST_CASE("the report's first line says when the dance was tempo-locked") {
-  EvaluationReport report = report_with_control(0.01);
-  CHECK(evaluation_summary_markdown(report).find("tempo lock") == std::string::npos);
-  report.tempo_lock = true;
-  CHECK(evaluation_summary_markdown(report).find(", tempo lock (the dance retimed onto the beat clock); clips of up to") != std::string::npos);
-}
-
 TEST_CASE("the JSON report keeps the controls' changes beside the test's") {
   const test::TemporaryFolder folder("groovenet-eval-report");
   write_evaluation_report(folder.path.string(), report_with_control(0.01));
@@ -202,7 +187,7 @@ TEST_CASE("the JSON report keeps the controls' changes beside the test's") {
   CHECK(j["stretch"].get<double>() == doctest::Approx(0.1));
   CHECK(j["control_stretch"].get<double>() == doctest::Approx(0.01));
   CHECK(j["stretch_engine"].get<std::string>() == "finer");
-  CHECK(j["tempo_lock"].get<bool>() == false);
+  CHECK_FALSE(j.contains("tempo_lock"));
   REQUIRE(j["songs"].size() == 2);
   const nlohmann::json& a = j["songs"][0];
   REQUIRE(a["tempo_changes"].size() == 2);
@@ -246,34 +231,9 @@ TEST_CASE("stability is reported only when long runs were made") {
   CHECK(j["songs"][0]["long_run"].is_null());
 }
 
-TEST_CASE("a changed dance's autocorrelation is drawn at its lags times the factor, and kept in the JSON report") {
-  // A pulse every 10 frames at 25 fps (0.4 s), and the same played 1.25 times as fast: a pulse
-  // every 8 frames (0.32 s). Drawn with lag scale 1.25, both peak at 0.4 s.
-  std::vector<double> unchanged(400, 0.0), faster(400, 0.0);
-  for (std::size_t i = 0; i < unchanged.size(); i += 10) unchanged[i] = 1.0;
-  for (std::size_t i = 0; i < faster.size(); i += 8) faster[i] = 1.0;
-  const ChartSeries a = autocorrelation_series("unchanged", unchanged, 25.0);
-  const ChartSeries b = autocorrelation_series("faster", faster, 25.0, 1.25);
-  REQUIRE(a.x.size() == a.y.size());
-  REQUIRE(b.x.size() == b.y.size());
-  // The curves start at the shortest period the rules read, 0.25 s.
-  CHECK(a.x.front() == doctest::Approx(0.28));  // lag 7
-  CHECK(b.x.front() >= metrics::kMinPeriodS - 1e-9);
-  CHECK(b.x.front() < metrics::kMinPeriodS + 1.25 / 25.0);
-  const auto at = [](const ChartSeries& c, double lag_s) {
-    for (std::size_t i = 0; i < c.x.size(); ++i)
-      if (std::abs(c.x[i] - lag_s) < 1e-9) return c.y[i];
-    FAIL("no lag " << lag_s);
-    return 0.0;
-  };
-  CHECK(at(a, 0.4) > 0.9);
-  CHECK(at(b, 0.4) > 0.9);
-  CHECK(at(b, 0.6) < 0.0);  // b's lag 12, between two pulses
-  // Both reach the same longest lag in seconds, kMaxPeriodS, however scaled.
-  CHECK(a.x.back() == doctest::Approx(metrics::kMaxPeriodS).epsilon(0.02));
-  CHECK(b.x.back() == doctest::Approx(metrics::kMaxPeriodS).epsilon(0.02));
-  CHECK_THROWS_WITH(autocorrelation_series("bad", unchanged, 25.0, 0.0), doctest::Contains("lag scale must be positive"));
-
+TEST_CASE("the autocorrelation plots are kept in the JSON report") {
+  const ChartSeries a{"unchanged", {0.28, 0.32, 0.36, 0.40}, {-0.1, 0.2, 0.5, 0.95}};
+  const ChartSeries b{"faster", {0.25, 0.30, 0.35, 0.40}, {0.0, -0.2, 0.3, 0.92}};
   EvaluationReport report = report_with_control(0.01);
   report.songs[0].autocorrelations = {a, b};
   const test::TemporaryFolder folder("groovenet-eval-curves");
@@ -296,7 +256,7 @@ TEST_CASE("the tempo table gives each dance's runner-up peak beside the one the 
   a.strength = 0.15;
   a.runner_up_period_s = 2.0;
   a.runner_up_strength = 0.144;
-  TempoChange& faster = report.songs[0].tempo_changes[0];
+  metrics::TempoChange& faster = report.songs[0].tempo_changes[0];
   faster.motion_period.strength = 0.14;
   faster.motion_period.runner_up_period_s = 1.818;
   faster.motion_period.runner_up_strength = 0.126;
@@ -332,10 +292,11 @@ TEST_CASE("songs given with --song are counted apart from the data's unheard son
   c.tempo_changes = {change(1.1, 0.5 / 1.1, 1.1, 0.5 / 1.1), change(0.9, 0.25, 0.9, 0.5 / 0.9)};
   c.control_changes = {change(1.01, 0.5 / 1.01, 1.01, 0.5 / 1.01), change(0.99, 0.5 / 0.99, 0.99, 0.5 / 0.99)};
   report.songs.push_back(c);
+  judged(report);
 
-  const TempoFollowing all = tempo_following(report);
-  const TempoFollowing data = tempo_following(report, TempoTest::change, SongSet::data);
-  const TempoFollowing given = tempo_following(report, TempoTest::change, SongSet::given);
+  const metrics::TempoFollowing all = tempo_following(report);
+  const metrics::TempoFollowing data = tempo_following(report, TempoTest::change, SongSet::data);
+  const metrics::TempoFollowing given = tempo_following(report, TempoTest::change, SongSet::given);
   CHECK(all.changes == 6);
   CHECK(all.peak_rule == 3);
   CHECK(data.changes == 4);
@@ -380,22 +341,22 @@ EvaluationReport report_with_extra_changes() {
                                    change(1.12, 1.0 / 1.12, 1.12, 1.0 / 1.12), change(0.88, 2.0 / 0.88, 0.885, 1.0 / 0.88)};
   report.songs[1].extra_changes = {change(1.08, 2.0 / 1.08, 1.08, 2.0 / 1.08), change(0.92, 1.0, 0.95, 2.0 / 0.92),
                                    change(1.12, 2.0 / 1.12, 1.12, 2.0 / 1.12, 0.25 / 1.12), change(0.88, 2.0 / 0.88, 0.88, 2.0 / 0.88)};
-  return report;
+  return judged(report);
 }
 }  // namespace
 
 TEST_CASE("more tempo changes are counted apart from the test's, each change on its own") {
   const EvaluationReport report = report_with_extra_changes();
-  const TempoFollowing all = tempo_following(report, TempoTest::extra);
+  const metrics::TempoFollowing all = tempo_following(report, TempoTest::extra);
   CHECK(all.changes == 8);
   CHECK(all.peak_rule == 6);
   CHECK(all.whole_autocorrelation == 7);  // B's 0.95 at 0.92 is 3.3% off
-  CHECK(all.exact_peak_rule == 8);
+  CHECK(all.time_scaled_peak_rule == 8);
   CHECK(all.music_peak_rule == 7);
-  const TempoFollowing at8 = tempo_following(report, TempoTest::extra, SongSet::all, 0.08);
+  const metrics::TempoFollowing at8 = tempo_following(report, TempoTest::extra, SongSet::all, 0.08);
   CHECK(at8.changes == 4);
   CHECK(at8.peak_rule == 3);  // B's 1.0 s at 0.92 is the beat, not the 2.17-s bar
-  const TempoFollowing at12 = tempo_following(report, TempoTest::extra, SongSet::all, 0.12);
+  const metrics::TempoFollowing at12 = tempo_following(report, TempoTest::extra, SongSet::all, 0.12);
   CHECK(at12.changes == 4);
   CHECK(at12.peak_rule == 3);  // A's 2.27 s at 0.88
   CHECK(tempo_following(report, TempoTest::extra, SongSet::all, 0.1).changes == 0);
@@ -437,4 +398,25 @@ TEST_CASE("more tempo changes are counted apart from the test's, each change on 
   REQUIRE(j["songs"][1]["extra_tempo_changes"].size() == 4);
   CHECK(j["songs"][1]["extra_tempo_changes"][1]["motion_period_s"].get<double>() == doctest::Approx(1.0));
   CHECK(j["songs"][1]["tempo_changes"].size() == 2);
+}
+
+TEST_CASE("the beat clock's table gives its verdicts, and is left out for a model without one") {
+  EvaluationReport report = report_with_control(0.01);
+  CHECK(evaluation_summary_markdown(report).find("Beat clock") == std::string::npos);
+  // A's clock at the music's 0.5 s: it follows at 1.1, and slips to the bar at 0.9, where it
+  // still matches the music's tempo (twice its period).
+  SongReport& a = report.songs[0];
+  a.clock_period_s = 0.5;
+  a.clock_matches_music = true;
+  a.tempo_changes[0].clock_period_s = 0.5 / 1.1;
+  a.tempo_changes[1].clock_period_s = 1.0 / 0.9;
+  judged(report);
+  const std::string md = evaluation_summary_markdown(report);
+  const std::size_t table = md.find("### Beat clock of the model's context: its median period against the music's (match: within 5% of "
+                                    "1/2, 1 or 2 times): 3 of 3; the clock follows the tempo change within 3%: 1 of 2\n");
+  REQUIRE(table != std::string::npos);
+  CHECK(md.find("| A | 1.00 | 0.500 | 0.500 | yes | — | 1.000 |", table) != std::string::npos);
+  CHECK(md.find("| A | 1.10 | 0.455 | 0.455 | yes | yes | 0.909 |", table) != std::string::npos);
+  CHECK(md.find("| A | 0.90 | 0.556 | 1.111 | yes | no | 2.200 |", table) != std::string::npos);
+  CHECK(md.find("| B |", table) > md.find("###", table + 1));  // B's dance had no clock
 }
