@@ -206,6 +206,20 @@ std::vector<int> all_changes_order(int classes) {
   return circuit;
 }
 
+std::vector<int> label_schedule(const std::vector<int>& order, std::size_t hold_frames) {
+  std::vector<int> schedule;
+  for (int label : order) schedule.insert(schedule.end(), hold_frames, label);
+  return schedule;
+}
+
+int held_label(const std::vector<int>& schedule, const FrameWindow& window) {
+  if (window.first >= schedule.size() || window.end() > schedule.size()) throw Error("held label: the window runs past the schedule");
+  const int label = schedule[window.first];
+  for (std::size_t t = window.first; t < window.end(); ++t)
+    if (schedule[t] != label) return -1;
+  return label;
+}
+
 SwitchLatency switch_latency(const std::vector<int>& schedule, const std::vector<FrameWindow>& windows, const std::vector<int>& predicted,
                              double fps, std::size_t confirm_frames) {
   if (windows.size() != predicted.size()) throw Error("switch latency: windows and predictions differ in number");

@@ -76,6 +76,13 @@ double accuracy(const Eigen::MatrixXi& confusion);  // trace / sum (0 when empty
 // entries (just {0} for one class).
 std::vector<int> all_changes_order(int classes);
 
+// The frame-by-frame labels of a schedule: each label of `order` held for `hold_frames` frames.
+std::vector<int> label_schedule(const std::vector<int>& order, std::size_t hold_frames);
+// The label held over every frame of `window` in `schedule`, or -1 where it changes inside the
+// window (a window that straddles a change is neither label's). Throws groovenet::Error when the
+// window runs past the schedule.
+int held_label(const std::vector<int>& schedule, const FrameWindow& window);
+
 struct SwitchLatency {
   std::vector<double> seconds;  // one per change that the windows confirmed
   int changes = 0;              // label changes in the schedule

@@ -10,7 +10,6 @@
 #include "audio_file.hpp"
 #include "commands.hpp"
 #include "console_progress.hpp"
-#include "descriptor_options.hpp"
 #include "metrics/descriptor_stability.hpp"
 #include "tang_takes.hpp"
 #include "text_files.hpp"
@@ -42,7 +41,6 @@ struct StabilityOptions {
   std::string json;
   int threads = 2;
   std::string engine = "finer";
-  std::size_t oversampling = 1;
 };
 
 // The descriptors' change on one song, per factor: its frames against its frames played that
@@ -80,7 +78,6 @@ void run_stability(const StabilityOptions& options) {
 
   DescriptorConfig config;
   config.fps = 25.0;  // the models' rate (train)
-  config.oversampling = options.oversampling;
   const std::vector<std::string> names = DescriptorConfig::names();
   std::vector<std::vector<std::vector<double>>> changes(songs.size());  // song, factor, descriptor
   std::vector<std::string> failures(songs.size());
@@ -124,10 +121,10 @@ void run_stability(const StabilityOptions& options) {
   }
   std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.figure > b.figure; });
 
-  std::printf("Descriptor change under Rubber Band's tempo change (%s engine), %zu training songs, %zu analysis window%s per frame: RMS difference at the same musical time / "
+  std::printf("Descriptor change under Rubber Band's tempo change (%s engine), %zu training songs: RMS difference at the same musical time / "
               "the descriptor's standard deviation over the song (0 unchanged, about 1.4 unrelated); median over the songs, then "
               "the mean over the factors\n\n%-22s %8s",
-              stretch_engine_name(engine), songs.size(), config.oversampling, config.oversampling == 1 ? "" : "s", "descriptor", "mean");
+              stretch_engine_name(engine), songs.size(), "descriptor", "mean");
   for (const double factor : options.factors) std::printf(" %9.6gx", factor);
   std::printf("\n");
   std::vector<std::string> above;
@@ -150,7 +147,7 @@ void run_stability(const StabilityOptions& options) {
     // "descriptors" gives the layout's order (the objects below are sorted by name).
     nlohmann::json out = {{"tempo_factors", options.factors}, {"songs", songs},           {"threshold", options.threshold},
                           {"descriptors", names},             {"leave_out", leave_out},
-                          {"stretch_engine", stretch_engine_name(engine)}, {"oversampling", config.oversampling}};
+                          {"stretch_engine", stretch_engine_name(engine)}};
     nlohmann::json figure = nlohmann::json::object(), by_factor = nlohmann::json::array();
     for (const Row& row : rows) figure[row.name] = row.figure;
     for (std::size_t f = 0; f < options.factors.size(); ++f) {
@@ -187,7 +184,6 @@ void register_descriptor_stability(CLI::App& app) {
   command->add_option("--stretch-engine", options->engine, "Rubber Band's engine: finer (R3) or faster (R2, short window; before)")
       ->check(CLI::IsMember(stretch_engine_names()))
       ->capture_default_str();
-  add_oversampling_option(command, &options->oversampling);
   command->callback([options] { run_stability(*options); });
 }
 }  // namespace

@@ -32,6 +32,8 @@
 #include <memory>
 #include <numeric>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace groovenet::cli {
 namespace {
@@ -92,6 +94,62 @@ json matrix_json(const Eigen::MatrixXi& m) {
   return rows;
 }
 
+// The classifier on the real windows, each scored against centroids that leave out every
+// window overlapping it: what the generated dance's accuracy is read against.
+struct Ceiling {
+  Eigen::MatrixXi confusion;
+  double mean_distance = 0;  // of the real windows to their nearest centroid, z-scored units
+};
+
+Ceiling classify_real_windows(const PatternReference& reference, int labels) {
+  const std::vector<int> predicted = metrics::classify_leaving_overlaps_out(reference.features, reference.labels, labels, reference.windows);
+  std::vector<int> truth, kept;
+  for (std::size_t i = 0; i < predicted.size(); ++i)
+    if (predicted[i] >= 0) {
+      truth.push_back(reference.labels[i]);
+      kept.push_back(predicted[i]);
+    }
+  Ceiling ceiling{metrics::confusion_matrix(truth, kept, labels), 0};
+  for (Eigen::Index i = 0; i < reference.features.rows(); ++i)
+    ceiling.mean_distance += (reference.classifier.centroids().rowwise() - reference.features.row(i)).rowwise().norm().minCoeff();
+  ceiling.mean_distance /= double(reference.features.rows());
+  return ceiling;
+}
+
+// The model dancing one order of labels, each held `hold` frames: its windows classified, those
+// wholly inside one held label kept, the switch latency, and the motion energy of each frame
+// whose label is held to the next (metrics::motion_energy: frame t to t + 1) gathered per label.
+Run dance_order(dance::Performer& performer, const std::string& name, const std::vector<int>& order, std::size_t hold,
+                const PatternReference& reference, std::size_t window, std::size_t hop, std::size_t confirm,
+                std::vector<std::vector<double>>& energy_of, const std::string& model) {
+  Run run{name, order, {}, {}, {}, 0};
+  const std::vector<int> schedule = metrics::label_schedule(order, hold);
+  PositionClip clip{{}, performer.joint_count(), performer.fps()};
+  performer.reset();
+  for (int label : schedule) {
+    const float* p = performer.step_label(label);
+    clip.xyz.insert(clip.xyz.end(), p, p + 3 * clip.joints);
+  }
+  for (float x : clip.xyz)
+    if (!std::isfinite(x)) throw Error(model + ": the generated dance has non-finite joint positions (order " + name + ")");
+  const std::vector<double> energy = metrics::motion_energy(clip.view());
+  for (std::size_t t = 0; t + 1 < schedule.size(); ++t)
+    if (schedule[t + 1] == schedule[t]) energy_of[std::size_t(schedule[t])].push_back(energy[t]);
+  const std::vector<metrics::FrameWindow> windows = metrics::sliding_windows(0, schedule.size(), window, hop);
+  const Eigen::MatrixXd features = reference.normaliser.apply(metrics::window_pattern_features(clip.view(), windows));
+  const std::vector<int> predicted = reference.classifier.classify_rows(features);
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    run.mean_distance += (reference.classifier.centroids().rowwise() - features.row(Eigen::Index(i))).rowwise().norm().minCoeff();
+    const int label = metrics::held_label(schedule, windows[i]);
+    if (label < 0) continue;
+    run.truth.push_back(label);
+    run.predicted.push_back(predicted[i]);
+  }
+  run.mean_distance /= double(windows.size());
+  run.latency = metrics::switch_latency(schedule, windows, predicted, performer.fps(), confirm);
+  return run;
+}
+
 void run_eval_patterns(const EvalPatternsOptions& options) {
   if (!(options.seconds_per_label > 0) || !(options.window_s > 0) || !(options.hop_s > 0) || options.confirm_s < 0) {
     throw Error("eval-patterns: --seconds-per-label, --window and --hop must be positive, --confirm not negative");
@@ -114,67 +172,25 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
   const auto window = std::size_t(std::lround(options.window_s * fps)), hop = std::max<std::size_t>(1, std::size_t(std::lround(options.hop_s * fps)));
   const auto confirm = std::size_t(std::lround(options.confirm_s * fps));
   const PatternReference reference(spec, real, window, hop, options.model);
-  const std::vector<metrics::FrameWindow>& real_windows = reference.windows;
-  const std::vector<int>& real_labels = reference.labels;
-  const metrics::FeatureNormaliser& normaliser = reference.normaliser;
-  const Eigen::MatrixXd& real_features = reference.features;
-  const metrics::NearestCentroid& classifier = reference.classifier;
-  const std::vector<int> ceiling_predicted = metrics::classify_leaving_overlaps_out(real_features, real_labels, labels, real_windows);
-  std::vector<int> ceiling_truth, ceiling_kept;
-  for (std::size_t i = 0; i < ceiling_predicted.size(); ++i)
-    if (ceiling_predicted[i] >= 0) {
-      ceiling_truth.push_back(real_labels[i]);
-      ceiling_kept.push_back(ceiling_predicted[i]);
-    }
-  const Eigen::MatrixXi ceiling = metrics::confusion_matrix(ceiling_truth, ceiling_kept, labels);
-  double real_distance = 0;
-  for (Eigen::Index i = 0; i < real_features.rows(); ++i)
-    real_distance += (classifier.centroids().rowwise() - real_features.row(i)).rowwise().norm().minCoeff();
-  real_distance /= double(real_features.rows());
-
-  // Motion energy per frame (metrics::motion_energy: frame t to t + 1): the real parts' medians,
-  // and the generated frames gathered per label held.
+  const Ceiling ceiling_run = classify_real_windows(reference, labels);
+  const Eigen::MatrixXi& ceiling = ceiling_run.confusion;
+  const double real_distance = ceiling_run.mean_distance;
   const std::vector<double> real_energy_median = part_median_speeds(real, spec);
-  std::vector<std::vector<double>> generated_energy_of(static_cast<std::size_t>(labels));
 
-  // The model dances the schedules.
+  // The model dances the orders: forward, reverse, and every ordered change once.
   std::vector<int> forward(static_cast<std::size_t>(labels)), reverse;
   std::iota(forward.begin(), forward.end(), 0);
   reverse.assign(forward.rbegin(), forward.rend());
-  std::vector<Run> runs{{"forward", forward, {}, {}, {}, 0}, {"reverse", reverse, {}, {}, {}, 0}, {"all changes", metrics::all_changes_order(labels), {}, {}, {}, 0}};
   const auto hold = std::size_t(std::lround(options.seconds_per_label * fps));
+  std::vector<std::vector<double>> generated_energy_of(static_cast<std::size_t>(labels));
+  std::vector<Run> runs;
+  for (const auto& [name, order] : std::vector<std::pair<std::string, std::vector<int>>>{
+           {"forward", forward}, {"reverse", reverse}, {"all changes", metrics::all_changes_order(labels)}})
+    runs.push_back(dance_order(performer, name, order, hold, reference, window, hop, confirm, generated_energy_of, options.model));
   std::vector<int> all_truth, all_predicted;
   std::vector<double> all_latency;
   int all_changes = 0, all_never = 0;
-  bool finite = true;
-  for (Run& run : runs) {
-    std::vector<int> schedule;
-    for (int label : run.order) schedule.insert(schedule.end(), hold, label);
-    PositionClip clip{{}, performer.joint_count(), fps};
-    performer.reset();
-    for (int label : schedule) {
-      const float* p = performer.step_label(label);
-      clip.xyz.insert(clip.xyz.end(), p, p + 3 * clip.joints);
-    }
-    for (float x : clip.xyz) finite = finite && std::isfinite(x);
-    if (!finite) throw Error(options.model + ": the generated dance has non-finite joint positions (order " + run.order_name + ")");
-    const std::vector<double> energy = metrics::motion_energy(clip.view());
-    for (std::size_t t = 0; t + 1 < schedule.size(); ++t)
-      if (schedule[t + 1] == schedule[t]) generated_energy_of[std::size_t(schedule[t])].push_back(energy[t]);
-    const std::vector<metrics::FrameWindow> windows = metrics::sliding_windows(0, schedule.size(), window, hop);
-    const Eigen::MatrixXd features = normaliser.apply(metrics::window_pattern_features(clip.view(), windows));
-    const std::vector<int> predicted = classifier.classify_rows(features);
-    for (std::size_t i = 0; i < windows.size(); ++i) {
-      run.mean_distance += (classifier.centroids().rowwise() - features.row(Eigen::Index(i))).rowwise().norm().minCoeff();
-      const int label = schedule[windows[i].first];
-      bool held = true;
-      for (std::size_t t = windows[i].first; t < windows[i].end(); ++t) held = held && schedule[t] == label;
-      if (!held) continue;
-      run.truth.push_back(label);
-      run.predicted.push_back(predicted[i]);
-    }
-    run.mean_distance /= double(windows.size());
-    run.latency = metrics::switch_latency(schedule, windows, predicted, fps, confirm);
+  for (const Run& run : runs) {
     all_truth.insert(all_truth.end(), run.truth.begin(), run.truth.end());
     all_predicted.insert(all_predicted.end(), run.predicted.begin(), run.predicted.end());
     all_latency.insert(all_latency.end(), run.latency.seconds.begin(), run.latency.seconds.end());

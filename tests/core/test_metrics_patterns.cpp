@@ -160,3 +160,16 @@ TEST_CASE("pattern features do not depend on the dancer's place or heading") {
   CHECK(rows.rows() == 2);
   CHECK_THROWS_WITH(window_pattern_features({a.data(), 50, 2, fps}, {{40, 25}}), "pattern features: window [40, 65) is outside the 50 frames");
 }
+
+TEST_CASE("a schedule holds each label of its order, and a window is held only inside one label") {
+  const std::vector<int> schedule = label_schedule({2, 0, 1}, 4);
+  CHECK(schedule == std::vector<int>{2, 2, 2, 2, 0, 0, 0, 0, 1, 1, 1, 1});
+  CHECK(held_label(schedule, {0, 4}) == 2);
+  CHECK(held_label(schedule, {4, 4}) == 0);
+  CHECK(held_label(schedule, {5, 3}) == 0);
+  CHECK(held_label(schedule, {3, 2}) == -1);   // straddles the change at frame 4
+  CHECK(held_label(schedule, {1, 11}) == -1);  // to the end, across both changes
+  CHECK(held_label(schedule, {8, 4}) == 1);    // the last frames
+  CHECK_THROWS_WITH(held_label(schedule, {9, 4}), "held label: the window runs past the schedule");
+  CHECK(label_schedule({0, 1}, 0).empty());
+}
