@@ -129,7 +129,7 @@ std::string controls(const EvaluationReport& report) {
 std::vector<Table> tables(const EvaluationReport& report) {
   std::vector<Table> out;
   const bool given = has_given_songs(report);
-  // With songs given, the data's unheard songs (the set the targets are stated on) and
+  // With songs given, the data's unheard songs (the set the targets are stated on) and
   // the given ones are summed apart, so the first table reads as it would without them.
   const auto summary_table = [&](const std::string& title, SongSet set) {
     Table summary{title,

@@ -18,9 +18,9 @@ namespace groovenet::cli {
 struct SongReport {
   std::string name;
   // A song given with `eval --song`, from outside the data: no real motion of its own, and not
-  // among the unheard songs of the data that the targets are stated on. The report
-  // counts the data's songs and the given ones apart as well as together, so adding songs of
-  // one's own does not change the figures read against those targets.
+  // among the data's unheard songs that the targets are stated on. The report counts the data's
+  // songs and the given ones apart as well as together, so adding songs of one's own does not
+  // change the figures read against those targets.
   bool given = false;
   double seconds = 0, music_period_s = 0, music_bpm = 0;
   std::map<std::string, metrics::ClipMetrics> conditions;  // by condition name
@@ -60,22 +60,19 @@ inline constexpr const char* kExactStretch = "exact";
 struct EvaluationReport {
   std::string model;
   double fps = 0, seconds = 0, long_seconds = 0, stretch = 0;
-  // The control of the tempo-following test (0: none). A dance to a song 1% faster is nearly
-  // the same dance, and within 3% of the unchanged period even if it did not follow at all, so
-  // the peak rule can miss there only where the motion's autocorrelation has near-equal peaks
-  // and a small change of the input moves the highest to another one. Where it misses here,
-  // a miss at +-10% says that the dance has no stable dominant period, not that it ignored
-  // the change.
+  // The control of the tempo-following test (0: none). A dance to a song 1% faster is within
+  // the rule's tolerance of the unchanged period even if it did not follow at all, so the peak
+  // rule can miss there only where near-equal peaks trade places: a miss here says the dance has
+  // no stable dominant period, not that it ignored the change.
   double control_stretch = 0;
   // The second control (0: none): the song with this many milliseconds of silence in front
   // (eval_songs.hpp, heard_later). Nothing in the music changes, so a dance that keeps its
   // period passes; a miss says that where the descriptor frames fall moves the dance.
   double delay_control_ms = 0;
   // More tempo changes for the same test (`eval --extra-stretch`; none: not run), counted apart
-  // from `stretch`'s, which the target is stated on. On these songs the peak rule is
-  // decided by which of near-equal peaks wins, so a count at one change can be a good or a bad
-  // draw: what a dance reaches at +-8% and +-12% too is its own, and what it reaches at +-10%
-  // only is the test's.
+  // from `stretch`'s, which the target is stated on. The peak rule is decided by which of
+  // near-equal peaks wins, so a count at one change can be a good or a bad draw: what a dance
+  // reaches at the changes beside it too is its own.
   std::vector<double> extra_stretches;
   // Rubber Band's engine for both (time_stretch.hpp), or kExactStretch: no stretcher.
   std::string stretch_engine = "finer";

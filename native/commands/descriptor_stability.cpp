@@ -2,7 +2,7 @@
 // evaluation's, `change_tempo`) moves each descriptor of the training songs, even at a change of
 // tempo too small to matter (1.0001 by default). The descriptors it moves most are the ones a
 // model should not lean on if its dance to a stretched song is to be its own dance played faster
-// (the model card's "Why the ±10% test still fails"); the list above --threshold is printed in
+// (a dance that leans on them is not its own dance played faster); the list above --threshold is printed in
 // the form `train --leave-out-descriptors` takes. Only the training takes' songs are read: the
 // validation split is never used to choose what a model hears.
 #include "audio/descriptor_config.hpp"
