@@ -28,8 +28,8 @@ struct Periodicity {
 // within 5% of the highest (multiples of a period are otherwise near ties), with the runner-up.
 Periodicity dominant_period(const std::vector<double>& signal, double fps, double min_period_s, double max_period_s);
 // The same choice made on an autocorrelation r[0..max_lag + 1] that the caller computed, with
-// lags in frames; allocates nothing. Without the runner-up: the beat clock and the tempo lock call
-// it every frame and need only the choice.
+// lags in frames; allocates nothing. Without the runner-up: the beat clock calls it every frame
+// and needs only the choice.
 Periodicity dominant_peak(const double* r, std::size_t min_lag, std::size_t max_lag, double fps);
 
 // A tempo prior instead of the near-tie rule: the local maximum whose height times
