@@ -6,7 +6,8 @@
 // the WASM loader are bundled, tree-shaken and minified into main.js, and the worklet with its
 // loader into audio/descriptor-worklet.js; the sources they came from are left out. --no-bundle
 // (or no esbuild) copies the modules as they are. Also writes files.json (every file, for the
-// service worker sw.js, whose VERSION becomes a hash of the site).
+// service worker sw.js, whose VERSION becomes a hash of the site), and brotli and gzip copies
+// (.br, .gz) of the code and text files, which scripts/serve.mjs sends to browsers that accept them.
 //   node scripts/build-site.mjs [--wasm-dir build/wasm/wasm] [--out build/wasm/site] [--no-bundle]
 // The WASM build runs it as its `site` target.
 import { execFileSync } from 'node:child_process';
@@ -15,6 +16,7 @@ import { cpSync, existsSync, mkdirSync, readdirSync, readFileSync, rmSync, renam
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
+import { brotliCompressSync, constants as zlibConstants, gzipSync } from 'node:zlib';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
 const { values } = parseArgs({
@@ -96,6 +98,18 @@ const version = hash.digest('hex').slice(0, 16);
 writeFileSync(path.join(staging, 'files.json'), `${JSON.stringify({ version, bundled: Boolean(esbuild), files }, null, 1)}\n`);
 const sw = path.join(staging, 'sw.js');
 writeFileSync(sw, readFileSync(sw, 'utf8').replace("const VERSION = 'dev';", `const VERSION = '${version}';`));
+// Made last, from the final files; not in files.json, since the browser decodes them into the
+// file it asked for. A copy that would not be smaller is not written.
+for (const file of [...files, 'sw.js', 'files.json'].filter((f) => /\.(wasm|m?js|css|html|json|svg)$/.test(f))) {
+  const bytes = readFileSync(path.join(staging, file));
+  const copies = {
+    br: brotliCompressSync(bytes, { params: { [zlibConstants.BROTLI_PARAM_QUALITY]: 11, [zlibConstants.BROTLI_PARAM_SIZE_HINT]: bytes.length } }),
+    gz: gzipSync(bytes, { level: 9 }),
+  };
+  for (const [extension, copy] of Object.entries(copies)) {
+    if (copy.length < bytes.length) writeFileSync(path.join(staging, `${file}.${extension}`), copy);
+  }
+}
 rmSync(out, { recursive: true, force: true });
 renameSync(staging, out);
 console.log(`build-site: ${out}`);
