@@ -7,7 +7,8 @@
 // loader into audio/descriptor-worklet.js; the sources they came from are left out. --no-bundle
 // (or no esbuild) copies the modules as they are. Also writes files.json (every file, for the
 // service worker sw.js, whose VERSION becomes a hash of the site), and brotli and gzip copies
-// (.br, .gz) of the code and text files, which scripts/serve.mjs sends to browsers that accept them.
+// (.br, .gz) of the code, text and model files, which scripts/serve.mjs sends to browsers that
+// accept them.
 //   node scripts/build-site.mjs [--wasm-dir build/wasm/wasm] [--out build/wasm/site] [--no-bundle]
 // The WASM build runs it as its `site` target.
 import { execFileSync } from 'node:child_process';
@@ -99,11 +100,13 @@ writeFileSync(path.join(staging, 'files.json'), `${JSON.stringify({ version, bun
 const sw = path.join(staging, 'sw.js');
 writeFileSync(sw, readFileSync(sw, 'utf8').replace("const VERSION = 'dev';", `const VERSION = '${version}';`));
 // Made last, from the final files; not in files.json, since the browser decodes them into the
-// file it asked for. A copy that would not be smaller is not written.
-for (const file of [...files, 'sw.js', 'files.json'].filter((f) => /\.(wasm|m?js|css|html|json|svg)$/.test(f))) {
+// file it asked for. A copy that would not be smaller is not written. The models are float
+// weights: brotli's higher qualities gain nothing on them and take seconds.
+for (const file of [...files, 'sw.js', 'files.json'].filter((f) => /\.(wasm|m?js|css|html|json|svg|md|gnm)$/.test(f))) {
   const bytes = readFileSync(path.join(staging, file));
+  const quality = file.endsWith('.gnm') ? 5 : 11;
   const copies = {
-    br: brotliCompressSync(bytes, { params: { [zlibConstants.BROTLI_PARAM_QUALITY]: 11, [zlibConstants.BROTLI_PARAM_SIZE_HINT]: bytes.length } }),
+    br: brotliCompressSync(bytes, { params: { [zlibConstants.BROTLI_PARAM_QUALITY]: quality, [zlibConstants.BROTLI_PARAM_SIZE_HINT]: bytes.length } }),
     gz: gzipSync(bytes, { level: 9 }),
   };
   for (const [extension, copy] of Object.entries(copies)) {

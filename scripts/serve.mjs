@@ -78,6 +78,7 @@ server.on('clientError', (error, socket) => {
 
 // CONNECT (a proxy's method) would otherwise drop the connection without a word.
 server.on('connect', (request, socket) => {
+  socket.on('error', () => socket.destroy());  // node's own handlers left it with the request
   socket.end('HTTP/1.1 405 Method Not Allowed\r\nAllow: GET, HEAD\r\nConnection: close\r\nContent-Length: 0\r\n\r\n');
 });
 

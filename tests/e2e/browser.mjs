@@ -11,8 +11,9 @@ import { chromium } from 'playwright-core';
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
 export const siteDir = process.env.GROOVENET_SITE_DIR ?? path.join(root, 'build', 'wasm', 'site');
 
-export async function startServer() {
-  const child = spawn(process.execPath, [path.join(root, 'scripts', 'serve.mjs'), '--dir', siteDir, '--port', '0'], { stdio: ['ignore', 'pipe', 'inherit'] });
+// `args` go to scripts/serve.mjs (--no-compression); `pid` is the server's process.
+export async function startServer(...args) {
+  const child = spawn(process.execPath, [path.join(root, 'scripts', 'serve.mjs'), '--dir', siteDir, '--port', '0', ...args], { stdio: ['ignore', 'pipe', 'inherit'] });
   let output = '';
   child.stdout.setEncoding('utf8');
   const url = await new Promise((resolve, reject) => {
@@ -23,7 +24,7 @@ export async function startServer() {
     });
     child.once('exit', (code) => reject(new Error(`serve.mjs exited with ${code} before printing its URL: ${output}`)));
   });
-  return { url, async close() { child.kill('SIGTERM'); await once(child, 'exit'); } };
+  return { url, pid: child.pid, async close() { child.kill('SIGTERM'); await once(child, 'exit'); } };
 }
 
 export async function launchBrowser() {

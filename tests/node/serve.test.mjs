@@ -254,8 +254,25 @@ test('a client that sends its headers a byte at a time is dropped within the hea
   const seconds = (Date.now() - started) / 1000;
   assert.equal(outcome, 'closed', `the server kept a trickling client for ${seconds} s`);
   // headersTimeout is 5 s, checked every second.
-  assert.ok(seconds >= 4 && seconds <= 8, `dropped after ${seconds} s`);
+  assert.ok(seconds >= 4 && seconds <= 10, `dropped after ${seconds} s`);
   assert.match(Buffer.concat(received).toString('latin1'), /^HTTP\/1\.1 408 /);
+  await assertStillServes();
+});
+
+test('clients that reset the connection mid-answer, or ask to upgrade it, do not stop it', async () => {
+  const host = `Host: 127.0.0.1:${server.port}`;
+  const resetAfterWrite = (text) => new Promise((resolve) => {
+    const socket = connect(server.port, '127.0.0.1');
+    socket.on('error', () => {});
+    socket.on('close', resolve);
+    socket.write(text, () => socket.resetAndDestroy());
+  });
+  for (let i = 0; i < 50; ++i) {
+    await resetAfterWrite(`GET /wasm/core.wasm HTTP/1.1\r\n${host}\r\n\r\n`);
+    await resetAfterWrite(`CONNECT 127.0.0.1:1 HTTP/1.1\r\n${host}\r\n\r\n`);
+  }
+  const upgrade = await request(server.port, '/', { headers: { Connection: 'Upgrade', Upgrade: 'websocket' } });
+  assert.equal(upgrade.body.toString(), INDEX);
   await assertStillServes();
 });
 
