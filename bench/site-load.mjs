@@ -1,11 +1,14 @@
 #!/usr/bin/env node
-// The site's first load over loopback, with and without the precompressed copies, cold (a fresh
-// browser context: no cache, no service worker) and warm (a context whose service worker holds
-// the site). Two servers run side by side (scripts/serve.mjs, one with --no-compression) and the
-// loads alternate between them. Per load: the time from navigation to the page's ready state
-// (grooveNetDebug.ready: WASM loaded, default model chosen, as the e2e tests wait for) and the
-// bytes the server wrote to its sockets until then (its /proc/<pid>/io wchar: headers and bodies;
-// so Linux only). Cold loads also give the bytes until the service worker holds the whole site.
+// The site's first load over loopback, with and without the precompressed copies: cold (a fresh
+// browser context: no cache, no service worker; it installs one, which copies the whole site),
+// warm (a context whose service worker holds the site), and with service workers blocked (what
+// the page itself fetches). Two servers run side by side (scripts/serve.mjs, one with
+// --no-compression) and the loads alternate between them. Per load: the time from navigation to
+// the page's ready state (grooveNetDebug.ready: WASM loaded, default model chosen, what the e2e
+// tests wait for) and the bytes the server wrote to its sockets until then (its /proc/<pid>/io
+// wchar: headers and bodies; so Linux only). Cold loads also give the bytes until the service
+// worker holds the whole site; the last column is the Content-Encoding of the .wasm files
+// fetched from the network.
 //   node bench/site-load.mjs [--loads 7]     (needs scripts/build wasm; GROOVENET_SITE_DIR)
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
@@ -23,7 +26,7 @@ async function load(server, context, { install = false } = {}) {
   const page = await context.newPage();
   const encodings = new Set();
   page.on('response', async (response) => {
-    if (/\.wasm$/.test(response.url())) encodings.add((await response.allHeaders())['content-encoding'] ?? 'identity');
+    if (/\.wasm$/.test(response.url()) && response.status() === 200 && !response.fromServiceWorker()) encodings.add((await response.allHeaders())['content-encoding'] ?? 'identity');
   });
   await page.goto(server.url);
   const ms = await page.evaluate(async () => { await window.grooveNetDebug.ready; return performance.now(); });
@@ -40,7 +43,8 @@ async function load(server, context, { install = false } = {}) {
 const browser = await launchBrowser();
 const version = browser.version();
 const servers = { on: await startServer(), off: await startServer('--no-compression') };
-const results = { on: { cold: [], warm: [] }, off: { cold: [], warm: [] } };
+const states = ['blocked', 'cold', 'warm'];
+const results = { on: { blocked: [], cold: [], warm: [] }, off: { blocked: [], cold: [], warm: [] } };
 const seen = { on: new Set(), off: new Set() };
 try {
   // One context per server whose service worker is installed by a first load, then kept.
@@ -51,6 +55,9 @@ try {
   }
   for (let i = 0; i < loads; ++i) {
     for (const mode of ['on', 'off']) {
+      const blockedContext = await browser.newContext({ serviceWorkers: 'block' });
+      results[mode].blocked.push(await load(servers[mode], blockedContext));
+      await blockedContext.close();
       const context = await browser.newContext();
       const cold = await load(servers[mode], context, { install: true });
       await context.close();
@@ -67,10 +74,10 @@ try {
 
 const kb = (n) => (n / 1e3).toFixed(0);
 console.log(`site load over loopback, medians of ${loads} loads (Chromium ${version})`);
-console.log('| compression | service worker | ms to ready | kB to ready | kB with the worker\'s copy | .wasm encoding (cold) |');
+console.log('| compression | service worker | ms to ready | kB to ready | kB with the worker\'s copy | .wasm encoding |');
 console.log('|---|---|---|---|---|---|');
 for (const mode of ['on', 'off']) {
-  for (const sw of ['cold', 'warm']) {
+  for (const sw of states) {
     const runs = results[mode][sw];
     const install = sw === 'cold' ? kb(median(runs.map((r) => r.withInstall))) : '';
     console.log(`| ${mode} | ${sw} | ${median(runs.map((r) => r.ms)).toFixed(0)} | ${kb(median(runs.map((r) => r.bytes)))} | ${install} | ${[...seen[mode]].join(', ')} |`);
