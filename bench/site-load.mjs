@@ -12,7 +12,7 @@
 //   node bench/site-load.mjs [--loads 7]     (needs scripts/build wasm; GROOVENET_SITE_DIR)
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
-import { launchBrowser, median, openPage, startServer } from '../tests/e2e/browser.mjs';
+import { launchBrowser, median, startServer } from '../tests/e2e/browser.mjs';
 
 const { values } = parseArgs({ options: { loads: { type: 'string', default: '7' } } });
 const loads = Number(values.loads);
