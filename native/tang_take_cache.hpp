@@ -16,10 +16,9 @@ namespace groovenet::cli {
 // $XDG_CACHE_HOME/groovenet, else $HOME/.cache/groovenet, else "" (no cache).
 std::string default_cache_folder();
 
-// The cache file for these takes of root under folder; `variant` names anything else the
-// loading depends on (augmentation).
+// The cache file for these takes of root under folder.
 std::string tang_cache_path(const std::string& folder, const std::string& root, const std::vector<std::string>& names,
-                            const DescriptorConfig& config, const std::string& variant = "");
+                            const DescriptorConfig& config);
 
 // The cached takes, or nothing when the file is absent or unreadable (the reason goes to `why`).
 std::optional<LoadedTakes> read_tang_cache(const std::string& path, std::string* why = nullptr);

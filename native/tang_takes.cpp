@@ -2,15 +2,12 @@
 
 #include "audio/descriptor_extractor.hpp"
 #include "audio_file.hpp"
-#include "motion/resample.hpp"
 #include "tang_take_cache.hpp"
-#include "time_stretch.hpp"
 #include "text_files.hpp"
 #include "util/error.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <cstdio>
 #include <optional>
 #include <filesystem>
@@ -64,71 +61,10 @@ dance::DanceTake align_with_song(dance::DanceTake take, const std::vector<float>
   return take;
 }
 
-// Augmentation: every training take again with its song played faster or slower (pitch kept,
-// or, with keep_pitch false, like a record) and its motion resampled to match. Built on the loaded (and cached) takes, so the skeleton
-// fitting is not repeated; the result has its own cache entry.
-LoadedTakes with_tempo_changes(LoadedTakes loaded, const std::string& root, const DescriptorConfig& config,
-                               const std::vector<std::string>& only, const Progress& progress, const std::string& cache_folder,
-                               const std::vector<double>& tempo_factors, bool keep_pitch) {
-  // The stretcher is part of the key: takes changed by the faster engine (before) are not reused.
-  const StretchEngine engine = StretchEngine::finer;
-  std::string cache, variant = keep_pitch ? std::string("tempo-") + stretch_engine_name(engine) + ":" : "speed:";
-  for (double factor : tempo_factors) variant += std::to_string(factor) + ",";
-  if (!cache_folder.empty()) {
-    std::vector<std::string> names;
-    for (const auto* set : {&loaded.train, &loaded.validation})
-      for (const auto& take : *set) names.push_back(take.name);
-    std::sort(names.begin(), names.end());
-    cache = tang_cache_path(cache_folder, root, names, config, variant);
-    if (std::optional<LoadedTakes> cached = read_tang_cache(cache)) {
-      progress("loaded from cache", 1, 1);
-      return std::move(*cached);
-    }
-  }
-  (void)only;
-  const std::size_t originals = loaded.train.size();
-  // Gathered apart and appended at the end: a push_back onto loaded.train inside the loop would
-  // move the takes that `take` refers to (it did, and the next factor read a freed take).
-  std::vector<dance::DanceTake> changed_takes;
-  for (std::size_t i = 0; i < originals; ++i) {
-    progress(keep_pitch ? "changing tempo" : "changing speed", i, originals);
-    const dance::DanceTake& take = loaded.train[i];
-    const MonoAudio audio = read_mono_audio((fs::path(root) / take.name / "audio.mp3").string());
-    DescriptorConfig song_config = config;
-    song_config.sample_rate = audio.sample_rate;
-    for (const double factor : tempo_factors) {
-      dance::DanceTake changed;
-      char suffix[32];
-      std::snprintf(suffix, sizeof suffix, "@%.2f", factor);
-      changed.name = take.name + suffix;
-      changed.motion = take.motion;
-      changed.motion.frame_time = take.motion.frame_time / factor;
-      changed.motion = motion::resample(changed.motion, take.motion.frame_time);
-      const std::vector<float> faster =
-          keep_pitch ? change_tempo(audio.samples, audio.sample_rate, factor, engine) : change_speed(audio.samples, factor);
-      changed_takes.push_back(align_with_song(std::move(changed), extract_descriptors(faster.data(), faster.size(), song_config),
-                                              std::size_t(std::lround(double(take.song_offset_frames) / factor))));
-    }
-  }
-  loaded.train.insert(loaded.train.end(), std::make_move_iterator(changed_takes.begin()), std::make_move_iterator(changed_takes.end()));
-  progress(keep_pitch ? "changing tempo" : "changing speed", originals, originals);
-  if (!cache.empty()) {
-    try {
-      write_tang_cache(cache, loaded);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "train: could not write the cache %s: %s\n", cache.c_str(), e.what());
-    }
-  }
-  return loaded;
-}
 }  // namespace
 
 LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& config, const std::vector<std::string>& only,
-                            const Progress& progress, const std::string& cache_folder, const std::vector<double>& tempo_factors,
-                            bool keep_pitch) {
-  if (!tempo_factors.empty())
-    return with_tempo_changes(load_tang_takes(root, config, only, progress, cache_folder), root, config, only, progress, cache_folder,
-                              tempo_factors, keep_pitch);
+                            const Progress& progress, const std::string& cache_folder) {
   std::vector<std::string> names = list_tang_folders(root).with_motion;
   if (!only.empty()) {
     names.erase(std::remove_if(names.begin(), names.end(),

@@ -31,13 +31,9 @@ using Progress = std::function<void(const std::string& what, std::size_t done, s
 // Reads, fits and describes every take under root. `only` restricts to the named folders;
 // descriptors are computed with `config` (its sample_rate is replaced by each file's). With a
 // cache folder, the result is read from there when its inputs are unchanged, and stored there
-// otherwise (tang_take_cache.hpp). Each tempo factor adds a copy of every training take with its
-// song played that much faster and its motion resampled to match, named "<take>@<factor>":
-// augmentation that shows the model the same dance at other tempi. keep_pitch: Rubber Band's
-// time-stretch (slow); otherwise a speed change that shifts the pitch too.
+// otherwise (tang_take_cache.hpp).
 LoadedTakes load_tang_takes(const std::string& root, const DescriptorConfig& config, const std::vector<std::string>& only,
-                            const Progress& progress, const std::string& cache_folder = "",
-                            const std::vector<double>& tempo_factors = {}, bool keep_pitch = true);
+                            const Progress& progress, const std::string& cache_folder = "");
 
 // Descriptor frames of a whole audio file (offline, aligned: frame k at time k / fps).
 std::vector<float> describe_audio_file(const std::string& path, DescriptorConfig config, double* duration_seconds = nullptr);

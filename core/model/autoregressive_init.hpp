@@ -44,16 +44,3 @@ AutoregressiveFit initialise_autoregressive(Fcrbm& model, const std::vector<Trai
                                             int constant_context, const AutoregressiveOptions& options = {});
 
 }  // namespace groovenet
-
-namespace groovenet {
-
-// Label mode (the pattern experiment): one linear predictor per label, each fitted on the frames
-// of its label only, so that holding a label holds that part's own dynamics. Label l's features
-// become L's row l = e_l + e_last (feature l and the constant last feature; requires
-// context >= labels + 1); factors l*r .. l*r+r-1 of Av, Ap, Ay carry label l's past weights
-// (r = min(D, FA / labels)), and label l's intercept goes through hidden unit 0 (always on) and
-// the first min(D, labels) factors of Wv, Wh, Wy. The visible bias a is zeroed.
-AutoregressiveFit initialise_label_autoregressive(Fcrbm& model, const std::vector<TrainingSequence>& sequences,
-                                                  double past_ridge = 1e-3);
-
-}  // namespace groovenet

@@ -41,18 +41,11 @@ CdTrainer::~CdTrainer() {
   for (Shard* shard : shards_) delete shard;
 }
 
-void CdTrainer::restore(int epochs_done, FcrbmParams increments, ParameterAverage average) {
+void CdTrainer::restore(int epochs_done, FcrbmParams increments) {
   Fcrbm check{model_.dims, std::move(increments)};
   check.validate("checkpoint increments");
   if (epochs_done < 0) throw Error("checkpoint: negative epoch count");
-  if (average.updates < 0) throw Error("checkpoint: negative count of averaged updates");
-  if (!average.empty()) {
-    Fcrbm mean{model_.dims, std::move(average.mean)};
-    mean.validate("checkpoint parameter average");
-    average.mean = std::move(mean.params);
-  }
   increments_ = std::move(check.params);
-  average_ = std::move(average);
   epoch_ = epochs_done;
 }
 
@@ -135,7 +128,6 @@ EpochReport CdTrainer::run_epoch() {
   // decaying the rates alone would leave those steps as long as before.
   const float lr_scale = learning_rate_scale(options_.lr_decay, epoch + 1);
   const float update_ratio = options_.max_update_ratio * lr_scale;
-  const bool averaging = options_.average_from_epoch > 0 && epoch + 1 >= options_.average_from_epoch;
   double squared_error = 0.0;
   long frames = 0;
   const int shard_count = options_.shards;
@@ -195,7 +187,6 @@ EpochReport CdTrainer::run_epoch() {
       w += inc;
       ++i;
     });
-    if (averaging) average_.add(model_.params);
   }
   ++epoch_;
   if (!model_.params.Wh.allFinite()) throw Error("training diverged at epoch " + std::to_string(epoch_) + " (non-finite weights)");

@@ -11,7 +11,6 @@
 // generator state is carried between epochs.
 #include "model/fcrbm.hpp"
 #include "model/learning_rate_decay.hpp"
-#include "model/parameter_average.hpp"
 #include "model/self_fed_history.hpp"
 #include "model/training_data.hpp"
 
@@ -47,9 +46,6 @@ struct TrainingOptions {
   // Auto-conditioning (self_fed_history.hpp): each epoch the pasts come partly from the model's
   // own generation, made with the parameters at the epoch's start. Off by default.
   SelfFeeding self_feeding;
-  // From this 1-based epoch on, the mean of the parameters after every update is kept
-  // (parameter_average.hpp), and the finished model is that mean (0: off, the last iterate).
-  int average_from_epoch = 0;
   std::uint64_t seed = 1;
   int shards = 2;   // fixed split of each batch: part of the seed's meaning
   int threads = 1;  // how many of the shards run at once (1 = no threads, as in WASM)
@@ -78,12 +74,8 @@ class CdTrainer {
   int epoch() const { return epoch_; }
   const TrainingOptions& options() const { return options_; }
   const FcrbmParams& increments() const { return increments_; }
-  // The running mean of the parameters (empty until averaging starts).
-  const ParameterAverage& average() const { return average_; }
-  // What training hands on: the mean when averaging is on and has started, else the parameters.
-  const FcrbmParams& finished_params() const { return average_.empty() ? model_.params : average_.mean; }
   // Restores a checkpoint's state (after `epochs_done` epochs); shapes are validated.
-  void restore(int epochs_done, FcrbmParams increments, ParameterAverage average = {});
+  void restore(int epochs_done, FcrbmParams increments);
 
  private:
   struct Shard;
@@ -96,7 +88,6 @@ class CdTrainer {
   std::vector<BatchRange> batches_;
   std::vector<Eigen::MatrixXf> histories_;  // per sequence, where the pasts come from this epoch
   FcrbmParams increments_;
-  ParameterAverage average_;
   std::vector<Shard*> shards_;
   int epoch_ = 0;
 

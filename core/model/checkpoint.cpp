@@ -11,7 +11,7 @@ ModelFile make_checkpoint(const Fcrbm& model, const CdTrainer& trainer, const Mo
   ModelFile file;
   file.model = model;
   file.metadata = metadata;
-  file.training = TrainingState{trainer.epoch(), trainer.options(), trainer.increments(), trainer.average()};
+  file.training = TrainingState{trainer.epoch(), trainer.options(), trainer.increments()};
   return file;
 }
 
@@ -44,7 +44,7 @@ void require_same_run(const TrainingOptions& saved, const TrainingOptions& now, 
 void resume_from_checkpoint(const ModelFile& checkpoint, CdTrainer& trainer, const std::string& source) {
   if (!checkpoint.training) throw Error(source + ": holds no training state (a finished model, not a checkpoint)");
   require_same_run(checkpoint.training->options, trainer.options(), source);
-  trainer.restore(checkpoint.training->epochs_done, checkpoint.training->increments, checkpoint.training->average);
+  trainer.restore(checkpoint.training->epochs_done, checkpoint.training->increments);
 }
 
 }  // namespace groovenet

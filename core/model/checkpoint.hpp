@@ -1,6 +1,6 @@
 #pragma once
-// Checkpoints: a model file that also carries the trainer's state (epochs done, options, momentum
-// increments, and the parameter average once it has started). Because every random draw is
+// Checkpoints: a model file that also carries the trainer's state (epochs done, options and
+// momentum increments). Because every random draw is
 // derived from (seed, epoch, batch, shard), that state is all a new process needs to continue
 // exactly where the old one stopped.
 #include "model/cd_trainer.hpp"

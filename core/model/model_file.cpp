@@ -28,23 +28,14 @@ struct NamedTensor {
 };
 
 // The tensors a file with these dims (and optional training state) must hold, in file order.
-std::vector<NamedTensor> expected_tensors(FcrbmParams& params, FcrbmParams* increments, FcrbmParams* average = nullptr) {
+std::vector<NamedTensor> expected_tensors(FcrbmParams& params, FcrbmParams* increments) {
   std::vector<NamedTensor> out;
   params.for_each([&](const char* name, FcrbmParams::Matrix& m, TensorGroup, bool v) { out.push_back({name, &m, v}); });
   if (increments)
     increments->for_each([&](const char* name, FcrbmParams::Matrix& m, TensorGroup, bool v) {
       out.push_back({std::string("increment.") + name, &m, v});
     });
-  if (average)
-    average->for_each([&](const char* name, FcrbmParams::Matrix& m, TensorGroup, bool v) {
-      out.push_back({std::string("average.") + name, &m, v});
-    });
   return out;
-}
-
-// The parameter average's tensors when a checkpoint holds one.
-FcrbmParams* average_of(std::optional<TrainingState>& training) {
-  return training && !training->average.empty() ? &training->average.mean : nullptr;
 }
 
 json dims_to_json(const FcrbmDims& d) {
@@ -141,7 +132,7 @@ json training_options_to_json(const TrainingOptions& o) {
           {"lr_decay_from", o.lr_decay.from_epoch}, {"self_fed", o.self_feeding.self_fed},
           {"true_fed", o.self_feeding.true_fed}, {"self_fed_gibbs", o.self_feeding.gibbs_iterations},
           {"self_fed_pose_limit", o.self_feeding.pose_limit},
-          {"average_from_epoch", o.average_from_epoch}, {"seed", std::to_string(o.seed)}, {"shards", o.shards}, {"threads", o.threads}};
+          {"seed", std::to_string(o.seed)}, {"shards", o.shards}, {"threads", o.threads}};
 }
 
 TrainingOptions training_options_from_json(const json& j, const std::string& where) {
@@ -175,8 +166,6 @@ TrainingOptions training_options_from_json(const json& j, const std::string& whe
   if (j.contains("true_fed")) o.self_feeding.true_fed = r.integer(j, p, "true_fed");
   if (j.contains("self_fed_gibbs")) o.self_feeding.gibbs_iterations = r.integer(j, p, "self_fed_gibbs");
   if (j.contains("self_fed_pose_limit")) o.self_feeding.pose_limit = float(r.number(j, p, "self_fed_pose_limit"));
-  if (j.contains("average_from_epoch")) o.average_from_epoch = r.integer(j, p, "average_from_epoch");
-  if (o.average_from_epoch < 0) r.fail("header field '" + p + "average_from_epoch' must not be negative");
   const json& seed = r.field(j, p + "seed", "seed");
   if (!seed.is_string()) r.fail("header field '" + p + "seed' must be a decimal string");
   try {
@@ -194,9 +183,8 @@ std::vector<std::uint8_t> encode_model_file(const ModelFile& file_in) {
   file.model.validate("model");
   check_metadata(file, "model");
   if (file.training) Fcrbm{file.model.dims, file.training->increments}.validate("checkpoint increments");
-  if (average_of(file.training)) Fcrbm{file.model.dims, file.training->average.mean}.validate("checkpoint parameter average");
   const std::vector<NamedTensor> tensors =
-      expected_tensors(file.model.params, file.training ? &file.training->increments : nullptr, average_of(file.training));
+      expected_tensors(file.model.params, file.training ? &file.training->increments : nullptr);
 
   json header;
   header["format"] = "groovenet-fcrbm";
@@ -209,7 +197,6 @@ std::vector<std::uint8_t> encode_model_file(const ModelFile& file_in) {
   if (!file.metadata.label_names.empty()) header["label_names"] = file.metadata.label_names;
   if (file.training) {
     header["training"] = {{"epochs_done", file.training->epochs_done}, {"options", training_options_to_json(file.training->options)}};
-    if (!file.training->average.empty()) header["training"]["averaged_updates"] = file.training->average.updates;
   }
   json table = json::array();
   std::size_t offset = 0;
@@ -327,16 +314,9 @@ ModelFile decode_model_file(const std::uint8_t* bytes, std::size_t size, const s
     file.training->epochs_done = r.integer(t, "training.", "epochs_done");
     file.training->options = training_options_from_json(r.field(t, "training.options", "options"), source);
     file.training->increments = FcrbmParams::zeros(d);
-    if (t.contains("averaged_updates")) {
-      const json& count = t["averaged_updates"];
-      if (!count.is_number_integer() || count.get<long long>() < 1)
-        fail("header field 'training.averaged_updates' must be a positive integer, got " + count.dump());
-      file.training->average.updates = long(count.get<long long>());
-      file.training->average.mean = FcrbmParams::zeros(d);
-    }
   }
   std::vector<NamedTensor> expected =
-      expected_tensors(file.model.params, file.training ? &file.training->increments : nullptr, average_of(file.training));
+      expected_tensors(file.model.params, file.training ? &file.training->increments : nullptr);
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < expected.size(); ++i) index[expected[i].name] = i;
 

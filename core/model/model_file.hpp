@@ -14,9 +14,7 @@
 // The loader checks every name, shape, offset and value and throws groovenet::Error with the
 // source name and the precise problem ("model.gnm: tensor 'Wh' has shape [500,400], expected
 // [500,500]"). Checkpoints are model files with a "training" header entry and one
-// "increment.<name>" tensor per parameter (the momentum state), so training resumes exactly;
-// once parameter averaging has started, also "average.<name>" tensors and the count of updates
-// averaged ("training.averaged_updates").
+// "increment.<name>" tensor per parameter (the momentum state), so training resumes exactly.
 #include "model/cd_trainer.hpp"
 #include "model/fcrbm.hpp"
 
@@ -52,7 +50,6 @@ struct TrainingState {
   int epochs_done = 0;
   TrainingOptions options;
   FcrbmParams increments;
-  ParameterAverage average;  // empty (0 updates, no tensors) until averaging starts
 };
 
 struct ModelFile {

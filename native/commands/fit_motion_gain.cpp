@@ -15,6 +15,7 @@
 #include "generation_options.hpp"
 #include "metrics/motion_quality.hpp"
 #include "model_io.hpp"
+#include "motion_gain_fitting.hpp"
 #include "pattern_take.hpp"
 #include "tang_take_cache.hpp"
 #include "tang_takes.hpp"
@@ -32,19 +33,6 @@
 
 namespace groovenet::cli {
 namespace {
-
-struct FitMotionGainOptions {
-  std::string data, model, output;
-  std::vector<std::string> only;  // restrict to these take folders (the validation ones are never used)
-  double seconds = 30;
-  float mean_seconds = dance::MotionGain{}.mean_seconds;
-  float max_gain = 3;
-  std::string pattern_match = "speed";  // a pattern model's criterion: speed or features (fit_on_patterns)
-  double max_jerk = 0;  // > 0: raise the smoothing until the gained dance's jerk on the songs is within this many times the real
-  GenerationOptions generation;
-  std::string cache = default_cache_folder();
-  bool no_cache = false;
-};
 
 // A fit's gains and what the header says of how they were found.
 struct FittedGains {
@@ -308,8 +296,9 @@ FittedGains fit_within_jerk(const FitMotionGainOptions& options, const LoadedTak
   }
 }
 
-void run_fit_motion_gain(const FitMotionGainOptions& options) {
-  ModelFile file = load_model_file(options.model);
+}  // namespace
+
+void fit_motion_gain(ModelFile& file, const FitMotionGainOptions& options) {
   GenerationOptions generation = options.generation;
   generation.no_fitted_gains = true;  // the model's own dance, as the smoothing shows it
   generation.motion_gain = 1;
@@ -329,7 +318,6 @@ void run_fit_motion_gain(const FitMotionGainOptions& options) {
   // The gains hold for the smoothing they were fitted at: the model is stored with it.
   dance::store_output_smoothing(performer->output_smoothing(), file);
   file.metadata.provenance["motion_gain_fit"] = fitted.provenance;
-  save_model_file(options.output, file);
 
   // What was fitted: for songs the spread, and the dimensions changed most either way; for
   // patterns the summary already says each pattern's gain.
@@ -345,6 +333,13 @@ void run_fit_motion_gain(const FitMotionGainOptions& options) {
     std::fprintf(stderr, "fit-motion-gain: %s\n", fitted.summary.c_str());
   }
   if (!fitted.cost.empty()) std::fprintf(stderr, "fit-motion-gain: %s\n", fitted.cost.c_str());
+}
+
+namespace {
+void run_fit_motion_gain(const FitMotionGainOptions& options) {
+  ModelFile file = load_model_file(options.model);
+  fit_motion_gain(file, options);
+  save_model_file(options.output, file);
   std::fprintf(stderr, "fit-motion-gain: wrote %s\n", options.output.c_str());
 }
 

@@ -12,23 +12,23 @@
 // history of its own pattern. The model's header names the parts (label_names) and records
 // where they lie in the take (provenance "patterns"), for the page and for `eval-patterns`.
 // With --phase-bins, each part's label is split by the beat phase of the take's own song
-// (dance/pattern_clock.hpp), so that a held pattern has a beat to dance to.
+// (dance/pattern_clock.hpp), so that a held pattern has a beat to dance to. Training runs through
+// training_session.hpp (checkpoints, resume, the curve); with --fit-motion-gain the gains of each
+// pattern are fitted after it (motion_gain_fitting.hpp). `--recipe FILE` reads the options from a
+// file (models/tang-patterns-R_7.recipe is the shipped model's).
 #include "commands.hpp"
-#include "model/autoregressive_init.hpp"
 #include "dance/beat_clock.hpp"
 #include "dance/pattern_clock.hpp"
 #include "dance/training_set.hpp"
 #include "metrics/kinetic_features.hpp"
 #include "metrics/patterns.hpp"
 #include "model/cd_trainer.hpp"
-#include "model/checkpoint.hpp"
 #include "model/model_file.hpp"
-#include "model_io.hpp"
+#include "motion_gain_fitting.hpp"
 #include "pattern_take.hpp"
-#include "learning_rate_decay_options.hpp"
-#include "self_feeding_options.hpp"
+#include "recipe_option.hpp"
 #include "tang_take_cache.hpp"
-#include "text_files.hpp"
+#include "training_session.hpp"
 #include "util/error.hpp"
 #include "util/median.hpp"
 #include "util/version.hpp"
@@ -37,7 +37,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <thread>
 
@@ -51,24 +50,14 @@ struct TrainPatternsOptions {
   double block_seconds = 1.0, min_segment_seconds = 15.0, smooth_seconds = 5.0;
   FcrbmDims dims{0, 150, 400, 200, 200, 6, 32, 0};  // the paper's label model: 150 hidden, 400 factors, order 6
   TrainingOptions training;
-  float init_scale = 0.03f;
-  float label_init_scale = 1.0f;
-  bool init_autoregressive = false;
   int phase_bins = 0;  // 0: no pattern clock (dance/pattern_clock.hpp)
-  double past_ridge = 1e-3;
   std::string cache = default_cache_folder();
   bool no_cache = false;
+  MotionGainFit gain_fit;
 };
 
-// Whether a checkpoint's header describes this run before training: the same take, parts, beat
-// and start (what the provenance holds then), whatever the build or the curve so far.
-bool same_pattern_run(nlohmann::json saved, nlohmann::json now) {
-  for (const char* key : {"curve", "groovenet_version"}) {
-    saved.erase(key);
-    now.erase(key);
-  }
-  return saved == now;
-}
+// The initial weights' std, and the label features' (see below).
+constexpr float kInitScale = 0.03f, kLabelInitScale = 1.0f;
 
 std::string clock_time(double seconds) {
   char text[32];
@@ -181,64 +170,43 @@ void run_train_patterns(const TrainPatternsOptions& options) {
                               {"patterns", pattern_spec_to_json(spec)},
                               {"groovenet_version", version()}};
   if (options.phase_bins > 0) dance::store_pattern_clock(pattern_clock, file);
-  file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
+  file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), kInitScale);
   // Every gate of the FCRBM is linear in the label's features: with Taylor's small initial L
   // the gates start near zero and the three-way products barely learn (a saddle at zero). The
   // label features start instead as a music model's context does: N(0, 1) values, like z-scored
   // descriptors, and a last feature that is always 1 (model_descriptors.hpp says why).
-  file.model.params.L *= options.label_init_scale / options.init_scale;
+  file.model.params.L *= kLabelInitScale / kInitScale;
   file.model.params.L.col(dims.context - 1).setOnes();
-  if (options.init_autoregressive) {
-    const AutoregressiveFit fit = initialise_label_autoregressive(file.model, sequences, options.past_ridge);
-    std::fprintf(stderr, "train-patterns: one linear predictor per part, %d past factors, one-step MSE %.4f\n", fit.rank, fit.one_step_mse);
-    file.metadata.provenance["autoregressive_init"] = {{"past_ridge", options.past_ridge}, {"rank", fit.rank}, {"train_one_step_mse", fit.one_step_mse}};
-  }
   std::fprintf(stderr, "train-patterns: D=%d labels=%d K=%d H=%d F=%d FA=%d FB=%d N=%d, %zu parameters\n", dims.visible, dims.labels,
                dims.context, dims.hidden, dims.factors, dims.factors_a, dims.factors_b, dims.order, file.model.params.parameter_count());
 
-  file.metadata.provenance["init_scale"] = options.init_scale;
-  file.metadata.provenance["label_init_scale"] = options.label_init_scale;
+  file.metadata.provenance["init_scale"] = kInitScale;
+  file.metadata.provenance["label_init_scale"] = kLabelInitScale;
 
-  nlohmann::json curve = nlohmann::json::array();
-  CdTrainer trainer(file.model, sequences, options.training);
-  const std::string checkpoint = options.checkpoint.empty() ? options.output + ".checkpoint" : options.checkpoint;
-  remove_stale_temporaries(checkpoint);
-  remove_stale_temporaries(options.output);
-  if (std::filesystem::exists(checkpoint)) {
-    const ModelFile saved = load_model_file(checkpoint);
-    if (!(saved.model.dims == file.model.dims) || !same_pattern_run(saved.metadata.provenance, file.metadata.provenance))
-      throw Error(checkpoint + ": a checkpoint of another take, segmentation, beat or model size; delete it to start again");
-    file.model.params = saved.model.params;
-    resume_from_checkpoint(saved, trainer, checkpoint);  // refuses a finished model or other training options
-    if (saved.metadata.provenance.contains("curve")) curve = saved.metadata.provenance["curve"];
-    std::fprintf(stderr, "train-patterns: resuming %s after epoch %d\n", checkpoint.c_str(), trainer.epoch());
-  }
-  while (trainer.epoch() < options.training.epochs) {
-    const EpochReport report = trainer.run_epoch();
-    const bool last = trainer.epoch() == options.training.epochs;
-    // A diverged epoch is never checkpointed: the checkpoint keeps the last good one.
-    const auto diverged = [&] {
-      return Error("train-patterns: training diverged at epoch " + std::to_string(report.epoch) + " (try a smaller --lr or --max-update-ratio)");
+  TrainingSession session;
+  session.command = "train-patterns";
+  session.checkpoint_path = options.checkpoint.empty() ? options.output + ".checkpoint" : options.checkpoint;
+  session.output_path = options.output;
+  session.options = options.training;
+  // The curve: one-step prediction on the parts themselves, at the first epoch, every tenth and
+  // the last.
+  session.measure = [&](const EpochReport& report, const Fcrbm& model) {
+    if (!(report.epoch % 10 == 0 || report.epoch == 1 || report.epoch == options.training.epochs)) return nlohmann::json();
+    return nlohmann::json{{"reconstruction_mse", report.reconstruction_mse}, {"one_step_mse", evaluate(model, sequences, 10).one_step_mse}};
+  };
+  if (options.gain_fit.enabled) {
+    session.finish = [&](ModelFile& trained) {
+      FitMotionGainOptions fit;
+      fit.data = options.data;
+      fit.model = fit.output = options.output;
+      fit.max_gain = options.gain_fit.max_gain;
+      fit.max_jerk = options.gain_fit.max_jerk;
+      fit.cache = options.cache;
+      fit.no_cache = options.no_cache;
+      fit_motion_gain(trained, fit);
     };
-    if (!std::isfinite(report.reconstruction_mse)) throw diverged();
-    if (report.epoch % 10 == 0 || report.epoch == 1 || last) {
-      const ValidationReport check = evaluate(file.model, sequences, 10);
-      if (!std::isfinite(check.one_step_mse)) throw diverged();
-      curve.push_back({{"epoch", report.epoch}, {"reconstruction_mse", report.reconstruction_mse}, {"one_step_mse", check.one_step_mse}});
-      std::fprintf(stderr, "train-patterns: epoch %3d/%d recon %.4f one-step %.4f (%.0f s)\n", report.epoch, options.training.epochs,
-                   report.reconstruction_mse, check.one_step_mse,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
-    }
-    // Every epoch is checkpointed, so a kill loses at most the epoch in progress.
-    ModelMetadata metadata = file.metadata;
-    metadata.provenance["curve"] = curve;
-    save_model_file(checkpoint, make_checkpoint(file.model, trainer, metadata));
   }
-  file.metadata.provenance["curve"] = curve;
-  file.metadata.provenance["epochs"] = options.training.epochs;
-  file.metadata.provenance["training"] = training_options_to_json(options.training);
-  if (!trainer.average().empty()) file.model.params = trainer.average().mean;
-  save_model_file(options.output, file);
+  run_training_session(session, file, sequences);
   std::fprintf(stderr, "train-patterns: wrote %s (%.1f min)\n", options.output.c_str(),
                std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() / 60);
 }
@@ -249,6 +217,7 @@ void register_train_patterns(CLI::App& app) {
   options->training.epochs = 100;
   options->training.max_update_ratio = 0.01f;
   CLI::App* command = app.add_subcommand("train-patterns", "Train a label-mode FCRBM on the parts of one dance (the paper's pattern experiment)");
+  add_recipe_option(*command);
   command->add_option("data", options->data, "the Tang data folder (DANCE_* takes)")->required()->check(CLI::ExistingDirectory);
   command->add_option("--take", options->take, "the training take to cut into parts (folder name, e.g. DANCE_R_4)")->required();
   command->add_option("-o,--output", options->output, "model file to write (.gnm)")->required();
@@ -268,26 +237,33 @@ void register_train_patterns(CLI::App& app) {
   command->add_option("--cd", options->training.cd_steps, "CD-k steps")->capture_default_str();
   command->add_option("--batch", options->training.batch_size, "mini-batch size in frames")->capture_default_str();
   command->add_option("--lr", options->training.lr_factors, "learning rate of the visible-hidden factors")->capture_default_str();
-  command->add_flag("--init-autoregressive", options->init_autoregressive,
-                    "start from one ridge-regression linear predictor per part (model/autoregressive_init.hpp)");
   command->add_option("--phase-bins", options->phase_bins,
                       "split each part's label into this many beat-phase bins of the take's song (dance/pattern_clock.hpp; 0: off)")
       ->check(CLI::Range(0, 64))
       ->capture_default_str();
-  command->add_option("--past-ridge", options->past_ridge, "ridge on the past weights of those regressions, per frame")->capture_default_str();
-  command->add_option("--lr-labels", options->training.lr_labels, "learning rate of the label matrix")->capture_default_str();
-  command->add_option("--momentum", options->training.momentum, "momentum after the first --momentum-delay epochs")->capture_default_str();
-  command->add_option("--max-update-ratio", options->training.max_update_ratio, "cap on each tensor's update as a fraction of its norm (0 = none)")
-      ->capture_default_str();
-  command->add_option("--past-noise", options->training.past_noise, "std of the noise on the past inputs")->capture_default_str();
-  command->add_option("--init-scale", options->init_scale, "std of the initial weights")->capture_default_str();
-  command->add_option("--label-init-scale", options->label_init_scale, "std of the initial label features (the last is 1)")->capture_default_str();
   command->add_option("--seed", options->training.seed, "random seed")->capture_default_str();
-  add_self_feeding_options(*command, options->training.self_feeding);
-  add_learning_rate_decay_options(*command, options->training.lr_decay);
-  command->add_option("--threads", options->training.threads, "training threads")->capture_default_str();
+  command
+      ->add_option("--self-fed", options->training.self_feeding.self_fed,
+                   "auto-conditioning: frames of each span of the past that the model generates itself "
+                   "(model/self_fed_history.hpp; 0: the real past only)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
+  command->add_option("--true-fed", options->training.self_feeding.true_fed, "with --self-fed: real frames between the generated spans")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  command
+      ->add_option("--lr-decay", options->training.lr_decay.per_epoch,
+                   "factor applied to every learning rate and the update cap once per epoch after --lr-decay-from "
+                   "(model/learning_rate_decay.hpp; 1: none)")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->capture_default_str();
+  command->add_option("--lr-decay-from", options->training.lr_decay.from_epoch, "the last epoch run at the full learning rate")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  command->add_option("--threads", options->training.threads, "training threads (the result does not depend on them)")->capture_default_str();
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit the take again, and store nothing");
+  add_motion_gain_fit_options(*command, options->gain_fit);
   command->callback([options] { run_train_patterns(*options); });
 }
 }  // namespace

@@ -1,11 +1,11 @@
 // `groovenet train-synthetic`: trains an FCRBM on the synthetic context-driven oscillators
-// (core/model/synthetic_oscillators.hpp) through the same checkpointed training session as real
-// data will use. It exercises checkpoint-every-epoch and resume end to end without a data set.
+// (core/model/synthetic_oscillators.hpp) through the same training session as `train`
+// (training_session.hpp), in a second: the end-to-end test of checkpoints and resume that needs
+// no data set (tests/node/fcrbm-checkpoint.test.mjs).
 #include "commands.hpp"
 #include "model/synthetic_oscillators.hpp"
 #include "training_session.hpp"
 
-#include <cstdio>
 #include <memory>
 
 namespace groovenet::cli {
@@ -17,23 +17,27 @@ struct SyntheticOptions {
 
 void run_train_synthetic(SyntheticOptions o) {
   TrainingSession& s = o.session;
-  s.dims = FcrbmDims{2, 32, 32, 32, 32, 4, o.labels ? 4 : 2, o.labels ? 2 : 0};
+  s.command = "train-synthetic";
+  const FcrbmDims dims{2, 32, 32, 32, 32, 4, o.labels ? 4 : 2, o.labels ? 2 : 0};
   s.options.cd_steps = 1;
   s.options.batch_size = 50;
   s.options.lr_factors = s.options.lr_b_factors = s.options.lr_biases = s.options.lr_a_factors = s.options.lr_labels = 0.05f;
   s.options.momentum_delay_epochs = 1;
   s.options.past_noise = 0.1f;
-  s.metadata.fps = 60;
-  if (!o.labels) s.metadata.descriptor_layout = {"speed_selector", "constant"};
-  s.metadata.provenance = {{"data", "synthetic oscillators"}, {"made_by", "groovenet train-synthetic"}};
+  ModelFile file;
+  file.model = Fcrbm::initialised(dims, 1);
+  file.metadata.fps = 60;
+  if (!o.labels) file.metadata.descriptor_layout = {"speed_selector", "constant"};
+  file.metadata.provenance = {{"data", "synthetic oscillators"}, {"made_by", "groovenet train-synthetic"}};
   const auto training = synthetic::oscillator_sequences(o.labels, 2, 8, 60);
   const auto validation = synthetic::oscillator_sequences(o.labels, 1, 4, 60);
-  const int done = run_training_session(s, training, validation, [](const EpochReport& r, const ValidationReport* v) {
-    std::printf("epoch %d: reconstruction mse %.6f, validation one-step mse %.6f, free-energy gap %.4f\n", r.epoch,
-                r.reconstruction_mse, v->one_step_mse, v->free_energy_gap);
-    std::fflush(stdout);
-  });
-  std::printf("%d epochs done\n", done);
+  s.measure = [&](const EpochReport& report, const Fcrbm& model) {
+    const ValidationReport v = validate(model, training, validation);
+    return nlohmann::json{{"reconstruction_mse", report.reconstruction_mse},
+                          {"validation_one_step_mse", v.one_step_mse},
+                          {"free_energy_gap", v.free_energy_gap}};
+  };
+  run_training_session(s, file, training);
 }
 
 void register_train_synthetic(CLI::App& app) {
@@ -44,11 +48,6 @@ void register_train_synthetic(CLI::App& app) {
   command->add_option("--epochs", o->session.options.epochs, "total epochs")->capture_default_str();
   command->add_option("--seed", o->session.options.seed, "training seed")->capture_default_str();
   command->add_option("--threads", o->session.options.threads, "threads")->capture_default_str();
-  command->add_option("--stop-after", o->session.stop_after_epochs, "stop after this many epochs, as if killed");
-  command->add_option("--average-from", o->session.options.average_from_epoch,
-                      "hand on the mean of the parameters over every update from this epoch on (0: off)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
   command->add_flag("--labels", o->labels, "label mode (one-hot pattern labels) instead of a real-valued context");
   o->session.options.epochs = 40;
   o->session.options.threads = 2;  // the result does not depend on it (see CdTrainer)

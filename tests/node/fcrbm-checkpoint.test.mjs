@@ -1,11 +1,11 @@
-// Checkpoint every epoch and resume after a kill, end to end through the native CLI
-// (`groovenet train-synthetic`): a run killed with SIGKILL mid-training and resumed from its
-// checkpoint writes the same model bytes as an uninterrupted run, with parameter averaging too
-// (`--average-from`: the checkpoint carries the mean). Skipped when the native build is absent
-// (GROOVENET_NATIVE_BUILD_DIR, set by CTest).
+// Checkpoint every epoch and resume after a kill, end to end through the native CLI and the
+// training session every `train*` command runs (`groovenet train-synthetic`, which needs no data):
+// a run killed with SIGKILL mid-training and resumed from its checkpoint writes the same model
+// bytes as an uninterrupted run. Skipped when the native build is absent
+// (GROOVENET_NATIVE_BUILD_DIR, set by CTest). scripts/kill-trials does the same on `train`.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn, execFileSync } from 'node:child_process';
+import { spawn, spawnSync, execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -13,6 +13,9 @@ import { projectRoot } from './fcrbm-wasm-loader.mjs';
 
 const cli = path.join(process.env.GROOVENET_NATIVE_BUILD_DIR ?? path.join(projectRoot, 'build', 'native'), 'bin', 'groovenet');
 const epochs = '120';
+
+// The session reports each epoch on stderr: "train-synthetic: epoch 3/120 ...".
+const epochLine = /^train-synthetic: epoch (\d+)\//gm;
 
 // Runs train-synthetic straight through and again killed after 10 reported epochs and resumed;
 // returns both models' bytes.
@@ -29,19 +32,20 @@ async function straightAndResumed(extra) {
     const killedAt = await new Promise((resolve, reject) => {
       const child = spawn(cli, args);
       let output = '';
-      child.stdout.on('data', (chunk) => {
+      child.stderr.on('data', (chunk) => {
         output += chunk;
-        const done = (output.match(/^epoch \d+:/gm) ?? []).length;
+        const done = (output.match(epochLine) ?? []).length;
         if (done >= 10 && child.exitCode === null && !child.killed) child.kill('SIGKILL');
       });
       child.on('error', reject);
-      child.on('exit', (code, signal) => resolve({ signal, epochs: (output.match(/^epoch \d+:/gm) ?? []).length }));
+      child.on('exit', (code, signal) => resolve({ signal, epochs: (output.match(epochLine) ?? []).length }));
     });
     assert.equal(killedAt.signal, 'SIGKILL', 'the run was killed before it finished');
     assert.ok(existsSync(checkpoint));
     assert.ok(!existsSync(resumed), 'a killed run writes no final model');
-    const output = execFileSync(cli, args, { encoding: 'utf8' });
-    const first = Number(output.match(/^epoch (\d+):/m)[1]);
+    const output = spawnSync(cli, args, { encoding: 'utf8' }).stderr;
+    assert.match(output, /^train-synthetic: resuming .*run\.ckpt\.gnm after epoch \d+$/m);
+    const first = Number([...output.matchAll(epochLine)][0][1]);
     assert.ok(first > killedAt.epochs - 1 && first < Number(epochs), `resumed at epoch ${first} after ${killedAt.epochs} reported`);
     return { straight: readFileSync(straight), resumed: readFileSync(resumed), checkpoint: readFileSync(checkpoint) };
   } finally {
@@ -54,22 +58,18 @@ test('a training run killed mid-way and resumed from its checkpoint ends with th
   assert.deepEqual(resumed, straight);
 });
 
-test('with parameter averaging, the checkpoint carries the mean and the resumed run ends with the same model', { skip: !existsSync(cli) && `no native CLI at ${cli}` }, async () => {
-  // Averaging from epoch 5: the kill after 10 epochs falls inside it.
-  const { straight, resumed, checkpoint } = await straightAndResumed(['--average-from', '5']);
-  assert.deepEqual(resumed, straight);
-  assert.ok(checkpoint.includes('"averaged_updates":'), 'the checkpoint holds the count of averaged updates');
-  assert.ok(checkpoint.includes('"average.Wh"'), 'the checkpoint holds the mean');
-  // The mean is what is handed on, not the last update's model.
+test('a checkpoint of another run is refused, naming what differs', { skip: !existsSync(cli) && `no native CLI at ${cli}` }, () => {
   const dir = mkdtempSync(path.join(os.tmpdir(), 'groovenet-ckpt-'));
   try {
-    const last = path.join(dir, 'last.gnm');
-    execFileSync(cli, ['train-synthetic', '--epochs', epochs, '--out', last]);
-    // The tensors themselves, not the headers (which name the options anyway): the data section
-    // starts after the 16-byte preamble and the JSON header, at a multiple of 64.
-    const tensors = (bytes) => bytes.subarray(Math.ceil((16 + bytes.readUInt32LE(12)) / 64) * 64);
-    assert.equal(tensors(straight).length, tensors(readFileSync(last)).length);
-    assert.notDeepEqual(tensors(straight), tensors(readFileSync(last)));
+    const checkpoint = path.join(dir, 'run.ckpt.gnm');
+    execFileSync(cli, ['train-synthetic', '--epochs', '2', '--checkpoint', checkpoint]);
+    // Labels make another model (its size and its provenance's data differ).
+    const labels = spawnSync(cli, ['train-synthetic', '--epochs', '4', '--labels', '--checkpoint', checkpoint], { encoding: 'utf8' });
+    assert.equal(labels.status, 1);
+    assert.match(labels.stderr, /run\.ckpt\.gnm: a checkpoint of another run \(it differs in: model size\); delete it to start again/);
+    const seed = spawnSync(cli, ['train-synthetic', '--epochs', '4', '--seed', '9', '--checkpoint', checkpoint], { encoding: 'utf8' });
+    assert.equal(seed.status, 1);
+    assert.match(seed.stderr, /run\.ckpt\.gnm: the checkpoint was trained with other options: seed "1" \(this run: "9"\)/);
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }

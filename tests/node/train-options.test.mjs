@@ -1,24 +1,17 @@
-// Tier 3 (native side): `groovenet train` refuses options that contradict each other, and
-// descriptor names it does not know, at once, before minutes of loading takes, with a message
-// naming them, and writes no model.
+// Tier 3 (native side): `groovenet train` refuses descriptor names it does not know, and a recipe
+// it cannot read, at once, before minutes of loading takes, with a message naming them, and
+// writes no model.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawnSync } from 'node:child_process';
-import { existsSync, mkdtempSync, readdirSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { nativeCli } from './wasm-module.mjs';
 
 const skip = existsSync(nativeCli) ? false : `no native CLI at ${nativeCli}: build it first (scripts/build native)`;
 
-const contradictions = [
-  [['--tempo-warp', '0.55'], /train: --tempo-warp needs --beat-clock/],
-  [['--tempo-lock'], /train: --tempo-lock needs --beat-clock/],
-  [['--epochs', '8', '--average-from', '9'], /train: --average-from 9 is after the last epoch \(8\): no update would be averaged/],
-  [['--foot-cleanup-turns', 'two-feet'], /train: --foot-cleanup-turns needs --foot-cleanup/],
-  [['--per-song-context', '--running-context', '10'], /train: --per-song-context and --running-context exclude each other/],
-  [['--beat-clock', '--tempo-warp', '0.55', '--running-context', '10'], /train: --tempo-warp and --running-context exclude each other/],
-  // Descriptor names are checked before loading too.
+const refusals = [
   [['--leave-out-descriptors', 'rms', 'loudness'], /context selection: no descriptor is called 'loudness'/],
   [['--leave-out-descriptors', 'dissonance', 'dissonance'], /context selection: 'dissonance' is named twice/],
   // A beat clock output may be left out only from a model with the clock.
@@ -27,7 +20,7 @@ const contradictions = [
   [['--beat-clock', '--leave-out-descriptors', 'onset_strength', 'onset_strength'], /context selection: 'onset_strength' is named twice/],
 ];
 
-for (const [args, message] of contradictions) {
+for (const [args, message] of refusals) {
   test(`train ${args.join(' ')} is refused before loading anything`, { skip }, () => {
     const scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-train-options-'));
     try {
@@ -42,3 +35,20 @@ for (const [args, message] of contradictions) {
     }
   });
 }
+
+test('a recipe naming an option train does not have is refused before loading anything', { skip }, () => {
+  const scratch = mkdtempSync(path.join(tmpdir(), 'groovenet-train-options-'));
+  const recipes = mkdtempSync(path.join(tmpdir(), 'groovenet-train-recipe-'));
+  try {
+    const recipe = path.join(recipes, 'old.recipe');
+    writeFileSync(recipe, 'epochs = 8\ntempo-warp = 0.55\n');
+    const run = spawnSync(nativeCli, ['train', scratch, '--recipe', recipe, '-o', path.join(scratch, 'model.gnm')],
+      { encoding: 'utf8', timeout: 30000 });
+    assert.equal(run.status, 1, run.stderr);
+    assert.match(run.stderr, /old\.recipe: `train` has no option --tempo-warp/);
+    assert.deepEqual(readdirSync(scratch), []);
+  } finally {
+    rmSync(scratch, { recursive: true, force: true });
+    rmSync(recipes, { recursive: true, force: true });
+  }
+});

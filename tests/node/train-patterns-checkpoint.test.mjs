@@ -61,7 +61,7 @@ test('train-patterns resumed from its checkpoint ends with the weights of a stra
     assert.match(otherSeed.stderr, /run\.checkpoint: the checkpoint was trained with other options: seed "1" \(this run: "4"\)/);
     const otherParts = trainPatterns(['--segments', '3', '--epochs', '6', '--checkpoint', checkpoint, '-o', path.join(dir, 'x.gnm')]);
     assert.notEqual(otherParts.status, 0);
-    assert.match(otherParts.stderr, /run\.checkpoint: a checkpoint of another take, segmentation, beat or model size/);
+    assert.match(otherParts.stderr, /run\.checkpoint: a checkpoint of another run \(it differs in: patterns, model size\); delete it to start again/);
     assert.ok(!existsSync(path.join(dir, 'x.gnm')), 'a refused run writes no model');
   } finally {
     rmSync(dir, { recursive: true, force: true });

@@ -1,0 +1,17 @@
+#include "motion_gain_fitting.hpp"
+
+namespace groovenet::cli {
+
+void add_motion_gain_fit_options(CLI::App& command, MotionGainFit& fit) {
+  command.add_flag("--fit-motion-gain", fit.enabled,
+                   "after training, fit the model's motion gains as `fit-motion-gain` does, at the model's output smoothing");
+  command.add_option("--max-gain", fit.max_gain, "with --fit-motion-gain: largest gain a dimension may get")
+      ->check(CLI::Range(1.0, double(dance::MotionGain::kMaxGain)))
+      ->capture_default_str();
+  command.add_option("--max-jerk", fit.max_jerk,
+                     "with --fit-motion-gain: raise the smoothing in steps of 0.05 until the gained dance's jerk on the training "
+                     "songs is at most this many times the real dancers' (songs only; 0: keep the smoothing)")
+      ->check(CLI::Range(0.0, 10.0));
+}
+
+}  // namespace groovenet::cli
