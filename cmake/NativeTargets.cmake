@@ -41,7 +41,7 @@ add_executable(groovenet_native_tests ${GROOVENET_NATIVE_TEST_SOURCES}
   ${CMAKE_SOURCE_DIR}/native/generation_options.cpp ${CMAKE_SOURCE_DIR}/native/model_io.cpp
   ${CMAKE_SOURCE_DIR}/native/tang_take_cache.cpp ${CMAKE_SOURCE_DIR}/native/evaluation_report.cpp
   ${CMAKE_SOURCE_DIR}/native/line_chart_svg.cpp ${CMAKE_SOURCE_DIR}/native/time_stretch.cpp
-  ${CMAKE_SOURCE_DIR}/native/eval_songs.cpp)
+  ${CMAKE_SOURCE_DIR}/native/eval_songs.cpp ${CMAKE_SOURCE_DIR}/native/recipe_option.cpp)
 target_include_directories(groovenet_native_tests PRIVATE ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(groovenet_native_tests PRIVATE groovenet_core groovenet::doctest_headers PkgConfig::CAIRO CLI11::CLI11
   PkgConfig::RUBBERBAND PkgConfig::SAMPLERATE)
