@@ -79,6 +79,9 @@ void run_training_session(const TrainingSession& session, ModelFile& file, const
     state.training->increments = from_file(saved.training->increments);
     resume_from_checkpoint(state, trainer, session.checkpoint_path);
     if (saved.metadata.provenance.contains("curve")) curve = saved.metadata.provenance["curve"];
+    if (trainer.epoch() > session.options.epochs)
+      throw Error(session.checkpoint_path + ": the checkpoint is after epoch " + std::to_string(trainer.epoch()) + ", beyond this run's " +
+                  std::to_string(session.options.epochs) + " epochs");
     std::fprintf(stderr, "%s: resuming %s after epoch %d\n", name.c_str(), session.checkpoint_path.c_str(), trainer.epoch());
   }
 
@@ -92,7 +95,7 @@ void run_training_session(const TrainingSession& session, ModelFile& file, const
     if (row.is_object())
       for (const nlohmann::json& value : row) finite = finite && value.is_number() && std::isfinite(value.get<double>());
     if (!finite)
-      throw Error(name + ": training diverged at epoch " + std::to_string(report.epoch) + " (try a smaller --lr or --max-update-ratio)");
+      throw Error(name + ": training diverged at epoch " + std::to_string(report.epoch) + " (try a smaller learning rate, or a tighter update cap)");
     std::string figures;
     if (row.is_object()) {
       for (auto it = row.begin(); it != row.end(); ++it) {

@@ -25,7 +25,7 @@ ContextProjection leave_out_context_rows(int full_rows, int descriptor_rows, con
     dropped_descriptors += row < descriptor_rows ? 1 : 0;
   }
   const int kept_descriptors = descriptor_rows - dropped_descriptors;
-  if (kept_descriptors == 0) throw Error("context selection: every descriptor would be left out (use --context-pca 0 for the clock alone)");
+  if (kept_descriptors == 0) throw Error("context selection: every descriptor would be left out");
 
   ContextProjection projection;
   projection.reduced_rows = descriptor_rows;

@@ -61,11 +61,6 @@ void CdTrainer::run_shard(Shard& shard, const BatchRange& batch, int begin, int 
                shard.context, shard.labels, histories_.empty() ? nullptr : &histories_[std::size_t(batch.sequence)]);
   for (Eigen::Index j = 0; j < shard.past.cols(); ++j)
     for (Eigen::Index i = 0; i < shard.past.rows(); ++i) shard.past(i, j) += options_.past_noise * rng.normal();
-  if (options_.context_noise > 0.0f) {
-    const Eigen::Index noisy = std::min<Eigen::Index>(options_.context_noise_dims, shard.context.rows());
-    for (Eigen::Index j = 0; j < shard.context.cols(); ++j)
-      for (Eigen::Index i = 0; i < noisy; ++i) shard.context(i, j) += options_.context_noise * rng.normal();
-  }
   const int* labels = dims.label_mode() ? shard.labels.data() : nullptr;
 
   condition(p, shard.past, shard.context, shard.conditioning);

@@ -32,10 +32,6 @@ struct TrainingOptions {
   float momentum = 0.9f;
   int momentum_delay_epochs = 5;  // momentum is 0 for these first epochs
   float past_noise = 1.0f;        // std of the Gaussian noise added to the past inputs
-  // Std of Gaussian noise on the first context_noise_dims context units (a regulariser that
-  // keeps the model from memorising each training song's exact descriptors; 0 = none).
-  float context_noise = 0.0f;
-  int context_noise_dims = 0;
   // Caps each tensor's update at this fraction of the tensor's norm (0 = no cap). Momentum 0.9
   // multiplies Taylor's step by ten; on the real data a few batches then blow the three-way
   // factors up within an epoch. The cap bounds the step without changing its direction.

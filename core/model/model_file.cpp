@@ -127,7 +127,6 @@ json training_options_to_json(const TrainingOptions& o) {
           {"lr_b_factors", o.lr_b_factors}, {"lr_biases", o.lr_biases}, {"lr_a_factors", o.lr_a_factors},
           {"lr_labels", o.lr_labels}, {"weight_decay", o.weight_decay}, {"momentum", o.momentum},
           {"momentum_delay_epochs", o.momentum_delay_epochs}, {"past_noise", o.past_noise},
-          {"context_noise", o.context_noise}, {"context_noise_dims", o.context_noise_dims},
           {"max_update_ratio", o.max_update_ratio}, {"lr_decay", o.lr_decay.per_epoch},
           {"lr_decay_from", o.lr_decay.from_epoch}, {"self_fed", o.self_feeding.self_fed},
           {"true_fed", o.self_feeding.true_fed}, {"self_fed_gibbs", o.self_feeding.gibbs_iterations},
@@ -152,8 +151,6 @@ TrainingOptions training_options_from_json(const json& j, const std::string& whe
   o.momentum_delay_epochs = r.integer(j, p, "momentum_delay_epochs");
   o.past_noise = float(r.number(j, p, "past_noise"));
   // Added after the first checkpoints were written: absent means off.
-  if (j.contains("context_noise")) o.context_noise = float(r.number(j, p, "context_noise"));
-  if (j.contains("context_noise_dims")) o.context_noise_dims = r.integer(j, p, "context_noise_dims");
   if (j.contains("max_update_ratio")) o.max_update_ratio = float(r.number(j, p, "max_update_ratio"));
   if (j.contains("lr_decay")) o.lr_decay.per_epoch = float(r.number(j, p, "lr_decay"));
   if (j.contains("lr_decay_from")) o.lr_decay.from_epoch = r.integer(j, p, "lr_decay_from");

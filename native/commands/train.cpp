@@ -105,8 +105,6 @@ void run_train(const TrainCommandOptions& options) {
     std::fprintf(stderr, "train: %zu of %zu context rows left out; the model trains on %d units and is saved on the full %d\n",
                  options.left_out_descriptors.size(), context_names.size(), dims.context, int(projection.q.cols()));
   }
-  TrainingOptions training = options.training;
-  training.context_noise_dims = dims.context - 1;  // never the constant unit
   std::fprintf(stderr, "train: %zu training takes (%zu frames), %zu validation takes (%zu frames); D=%d K=%d H=%d F=%d N=%d\n",
                set.train.size(), set.train_frames, set.validation.size(), set.validation_frames, dims.visible, dims.context,
                dims.hidden, dims.factors, dims.order);
@@ -145,17 +143,18 @@ void run_train(const TrainCommandOptions& options) {
   session.command = "train";
   session.checkpoint_path = options.checkpoint.empty() ? options.output + ".checkpoint" : options.checkpoint;
   session.output_path = options.output;
-  session.options = training;
+  session.options = options.training;
   // The curve: CD's reconstruction, one-step prediction on a training take and on the validation
   // takes, and the free-energy gap between them (it grows as the model starts to overfit).
   session.measure = [&](const EpochReport& report, const Fcrbm& model) {
     const ValidationReport train_check = evaluate(model, {train_sequences.front()}, kValidationIterations);
-    const ValidationReport validation =
-        validation_sequences.empty() ? ValidationReport{} : evaluate(model, validation_sequences, kValidationIterations);
-    return nlohmann::json{{"reconstruction_mse", report.reconstruction_mse},
-                          {"train_one_step_mse", train_check.one_step_mse},
-                          {"validation_one_step_mse", validation.one_step_mse},
-                          {"free_energy_gap", validation.mean_free_energy - train_check.mean_free_energy}};
+    nlohmann::json row = {{"reconstruction_mse", report.reconstruction_mse}, {"train_one_step_mse", train_check.one_step_mse}};
+    if (!validation_sequences.empty()) {  // none when --only names no validation take
+      const ValidationReport validation = evaluate(model, validation_sequences, kValidationIterations);
+      row["validation_one_step_mse"] = validation.one_step_mse;
+      row["free_energy_gap"] = validation.mean_free_energy - train_check.mean_free_energy;
+    }
+    return row;
   };
   if (projected) {
     session.to_file = [&](const Fcrbm& model) { return dance::unfold_context(model, projection); };

@@ -90,6 +90,6 @@ TEST_CASE("context selection: descriptor names map to their rows; bad requests a
   CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 5, {5}), "context selection: row 5 is not one of the 5 descriptors", Error);
   CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 5, {2, 2}), "context selection: row 2 is named twice", Error);
   CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 2, {0, 1}),
-                       "context selection: every descriptor would be left out (use --context-pca 0 for the clock alone)", Error);
+                       "context selection: every descriptor would be left out", Error);
   CHECK_THROWS_WITH_AS(dance::leave_out_context_rows(7, 7, {}), "context selection: 7 descriptor rows and 0 clock rows in a context of 7", Error);
 }
