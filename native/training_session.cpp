@@ -61,6 +61,7 @@ void run_training_session(const TrainingSession& session, ModelFile& file, const
   CdTrainer trainer(file.model, sequences, session.options);
   if (!session.checkpoint_path.empty() && std::filesystem::exists(session.checkpoint_path)) {
     const ModelFile saved = load_model_file(session.checkpoint_path);
+    if (!saved.training) throw Error(session.checkpoint_path + ": holds no training state (a finished model, not a checkpoint)");
     const nlohmann::json saved_run = run_description(saved.metadata.provenance), this_run = run_description(file.metadata.provenance);
     if (!(saved.model.dims == to_file(file.model).dims) || saved_run != this_run) {
       std::set<std::string> keys;
@@ -72,7 +73,6 @@ void run_training_session(const TrainingSession& session, ModelFile& file, const
       if (!(saved.model.dims == to_file(file.model).dims)) differences += std::string(differences.empty() ? "" : ", ") + "model size";
       throw Error(session.checkpoint_path + ": a checkpoint of another run (it differs in: " + differences + "); delete it to start again");
     }
-    if (!saved.training) throw Error(session.checkpoint_path + ": holds no training state (a finished model, not a checkpoint)");
     // The model first, then the trainer's state, whose options must be this run's.
     file.model.params = from_file(saved.model.params);
     ModelFile state = saved;

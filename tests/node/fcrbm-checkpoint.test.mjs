@@ -70,6 +70,12 @@ test('a checkpoint of another run is refused, naming what differs', { skip: !exi
     const seed = spawnSync(cli, ['train-synthetic', '--epochs', '4', '--seed', '9', '--checkpoint', checkpoint], { encoding: 'utf8' });
     assert.equal(seed.status, 1);
     assert.match(seed.stderr, /run\.ckpt\.gnm: the checkpoint was trained with other options: seed "1" \(this run: "9"\)/);
+    // A finished model is not a checkpoint.
+    const finished = path.join(dir, 'finished.gnm');
+    execFileSync(cli, ['train-synthetic', '--epochs', '2', '--out', finished]);
+    const again = spawnSync(cli, ['train-synthetic', '--epochs', '4', '--checkpoint', finished], { encoding: 'utf8' });
+    assert.equal(again.status, 1);
+    assert.match(again.stderr, /finished\.gnm: holds no training state \(a finished model, not a checkpoint\)/);
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
