@@ -41,18 +41,11 @@ CdTrainer::~CdTrainer() {
   for (Shard* shard : shards_) delete shard;
 }
 
-void CdTrainer::restore(int epochs_done, FcrbmParams increments, ParameterAverage average) {
+void CdTrainer::restore(int epochs_done, FcrbmParams increments) {
   Fcrbm check{model_.dims, std::move(increments)};
   check.validate("checkpoint increments");
   if (epochs_done < 0) throw Error("checkpoint: negative epoch count");
-  if (average.updates < 0) throw Error("checkpoint: negative count of averaged updates");
-  if (!average.empty()) {
-    Fcrbm mean{model_.dims, std::move(average.mean)};
-    mean.validate("checkpoint parameter average");
-    average.mean = std::move(mean.params);
-  }
   increments_ = std::move(check.params);
-  average_ = std::move(average);
   epoch_ = epochs_done;
 }
 
@@ -68,11 +61,6 @@ void CdTrainer::run_shard(Shard& shard, const BatchRange& batch, int begin, int 
                shard.context, shard.labels, histories_.empty() ? nullptr : &histories_[std::size_t(batch.sequence)]);
   for (Eigen::Index j = 0; j < shard.past.cols(); ++j)
     for (Eigen::Index i = 0; i < shard.past.rows(); ++i) shard.past(i, j) += options_.past_noise * rng.normal();
-  if (options_.context_noise > 0.0f) {
-    const Eigen::Index noisy = std::min<Eigen::Index>(options_.context_noise_dims, shard.context.rows());
-    for (Eigen::Index j = 0; j < shard.context.cols(); ++j)
-      for (Eigen::Index i = 0; i < noisy; ++i) shard.context(i, j) += options_.context_noise * rng.normal();
-  }
   const int* labels = dims.label_mode() ? shard.labels.data() : nullptr;
 
   condition(p, shard.past, shard.context, shard.conditioning);
@@ -135,7 +123,6 @@ EpochReport CdTrainer::run_epoch() {
   // decaying the rates alone would leave those steps as long as before.
   const float lr_scale = learning_rate_scale(options_.lr_decay, epoch + 1);
   const float update_ratio = options_.max_update_ratio * lr_scale;
-  const bool averaging = options_.average_from_epoch > 0 && epoch + 1 >= options_.average_from_epoch;
   double squared_error = 0.0;
   long frames = 0;
   const int shard_count = options_.shards;
@@ -195,7 +182,6 @@ EpochReport CdTrainer::run_epoch() {
       w += inc;
       ++i;
     });
-    if (averaging) average_.add(model_.params);
   }
   ++epoch_;
   if (!model_.params.Wh.allFinite()) throw Error("training diverged at epoch " + std::to_string(epoch_) + " (non-finite weights)");
