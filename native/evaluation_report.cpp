@@ -334,13 +334,9 @@ std::string header(const EvaluationReport& report) {
                     (report.motion_gain.per_dimension.empty() ? std::string() : " times gains fitted per dimension") + " about a " +
                     fixed(report.motion_gain.mean_seconds, 1) + "-s mean"
               : std::string()) +
-         (report.foot_cleanup.contact_height > 0
-              ? ", foot-contact clean-up below " + fixed(100 * report.foot_cleanup.contact_height, 1) + " cm" +
-                    (report.foot_cleanup.turns == dance::TurnHold::always     ? " holding turns"
-                     : report.foot_cleanup.turns == dance::TurnHold::two_feet ? " holding turns on two feet"
-                                                                              : "")
-              : std::string()) +
-         (report.tempo_lock ? ", tempo lock (the dance retimed onto the beat clock)" : "") + "; clips of up to " +
+         (report.foot_contact_height_m > 0 ? ", foot-contact clean-up below " + fixed(100 * report.foot_contact_height_m, 1) + " cm"
+                                           : std::string()) +
+         "; clips of up to " +
          fixed(report.seconds, 0) + " s per song and condition; tempo changes of ±" + percent(report.stretch) + "%" +
          (report.extra_stretches.empty() ? std::string() : " and, counted apart, " + plus_minus_percents(report.extra_stretches)) +
          controls(report) +
@@ -420,7 +416,7 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
   json j = {{"model", report.model}, {"fps", report.fps}, {"gibbs", report.gibbs}, {"output_smoothing", report.smoothing.amount}, {"output_smoothing_order", report.smoothing.order},
             {"motion_gain", report.motion_gain.gain}, {"motion_gain_seconds", report.motion_gain.mean_seconds},
             {"motion_gain_per_dimension", report.motion_gain.per_dimension},
-            {"foot_cleanup", {{"contact_height_m", report.foot_cleanup.contact_height}, {"turns", dance::turn_hold_name(report.foot_cleanup.turns)}}}, {"tempo_lock", report.tempo_lock}, {"seconds", report.seconds},
+            {"foot_cleanup", {{"contact_height_m", report.foot_contact_height_m}}}, {"seconds", report.seconds},
             {"long_seconds", report.long_seconds}, {"stretch", report.stretch}, {"control_stretch", report.control_stretch}, {"delay_control_ms", report.delay_control_ms}, {"extra_stretches", report.extra_stretches}, {"stretch_engine", report.stretch_engine}, {"real_foot_skating_m_per_s", report.real_foot_skating},
             {"real_jerk_m_per_s3", report.real_jerk}, {"real_median_energy_m_per_s", report.real_median_energy},
             {"real_diversity", report.real_diversity},

@@ -1,7 +1,6 @@
 #pragma once
 // The figures `groovenet eval` measures, and how they are written: report.md (tables a person
 // reads), report.json (every figure, for scripts) and report.html (the tables and the plots).
-#include "dance/foot_contact.hpp"
 #include "dance/motion_gain.hpp"
 #include "dance/output_smoother.hpp"
 #include "line_chart_svg.hpp"
@@ -94,8 +93,7 @@ struct EvaluationReport {
   int gibbs = 0;
   dance::OutputSmoothing smoothing;
   dance::MotionGain motion_gain;
-  dance::FootCleanupSettings foot_cleanup;  // contact height in metres (0: off)
-  bool tempo_lock = false;                  // the dance retimed onto the beat clock (dance/tempo_lock.hpp)
+  double foot_contact_height_m = 0;  // the foot-contact clean-up's (0: off)
   std::vector<SongReport> songs;
   std::vector<DistributionRow> distributions;
   double real_diversity = 0, real_foot_skating = 0, real_jerk = 0, real_median_energy = 0;

@@ -1,16 +1,16 @@
 #pragma once
-// The generation settings that `generate` and `eval` share: one set of options, one way to
-// build the Performer from them.
+// The generation settings that `generate`, `eval`, `eval-patterns`, `soak` and `fit-motion-gain`
+// share: one set of options, one way to build the Performer from them. Each playback setting
+// given overrides that field of the model's playback section (dance/playback_config.hpp) and
+// keeps the others; the names are train's, which writes them.
 #include "dance/performer.hpp"
 #include "model/model_file.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdint>
-#include <map>
 #include <memory>
 #include <string>
-#include <vector>
 
 namespace groovenet::cli {
 
@@ -18,24 +18,21 @@ struct GenerationOptions {
   int gibbs = 30;
   std::uint32_t seed = 1;
   float init_noise = DancerOptions{}.init_noise;
-  float smoothing = -1;  // < 0: the model's own
-  int smoothing_order = 0;  // 0: the model's own
-  float motion_gain = -1;          // < 0: the model's own (dance/motion_gain.hpp; 1 when it has none)
-  float motion_gain_seconds = -1;  // < 0: the model's own
-  bool no_fitted_gains = false;    // drop the model's per-dimension (or per-pattern) gains
-  double foot_cleanup_m = -1;  // < 0: the model's own
-  std::string foot_cleanup_turns;  // empty: the model's own (dance::turn_hold_name otherwise)
-  std::string tempo_lock;          // empty: the model's own; "on" or "off" (dance/tempo_lock.hpp)
+  float output_smoothing = -1;      // < 0: the model's own
+  int output_smoothing_order = 0;   // 0: the model's own
+  float motion_gain = -1;           // < 0: the model's own (dance/motion_gain.hpp)
+  float motion_gain_seconds = -1;   // < 0: the model's own
+  bool no_fitted_gains = false;     // drop the model's per-dimension (or per-pattern) gains
+  double foot_cleanup_m = -1;       // < 0: the model's own
 };
 
-// The clean-up's turn settings by their names (dance::turn_hold_name), for the options that take
-// one: generate's and eval's here, train's --foot-cleanup-turns.
-std::map<std::string, dance::TurnHold> turn_holds_by_name();
-std::vector<std::string> turn_hold_names();
-
 void add_generation_options(CLI::App& command, GenerationOptions& options);
+// Only the output smoothing's two options (fit-motion-gain, which fits the rest itself).
+void add_output_smoothing_options(CLI::App& command, GenerationOptions& options);
 
-// A Performer for the model with these settings; `source` names the model in errors.
+// The model's playback section with the options' overrides; `source` names the model in errors.
+dance::PlaybackConfig playback_config(const ModelFile& file, const std::string& source, const GenerationOptions& options);
+// A Performer for the model with these settings.
 std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const std::string& source, const GenerationOptions& options);
 
 }  // namespace groovenet::cli

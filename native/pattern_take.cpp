@@ -2,7 +2,7 @@
 
 #include "audio/descriptor_config.hpp"
 #include "console_progress.hpp"
-#include "dance/pattern_clock.hpp"
+#include "dance/playback_config.hpp"
 #include "metrics/motion_quality.hpp"
 #include "motion/kinematics.hpp"
 #include "util/error.hpp"
@@ -46,7 +46,7 @@ PatternSpec pattern_spec_from_model(const ModelFile& file, const std::string& so
   } catch (const json::exception& e) {
     throw Error(source + ": malformed provenance 'patterns': " + e.what());
   }
-  const std::optional<dance::PatternClock> clock = dance::pattern_clock_for(file, source);
+  const std::optional<dance::PatternClock> clock = dance::playback_config_for(file, source).pattern_clock;
   const int patterns = file.model.dims.labels / (clock ? clock->bins : 1);
   if (int(spec.segments.size()) != patterns) {
     throw Error(source + ": provenance 'patterns' has " + std::to_string(spec.segments.size()) + " parts, the model " +

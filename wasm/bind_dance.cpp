@@ -33,13 +33,9 @@ class PagePerformer {
     options.gibbs_iterations = gibbs;
     options.seed = seed;
     performer_ = std::make_unique<dance::Performer>(file, "model", options);
-    if (!file.model.dims.label_mode()) {
-      config_ = dance::descriptor_config_for(file, "model");
-    } else {
-      // A label-mode model takes no descriptors: the page still analyses the music (for the HUD
-      // and for the frame clock), with the settings the model's training recorded, if any.
-      config_ = dance::recorded_descriptor_config(file, "model");
-    }
+    // A label-mode model takes no descriptors: the page still analyses the music (for the HUD and
+    // for the frame clock), with the settings in its playback section.
+    config_ = file.model.dims.label_mode() ? dance::recorded_descriptor_config(file, "model") : dance::descriptor_config_for(file, "model");
     // One name per pattern label: the model's own, else "pattern 1" ... "pattern n".
     for (int i = 0; i < performer_->label_count(); ++i)
       label_names_.push_back(file.metadata.label_names.empty() ? "pattern " + std::to_string(i + 1) : file.metadata.label_names[std::size_t(i)]);
@@ -95,7 +91,6 @@ class PagePerformer {
   std::string label_names_json() const { return nlohmann::json(label_names_).dump(); }
   double window_seconds() const { return config_.window_seconds; }
   double lowpass_hz() const { return config_.lowpass_hz; }
-  unsigned oversampling() const { return unsigned(config_.oversampling); }
   std::size_t recorded_frames() const { return std::min(recorded_, kRecordedFramesMax); }
 
  private:
@@ -147,6 +142,5 @@ EMSCRIPTEN_BINDINGS(groovenet_dance) {
       .property("unitsPerMetre", &PagePerformer::units_per_metre)
       .property("windowSeconds", &PagePerformer::window_seconds)
       .property("lowpassHz", &PagePerformer::lowpass_hz)
-      .property("oversampling", &PagePerformer::oversampling)
       .property("recordedFrames", &PagePerformer::recorded_frames);
 }

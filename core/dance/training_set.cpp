@@ -1,6 +1,5 @@
 #include "dance/training_set.hpp"
 
-#include "dance/context_normaliser.hpp"
 #include "motion/normaliser.hpp"
 #include "util/error.hpp"
 
@@ -102,18 +101,10 @@ TrainingSet build_training_set(const std::vector<DanceTake>& train, const std::v
                             .transpose()
                             .cast<float>();
       RowFrames audio = descriptor_rows(takes[i], frames).cast<double>();
-      Eigen::VectorXd mean = audio_mean, deviation = audio_std;
-      if (options.per_song_context) row_statistics(audio, mean, deviation);
       // The descriptors, z-scored, then the constant unit (model_descriptors.hpp says why).
       sequence.context.resize(Eigen::Index(dimension) + 1, frames);
-      if (options.running_context_seconds > 0) {
-        ContextNormaliser normaliser(audio_mean.cast<float>(), audio_std.cast<float>(), options.running_context_seconds * options.fps);
-        const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> raw = audio.cast<float>();
-        for (Eigen::Index t = 0; t < frames; ++t) normaliser.apply(raw.row(t).data(), sequence.context.col(t).data(), kContextLimit);
-      } else {
-        sequence.context.topRows(Eigen::Index(dimension)) =
-            ((audio.rowwise() - mean.transpose()).array().rowwise() / deviation.transpose().array()).matrix().transpose().cast<float>();
-      }
+      sequence.context.topRows(Eigen::Index(dimension)) =
+          ((audio.rowwise() - audio_mean.transpose()).array().rowwise() / audio_std.transpose().array()).matrix().transpose().cast<float>();
       sequence.context.row(Eigen::Index(dimension)).setOnes();
       frame_total += std::size_t(frames);
       out.push_back(std::move(sequence));

@@ -25,15 +25,6 @@ struct DanceTake {
 };
 
 struct TrainingSetOptions {
-  // Context normalisation per song (each take's descriptors z-scored by its own statistics)
-  // rather than by the training set's. A per-song model cannot know a new song's statistics
-  // before it is heard, so the Performer would have to estimate them; off by default.
-  bool per_song_context = false;
-  // Per-song normalisation made causal (context_normaliser.hpp): each take's context is the
-  // running normaliser's output with this time constant, in seconds, as the Performer will
-  // compute it. 0 = off. Excludes per_song_context.
-  double running_context_seconds = 0.0;
-  double fps = 25.0;  // frame rate of the takes, for the running normaliser
   std::vector<int> foot_joints;
   double units_per_metre = 100.0;
 };

@@ -189,6 +189,14 @@ TrainingOptions training_options_from_json(const json& j, const std::string& whe
   return o;
 }
 
+Eigen::VectorXf normaliser_values(const std::vector<float>& values, std::size_t expected, const std::string& what,
+                                  const std::string& source, float fallback) {
+  if (values.empty()) return Eigen::VectorXf::Constant(Eigen::Index(expected), fallback);
+  if (values.size() != expected)
+    throw Error(source + ": " + what + " has " + std::to_string(values.size()) + " values, the model has " + std::to_string(expected));
+  return Eigen::Map<const Eigen::VectorXf>(values.data(), Eigen::Index(values.size()));
+}
+
 std::vector<std::uint8_t> encode_model_file(const ModelFile& file_in) {
   ModelFile file = file_in;  // the tensor list needs mutable matrices; encoding is not real-time
   file.model.validate("model");
@@ -205,6 +213,7 @@ std::vector<std::uint8_t> encode_model_file(const ModelFile& file_in) {
   header["descriptor_layout"] = file.metadata.descriptor_layout;
   header["normalizer"] = {{"motion", normalizer_to_json(file.metadata.motion)}, {"audio", normalizer_to_json(file.metadata.audio)}};
   header["skeleton"] = file.metadata.skeleton;
+  if (!file.metadata.playback.is_null()) header["playback"] = file.metadata.playback;
   header["provenance"] = file.metadata.provenance;
   if (!file.metadata.label_names.empty()) header["label_names"] = file.metadata.label_names;
   if (file.training) {
@@ -305,6 +314,10 @@ ModelFile decode_model_file(const std::uint8_t* bytes, std::size_t size, const s
   m.motion = normalizer_from_json(r, normalizer, "motion", std::size_t(d.visible));
   m.audio = normalizer_from_json(r, normalizer, "audio", std::size_t(d.context));
   m.skeleton = header.contains("skeleton") ? header["skeleton"] : json();
+  if (header.contains("playback")) {
+    if (!header["playback"].is_object()) fail("header field 'playback' must be an object");
+    m.playback = header["playback"];
+  }
   m.provenance = header.contains("provenance") ? header["provenance"] : json::object();
   if (header.contains("label_names")) {
     const json& names = header["label_names"];

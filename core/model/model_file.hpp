@@ -5,7 +5,8 @@
 //          8   uint32   format version (little-endian), 1
 //         12   uint32   header length in bytes (little-endian)
 //         16   UTF-8 JSON header: dims, fps, descriptor layout, normaliser statistics, skeleton,
-//              training provenance, optional training state, and the tensor table
+//              playback settings (dance/playback_config.hpp), training provenance, optional
+//              training state, and the tensor table
 //              [{"name","shape","offset"}], plus "data_bytes"
 //   then zero padding to a multiple of 64: the data section. Each tensor is float32
 //   little-endian, row-major (C order, as numpy reads it), at a 64-byte aligned offset relative
@@ -20,6 +21,7 @@
 #include "model/cd_trainer.hpp"
 #include "model/fcrbm.hpp"
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -37,6 +39,10 @@ constexpr float kModelMaxAbsValue = 1e6f;
 struct Normalizer {
   std::vector<float> mean, std;  // both empty (not set) or both of the stream's dimension
 };
+// One of a normaliser's statistics as a vector of `expected` values: `fallback` each when none
+// are stored. Throws groovenet::Error naming `source` and `what` for another count.
+Eigen::VectorXf normaliser_values(const std::vector<float>& values, std::size_t expected, const std::string& what,
+                                  const std::string& source, float fallback);
 
 struct ModelMetadata {
   double fps = 60.0;
@@ -45,6 +51,7 @@ struct ModelMetadata {
   Normalizer audio;                            // K values each (real-valued mode)
   std::vector<std::string> label_names;        // label mode: optional, one name per label
   nlohmann::json skeleton;                     // opaque: whatever the motion importer stores
+  nlohmann::json playback;  // null or an object, read by dance/playback_config.hpp alone
   nlohmann::json provenance = nlohmann::json::object();  // data, options, code version, dates...
 };
 

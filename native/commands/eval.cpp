@@ -185,10 +185,9 @@ void run_eval(const EvalOptions& options) {
   report.model = options.model;
   report.fps = fps;
   report.gibbs = options.generation.gibbs;
-  report.smoothing = performer.output_smoothing();
-  report.motion_gain = performer.motion_gain();
-  report.foot_cleanup = performer.foot_cleanup();
-  report.tempo_lock = performer.tempo_lock() != nullptr;
+  report.smoothing = performer.playback().output_smoothing;
+  report.motion_gain = performer.playback().motion_gain;
+  report.foot_contact_height_m = performer.playback().foot_contact_height_m;
   report.seconds = options.seconds;
   report.long_seconds = options.long_seconds;
   report.stretch = options.stretch;

@@ -186,7 +186,7 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
   // The report.
   std::printf("eval-patterns: %s, %d patterns of %s; windows of %.1f s every %.2f s; %.1f s per label; %d Gibbs iterations; %s\n",
               options.model.c_str(), labels, spec.take.c_str(), options.window_s, options.hop_s, options.seconds_per_label,
-              options.generation.gibbs, motion_gain_text(performer.motion_gain()).c_str());
+              options.generation.gibbs, motion_gain_text(performer.playback().motion_gain).c_str());
   std::printf("  chance: %.1f%%\n", 100.0 / labels);
   std::printf("  ceiling (real parts, each window against centroids without the windows it overlaps): %.1f%% of %d windows\n%s",
               100 * metrics::accuracy(ceiling), ceiling.sum(), matrix_text(ceiling, names).c_str());
@@ -232,8 +232,8 @@ void run_eval_patterns(const EvalPatternsOptions& options) {
                          {"confirm_seconds", options.confirm_s},
                          {"gibbs", options.generation.gibbs},
                          {"seed", options.generation.seed},
-                         {"motion_gain", motion_gain_text(performer.motion_gain())},
-                         {"motion_gain_per_pattern", performer.motion_gain().per_pattern},
+                         {"motion_gain", motion_gain_text(performer.playback().motion_gain)},
+                         {"motion_gain_per_pattern", performer.playback().motion_gain.per_pattern},
                          {"chance", 1.0 / labels},
                          {"ceiling_accuracy", metrics::accuracy(ceiling)},
                          {"ceiling_confusion", matrix_json(ceiling)},

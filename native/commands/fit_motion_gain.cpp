@@ -1,13 +1,14 @@
 // `groovenet fit-motion-gain <tang-dir> -m <model.gnm> -o <out.gnm>`: fits the model's
 // per-dimension motion gains (core/dance/motion_gain_fit.hpp) on the training takes, never the
 // validation split: the model dances to each training take's song, and each dimension of what it
-// shows (with the output smoothing it will be shown with, --smoothing) is set against the real
+// shows (with the output smoothing it will be shown with, --output-smoothing) is set against the real
 // dancer's on that song. A pattern model (train-patterns) instead holds each pattern's label, and
 // gets one set of gains per pattern, each against the real part of its take. The output is the
-// model with the gains and that smoothing in its header, which the Performer, generate, eval,
-// eval-patterns and the page then apply. For songs it then dances them again with the gains and
-// reports the jerk and speed they cost, against the real dancers' on the same songs: the figure
-// by which to choose the smoothing that keeps the jerk within issue 8's bound, on training songs.
+// model with the gains and that smoothing in its playback section, which the Performer, generate,
+// eval, eval-patterns and the page then apply. For songs it then dances them again with the gains
+// and reports the jerk and speed they cost, against the real dancers' on the same songs: the
+// figure by which to choose the smoothing that keeps the jerk within the evaluation's bound, on
+// training songs.
 #include "commands.hpp"
 #include "console_progress.hpp"
 #include "dance/model_descriptors.hpp"
@@ -281,7 +282,7 @@ FittedGains fit_on_patterns(const FitMotionGainOptions& options, dance::Performe
 // is in the header.
 FittedGains fit_within_jerk(const FitMotionGainOptions& options, const LoadedTakes& takes, dance::Performer& performer) {
   constexpr float kStep = 0.05f, kMaxAmount = 0.9f;
-  const dance::OutputSmoothing start = performer.output_smoothing();
+  const dance::OutputSmoothing start = performer.playback().output_smoothing;
   nlohmann::json steps = nlohmann::json::array();
   for (int k = 0;; ++k) {
     dance::OutputSmoothing smoothing = start;
@@ -325,9 +326,11 @@ void run_fit_motion_gain(const FitMotionGainOptions& options) {
     return options.max_jerk > 0 ? fit_within_jerk(options, takes, *performer) : fit_on_songs(options, takes, *performer);
   };
   const FittedGains fitted = file.model.dims.labels > 0 ? fit_on_patterns(options, *performer, file) : fit_songs();
-  dance::store_motion_gain(fitted.gain, file);
   // The gains hold for the smoothing they were fitted at: the model is stored with it.
-  dance::store_output_smoothing(performer->output_smoothing(), file);
+  dance::PlaybackConfig playback = dance::playback_config_for(file, options.model);
+  playback.motion_gain = fitted.gain;
+  playback.output_smoothing = performer->playback().output_smoothing;
+  dance::store_playback_config(playback, file);
   file.metadata.provenance["motion_gain_fit"] = fitted.provenance;
   save_model_file(options.output, file);
 
@@ -371,13 +374,10 @@ void register_fit_motion_gain(CLI::App& app) {
       ->check(CLI::IsMember({"speed", "features"}))
       ->capture_default_str();
   command->add_option("--gibbs", options->generation.gibbs, "Gibbs iterations per frame")->capture_default_str();
-  command->add_option("--smoothing", options->generation.smoothing,
-                      "output smoothing to fit at and to store with the gains, in [0, 1) (default: the model's)");
-  command->add_option("--smoothing-order", options->generation.smoothing_order,
-                      "its one-pole sections in cascade (default: the model's)")
-      ->check(CLI::Range(1, dance::OutputSmoothing::kMaxOrder));
+  // The smoothing to fit at and to store with the gains.
+  add_output_smoothing_options(*command, options->generation);
   command->add_option("--max-jerk", options->max_jerk,
-                      "raise the smoothing from --smoothing (or the model's) in steps of 0.05 until the gained dance's jerk on the "
+                      "raise the smoothing from --output-smoothing (or the model's) in steps of 0.05 until the gained dance's jerk on the "
                       "training songs is at most this many times the real dancers' (songs only)")
       ->check(CLI::Range(0.1, 10.0));
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes")->capture_default_str();

@@ -1,7 +1,9 @@
 // `groovenet model-info <file.gnm>...`: loads each model or checkpoint file with the full
-// checks of the loader and prints its sizes, frame rate and (for a checkpoint) the epochs done.
+// checks of the loader and prints its sizes, frame rate, (for a checkpoint) the epochs done, and
+// the playback settings, checked as the Performer checks them.
 // Exit status 1 with the loader's message (file name and problem) for the first bad file.
 #include "commands.hpp"
+#include "dance/playback_config.hpp"
 #include "model_io.hpp"
 
 #include <cstdio>
@@ -19,6 +21,14 @@ void run_model_info(const std::vector<std::string>& paths) {
                 d.factors_a, d.factors_b, d.order, d.context, d.labels, file.metadata.fps);
     if (file.training) std::printf(", checkpoint after %d epochs", file.training->epochs_done);
     std::printf("\n");
+    if (!file.metadata.playback.is_null()) {
+      const dance::PlaybackConfig playback = dance::playback_config_for(file, path);
+      std::printf("%s: playback: output smoothing %g in %d sections, motion gain %g%s, foot contact %g m%s\n", path.c_str(),
+                  double(playback.output_smoothing.amount), playback.output_smoothing.order, double(playback.motion_gain.gain),
+                  playback.motion_gain.per_dimension.empty() && playback.motion_gain.per_pattern.empty() ? "" : " with fitted gains",
+                  playback.foot_contact_height_m,
+                  playback.pattern_clock ? (", pattern clock of " + std::to_string(playback.pattern_clock->bins) + " bins").c_str() : "");
+    }
   }
 }
 

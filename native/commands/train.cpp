@@ -9,11 +9,8 @@
 #include "dance/context_pca.hpp"
 #include "dance/context_selection.hpp"
 #include "dance/model_descriptors.hpp"
-#include "dance/model_timing.hpp"
-#include "dance/warped_take.hpp"
+#include "dance/playback_config.hpp"
 #include "dance/training_set.hpp"
-#include "descriptor_options.hpp"
-#include "generation_options.hpp"
 #include "line_chart_svg.hpp"
 #include "model/autoregressive_init.hpp"
 #include "model/cd_trainer.hpp"
@@ -47,18 +44,12 @@ struct TrainCommandOptions {
   std::vector<std::string> only;
   FcrbmDims dims{0, 200, 200, 200, 200, 12, 0, 0};
   TrainingOptions training;
-  bool per_song_context = false;
   bool beat_clock = false;
-  std::size_t oversampling = 1;  // analysis windows per descriptor frame (DescriptorConfig)
   dance::BeatClockSettings clock;
-  double tempo_warp_reference_s = 0;  // 0: the model dances in seconds
-  double tempo_warp_smoothing_s = dance::TempoWarpSettings{}.smoothing_seconds;
-  bool tempo_lock = false;             // shown retimed onto the beat clock (dance/tempo_lock.hpp)
   bool init_autoregressive = false;
   AutoregressiveOptions autoregressive;
-  double running_context_seconds = 0;
   dance::OutputSmoothing output_smoothing;
-  dance::FootCleanupSettings foot_cleanup;  // contact height in metres
+  double foot_cleanup_m = 0;  // the foot-contact clean-up's contact height (0: off)
   std::vector<double> tempo_factors, speed_factors;
   std::string cache = default_cache_folder();
   bool no_cache = false;
@@ -78,7 +69,6 @@ void run_train(const TrainCommandOptions& options) {
   const std::string checkpoint = options.checkpoint.empty() ? options.output + ".checkpoint" : options.checkpoint;
   DescriptorConfig descriptors;
   descriptors.fps = 25.0;  // the data's own rate: the model runs at 25 fps and the page interpolates
-  descriptors.oversampling = options.oversampling;
 
   auto progress = [](const std::string& what, std::size_t done, std::size_t total) {
     std::fprintf(stderr, "\rtrain: %-24s %s %zu/%zu", what.c_str(), bar(int(done), int(total)).c_str(), done, total);
@@ -86,20 +76,9 @@ void run_train(const TrainCommandOptions& options) {
     std::fflush(stderr);
   };
   // Options that contradict each other are refused before minutes of loading.
-  if (options.tempo_warp_reference_s > 0 && !options.beat_clock) throw Error("train: --tempo-warp needs --beat-clock");
-  if (options.tempo_lock && !options.beat_clock) throw Error("train: --tempo-lock needs --beat-clock");
   if (options.training.average_from_epoch > options.training.epochs)
     throw Error("train: --average-from " + std::to_string(options.training.average_from_epoch) + " is after the last epoch (" +
                 std::to_string(options.training.epochs) + "): no update would be averaged");
-  if (options.foot_cleanup.turns != dance::TurnHold::none && !(options.foot_cleanup.contact_height > 0))
-    throw Error("train: --foot-cleanup-turns needs --foot-cleanup");
-  if (options.per_song_context && options.running_context_seconds > 0) throw Error("train: --per-song-context and --running-context exclude each other");
-  // A warped take's frames are model frames, so the running normaliser's time constant would
-  // count model frames in training and output frames in the Performer, which runs it before the
-  // warp: the model would hear a context normalised otherwise than it learnt.
-  if (options.tempo_warp_reference_s > 0 && options.running_context_seconds > 0)
-    throw Error("train: --tempo-warp and --running-context exclude each other (the running normaliser would count model "
-                "frames in training and output frames in the page)");
   // The model's context: the descriptors, the beat clock's outputs and the constant unit.
   const int context_units = int(DescriptorConfig::size() + (options.beat_clock ? dance::BeatClock::kOutputs : 0)) + 1;
   // Descriptors to leave out are checked (unknown names, repeats) before the takes load. With the
@@ -116,26 +95,15 @@ void run_train(const TrainCommandOptions& options) {
   LoadedTakes takes = load_tang_takes(options.data, descriptors, options.only, progress, options.no_cache ? "" : options.cache,
                                       options.speed_factors.empty() ? options.tempo_factors : options.speed_factors,
                                       options.speed_factors.empty());
-  dance::TempoWarpSettings warp;
-  warp.reference_period_s = options.tempo_warp_reference_s;
-  warp.smoothing_seconds = options.tempo_warp_smoothing_s;
-  // Models trained before these two settings read as false (tempo_warp.hpp).
-  warp.context_between_frames = true;
-  warp.cubic_display = true;
   if (options.beat_clock) {
     // The clock runs over each take from its first frame, as the Performer runs it over a song.
     for (auto* list : {&takes.train, &takes.validation})
       for (dance::DanceTake& take : *list) {
-        const std::size_t period_column = take.descriptor_dimension + dance::BeatClock::kPeriodOutput;
         take.descriptors = dance::with_beat_clock(take.descriptors, take.descriptor_dimension, descriptors.fps, options.clock);
         take.descriptor_dimension += dance::BeatClock::kOutputs;
-        if (options.tempo_warp_reference_s > 0) take = dance::warped_take(take, period_column, descriptors.fps, warp);
       }
   }
   dance::TrainingSetOptions set_options;
-  set_options.per_song_context = options.per_song_context;
-  set_options.running_context_seconds = options.running_context_seconds;
-  set_options.fps = descriptors.fps;
   set_options.foot_joints = takes.foot_joints;
   const dance::TrainingSet set = dance::build_training_set(takes.train, takes.validation, options.dims.order, set_options);
 
@@ -182,7 +150,6 @@ void run_train(const TrainCommandOptions& options) {
   file.metadata.provenance = {{"data", "Dance with Melody (Tang, Jia, Mao, ACM MM 2018)"},
                               {"training_takes", takes_json},
                               {"validation_takes", validation_json},
-                              {"per_song_context", options.per_song_context},
                               {"tempo_augmentation", options.tempo_factors},
                               {"speed_augmentation", options.speed_factors},
                               {"groovenet_version", version()}};
@@ -190,13 +157,13 @@ void run_train(const TrainCommandOptions& options) {
     file.metadata.provenance["context_pca"] = {{"components", options.context_pca}, {"explained_fraction", projection.explained_fraction}};
   }
   if (!options.left_out_descriptors.empty()) file.metadata.provenance["context_left_out"] = options.left_out_descriptors;
-  dance::store_descriptor_config(descriptors, file, options.beat_clock);
-  if (options.beat_clock) dance::store_beat_clock_settings(options.clock, file);
-  if (options.tempo_warp_reference_s > 0) dance::store_tempo_warp(warp, file);
-  if (options.tempo_lock) dance::store_tempo_lock(dance::TempoLockSettings{}, file);
-  dance::store_context_running_seconds(options.running_context_seconds, file);
-  dance::store_output_smoothing(options.output_smoothing, file);
-  dance::store_foot_cleanup(options.foot_cleanup, file);
+  dance::store_descriptor_layout(descriptors.fps, file, options.beat_clock);
+  dance::PlaybackConfig playback;
+  playback.analysis = dance::music_analysis_of(descriptors);
+  if (options.beat_clock) playback.beat_clock = options.clock;
+  playback.output_smoothing = options.output_smoothing;
+  playback.foot_contact_height_m = options.foot_cleanup_m;
+  dance::store_playback_config(playback, file);
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
   if (options.init_autoregressive) {
     const AutoregressiveOptions& ar = options.autoregressive;
@@ -345,9 +312,6 @@ void register_train(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes and descriptors")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit and describe every take again, and store nothing");
-  command->add_option("--running-context", options->running_context_seconds,
-                      "normalise each song's descriptors by running statistics with this time constant, seconds (0 = the training set's)")
-      ->capture_default_str();
   command->add_option("--augment-tempo", options->tempo_factors,
                       "also train on every training take with its song this much faster, e.g. 0.9 1.1 (pitch kept; motion resampled); "
                       "each epoch passes over the changed takes too, so n factors make (n + 1)x the CD updates of one epoch")
@@ -360,14 +324,10 @@ void register_train(CLI::App& app) {
                    "one-pole sections of that smoothing in cascade (dance/output_smoother.hpp)")
       ->check(CLI::Range(1, dance::OutputSmoothing::kMaxOrder))
       ->capture_default_str();
-  command->add_option("--foot-cleanup", options->foot_cleanup.contact_height,
+  command->add_option("--foot-cleanup", options->foot_cleanup_m,
                       "foot-contact clean-up the model is shown with: contact height in metres (dance/foot_contact.hpp; 0: off)")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();
-  command
-      ->add_option("--foot-cleanup-turns", options->foot_cleanup.turns,
-                   "with --foot-cleanup: which turns it holds: none, two-feet (only while both feet are down) or always")
-      ->transform(CLI::CheckedTransformer(turn_holds_by_name()));
   command->add_option("--augment-speed", options->speed_factors,
                       "also train on every training take with its song this much faster like a record (tempo and pitch; fast); "
                       "like --augment-tempo, n factors make (n + 1)x the CD updates of one epoch")
@@ -396,20 +356,6 @@ void register_train(CLI::App& app) {
                       "constant, seconds (0: over its last 12 s only)")
       ->check(CLI::Range(0.0, 1e6))
       ->capture_default_str();
-  CLI::Option* tempo_warp = command->add_option("--tempo-warp", options->tempo_warp_reference_s,
-                      "train and dance in model time where a beat lasts this many seconds (dance/tempo_warp.hpp; 0: off)")
-      ->check(CLI::Range(0.0, 3.0))
-      ->capture_default_str();
-  command->add_option("--tempo-warp-smoothing", options->tempo_warp_smoothing_s,
-                      "with --tempo-warp: time constant of the warp rate's smoother, seconds (longer: a steadier rate)")
-      ->check(CLI::Range(0.04, 120.0))
-      ->needs(tempo_warp)
-      ->capture_default_str();
-  command
-      ->add_flag("--tempo-lock", options->tempo_lock,
-                 "show the model retimed onto the beat clock: its own period measured as it dances, its rate set to put that "
-                 "period on the beat (dance/tempo_lock.hpp)")
-      ->excludes("--tempo-warp");
   command->add_option("--context-pca", options->context_pca,
                       "reduce the descriptors to this many whitened principal components (dance/context_pca.hpp; -1: all)")
       ->check(CLI::Range(-1, int(DescriptorConfig::size())))
@@ -420,8 +366,6 @@ void register_train(CLI::App& app) {
                    "names as `features` writes them; with --beat-clock also its outputs: onset_strength, beat_period, "
                    "beat_phase.sin, beat_phase.cos); the saved model takes the full context with zero weights on them")
       ->excludes("--context-pca");
-  command->add_flag("--per-song-context", options->per_song_context, "z-score each song's descriptors by its own statistics");
-  add_oversampling_option(command, &options->oversampling);
   command->callback([options] { run_train(*options); });
 }
 }  // namespace

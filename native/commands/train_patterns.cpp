@@ -17,6 +17,7 @@
 #include "model/autoregressive_init.hpp"
 #include "dance/beat_clock.hpp"
 #include "dance/pattern_clock.hpp"
+#include "dance/playback_config.hpp"
 #include "dance/training_set.hpp"
 #include "metrics/kinetic_features.hpp"
 #include "metrics/patterns.hpp"
@@ -180,8 +181,10 @@ void run_train_patterns(const TrainPatternsOptions& options) {
                               {"training_takes", {take.name}},
                               {"patterns", pattern_spec_to_json(spec)},
                               {"groovenet_version", version()}};
-  if (options.phase_bins > 0) dance::store_pattern_clock(pattern_clock, file);
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
+  dance::PlaybackConfig playback;
+  if (options.phase_bins > 0) playback.pattern_clock = pattern_clock;
+  dance::store_playback_config(playback, file);
   // Every gate of the FCRBM is linear in the label's features: with Taylor's small initial L
   // the gates start near zero and the three-way products barely learn (a saddle at zero). The
   // label features start instead as a music model's context does: N(0, 1) values, like z-scored

@@ -1,8 +1,7 @@
 #include "audio/descriptor_config.hpp"
 #include "dance/model_descriptors.hpp"
-#include "dance/model_timing.hpp"
-#include "dance/warped_take.hpp"
 #include "dance/performer.hpp"
+#include "dance/playback_config.hpp"
 #include "dance/training_set.hpp"
 #include "model/model_file.hpp"
 #include "motion/kinematics.hpp"
@@ -65,9 +64,8 @@ ModelFile model_for(const dance::TrainingSet& set, int order) {
   ModelFile file;
   FcrbmDims dims{int(set.motion_block.representation.dimension()), 16, 12, 12, 12, order, int(DescriptorConfig::size()) + 1, 0};
   file.model = Fcrbm::initialised(dims, 7, 0.05f);
-  DescriptorConfig config;
-  config.fps = 25;
-  dance::store_descriptor_config(config, file);
+  dance::store_descriptor_layout(25, file);
+  dance::store_playback_config({}, file);
   file.metadata.motion = set.motion;
   file.metadata.audio = set.audio;
   file.metadata.skeleton = dance::motion_block_to_json(set.motion_block);
@@ -86,9 +84,30 @@ ModelFile beat_clock_model(int order, const dance::BeatClockSettings& clock) {
   file.model = Fcrbm::initialised({file.model.dims.visible, 16, 12, 12, 12, order,
                                    int(DescriptorConfig::size() + dance::BeatClock::kOutputs) + 1, 0},
                                   7, 0.05f);
-  DescriptorConfig config;
-  config.fps = 25;
-  dance::store_descriptor_config(config, file, true);
+  dance::store_descriptor_layout(25, file, true);
+  dance::PlaybackConfig playback;
+  playback.beat_clock = clock;
+  dance::store_playback_config(playback, file);
+  return file;
+}
+
+// The file with its playback section changed by `change`.
+template <class Change>
+void change_playback(ModelFile& file, Change&& change) {
+  dance::PlaybackConfig playback = dance::playback_config_for(file, "test.gnm");
+  change(playback);
+  dance::store_playback_config(playback, file);
+}
+
+// A pattern model of random weights on the walker's representation.
+ModelFile pattern_model(const dance::TrainingSet& set, int order, int labels, float scale) {
+  ModelFile file;
+  file.model = Fcrbm::initialised({int(set.motion_block.representation.dimension()), 16, 12, 12, 12, order, 5, labels}, 3, scale);
+  file.model.params.L.setRandom();  // every label its own features, so a wrong label shows
+  file.metadata.fps = 25;
+  file.metadata.motion = set.motion;
+  file.metadata.skeleton = dance::motion_block_to_json(set.motion_block);
+  dance::store_playback_config({}, file);
   return file;
 }
 }  // namespace
@@ -149,7 +168,9 @@ TEST_CASE("performer: steps give the forward kinematics of the decoded pose, in 
   }
   performer.reset();
   for (int t = 0; t < 40; ++t) {
+    const std::size_t before = groovenet::testing::allocation_count();
     const float* positions = performer.step(music.descriptors.data() + std::size_t(t) * music.descriptor_dimension);
+    CHECK(groovenet::testing::allocation_count() == before);  // a step allocates nothing
     for (int i = 0; i < 9; ++i) CHECK(positions[i] == first_run[std::size_t(9 * t + i)]);
   }
 }
@@ -164,34 +185,16 @@ TEST_CASE("performer: a model for other descriptors is refused with the place th
   CHECK_THROWS_AS(dance::Performer(labels, "x.gnm").step_label(0), Error);
 }
 
-TEST_CASE("model descriptors: the analysis' oversampling is stored with the model, 1 for files from before it, and checked") {
-  const dance::TrainingSet set = dance::build_training_set({take("a", 60, 1.0)}, {}, 4);
-  ModelFile file = model_for(set, 4);
-  CHECK(file.metadata.provenance["descriptor_oversampling"] == 1);
-  DescriptorConfig config;
-  config.fps = 25;
-  config.oversampling = 4;
-  dance::store_descriptor_config(config, file);
-  CHECK(dance::descriptor_config_for(file, "new.gnm").oversampling == 4);
-  CHECK(dance::recorded_descriptor_config(file, "new.gnm").oversampling == 4);
-  file.metadata.provenance.erase("descriptor_oversampling");  // a model trained before oversampling existed
-  CHECK(dance::descriptor_config_for(file, "old.gnm").oversampling == 1);
-  file.metadata.provenance["descriptor_oversampling"] = 0;
-  CHECK_THROWS_WITH(dance::descriptor_config_for(file, "bad.gnm"), "bad.gnm: provenance.descriptor_oversampling must be a whole number 1..16");
-  file.metadata.provenance["descriptor_oversampling"] = "4";
-  CHECK_THROWS_WITH(dance::recorded_descriptor_config(file, "bad.gnm"), "bad.gnm: provenance.descriptor_oversampling must be a whole number 1..16");
-}
-
 TEST_CASE("performer: output smoothing low-passes what is shown and leaves the model's own frames alone") {
   const int order = 4;
   const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0), take("b", 90, 2.0)}, {}, order);
   ModelFile file = model_for(set, order);
   dance::Performer plain(file, "plain.gnm");
-  dance::store_output_smoothing({0.5f, 1}, file);
+  change_playback(file, [](dance::PlaybackConfig& p) { p.output_smoothing = {0.5f, 1}; });
   dance::Performer smooth(file, "smooth.gnm");
-  CHECK(plain.output_smoothing().amount == 0.0f);
-  CHECK(smooth.output_smoothing().amount == 0.5f);
-  CHECK(smooth.output_smoothing().order == 1);
+  CHECK(plain.playback().output_smoothing.amount == 0.0f);
+  CHECK(smooth.playback().output_smoothing.amount == 0.5f);
+  CHECK(smooth.playback().output_smoothing.order == 1);
   CHECK_THROWS_WITH_AS(smooth.set_output_smoothing({1.0f, 1}), doctest::Contains("[0, 1)"), groovenet::Error);
   const dance::DanceTake music = take("m", 60, 1.0);
   // Root yaw speed and joint angles, as channels: the smoothed channels move less per frame.
@@ -223,15 +226,15 @@ TEST_CASE("performer: the output smoothing's sections come from the model file, 
   const int order = 4;
   const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0), take("b", 90, 2.0)}, {}, order);
   ModelFile file = model_for(set, order);
-  dance::store_output_smoothing({0.3f, 1}, file);
+  change_playback(file, [](dance::PlaybackConfig& p) { p.output_smoothing = {0.3f, 1}; });
   dance::Performer one(file, "one.gnm");
-  dance::store_output_smoothing({0.3f, 2}, file);
+  change_playback(file, [](dance::PlaybackConfig& p) { p.output_smoothing = {0.3f, 2}; });
   dance::Performer two(file, "two.gnm");
-  CHECK(one.output_smoothing().order == 1);
-  CHECK(two.output_smoothing().order == 2);
-  CHECK(two.output_smoothing().amount == 0.3f);
+  CHECK(one.playback().output_smoothing.order == 1);
+  CHECK(two.playback().output_smoothing.order == 2);
+  CHECK(two.playback().output_smoothing.amount == 0.3f);
   CHECK_THROWS_WITH_AS(two.set_output_smoothing({0.3f, 5}), doctest::Contains("order must be 1 to 4, got 5"), groovenet::Error);
-  CHECK(two.output_smoothing().order == 2);  // a refused setting changes nothing
+  CHECK(two.playback().output_smoothing.order == 2);  // a refused setting changes nothing
   const dance::DanceTake music = take("m", 60, 1.0);
   // The second difference of the channels (their acceleration), summed: the cascade takes off more.
   double one_bend = 0, two_bend = 0;
@@ -257,15 +260,14 @@ TEST_CASE("performer: the output smoothing's sections come from the model file, 
 TEST_CASE("performer: the foot-contact clean-up holds a foot on the floor, and what is shown stays the kinematics of the channels") {
   const int order = 4;
   dance::TrainingSetOptions options;
-  options.foot_joints = {1, 2};  // the walker's arm and its end stand in for a foot: two joints, so it can be turned
+  options.foot_joints = {1, 2};  // the walker's arm and its end stand in for a foot
   const dance::TrainingSet set = dance::build_training_set({take("a", 120, 1.0), take("b", 90, 2.0)}, {}, order, options);
   ModelFile file = model_for(set, order);
   dance::Performer plain(file, "plain.gnm");
-  dance::store_foot_cleanup({0.5, dance::TurnHold::always}, file);  // contact within 50 cm of the lowest the end has been; turns held
+  change_playback(file, [](dance::PlaybackConfig& p) { p.foot_contact_height_m = 0.5; });  // contact within 50 cm of the lowest the end has been
   dance::Performer cleaned(file, "cleaned.gnm");
-  CHECK(plain.foot_cleanup().contact_height == 0.0);
-  CHECK(cleaned.foot_cleanup().contact_height == doctest::Approx(0.5));
-  CHECK(cleaned.foot_cleanup().turns == dance::TurnHold::always);
+  CHECK(plain.playback().foot_contact_height_m == 0.0);
+  CHECK(cleaned.playback().foot_contact_height_m == 0.5);
   const dance::DanceTake music = take("m", 80, 1.0);
   // The end's horizontal travel while in contact, weighted as the clean-up weighs it.
   auto held_travel = [](const std::vector<Eigen::Vector3d>& end) {
@@ -293,30 +295,15 @@ TEST_CASE("performer: the foot-contact clean-up holds a foot on the floor, and w
   }
   CHECK(held_travel(plain_end) > 0.01);
   CHECK(held_travel(cleaned_end) < 0.5 * held_travel(plain_end));
-  // A model written before the two-feet setting stored true or false.
-  file.metadata.provenance["foot_cleanup_turns"] = true;
-  CHECK(dance::Performer(file, "old.gnm").foot_cleanup().turns == dance::TurnHold::always);
-  file.metadata.provenance["foot_cleanup_turns"] = false;
-  CHECK(dance::Performer(file, "old.gnm").foot_cleanup().turns == dance::TurnHold::none);
-  file.metadata.provenance["foot_cleanup_turns"] = "two-feet";
-  CHECK(dance::Performer(file, "new.gnm").foot_cleanup().turns == dance::TurnHold::two_feet);
-  file.metadata.provenance["foot_cleanup_turns"] = "yes";
-  CHECK_THROWS_WITH_AS(dance::Performer(file, "bad.gnm"), "model: provenance.foot_cleanup_turns must be none, two-feet or always, got 'yes'",
+  dance::PlaybackConfig centimetres = cleaned.playback();
+  centimetres.foot_contact_height_m = 2.5;  // centimetres written as metres
+  CHECK_THROWS_WITH_AS(dance::Performer(file, centimetres, "bad.gnm"), "bad.gnm: playback.foot_contact_height_m must be in [0, 1) metres",
                        groovenet::Error);
-  file.metadata.provenance["foot_cleanup_turns"] = 1;
-  CHECK_THROWS_WITH_AS(dance::Performer(file, "bad.gnm"), "model: provenance.foot_cleanup_turns must be none, two-feet or always",
-                       groovenet::Error);
-  file.metadata.provenance["foot_cleanup_height_m"] = 2.5;  // centimetres written as metres
-  CHECK_THROWS_WITH_AS(dance::Performer(file, "bad.gnm"), "model: provenance.foot_cleanup_height_m must be a number of metres in [0, 1)",
-                       groovenet::Error);
-  CHECK_THROWS_WITH_AS(cleaned.set_foot_cleanup({-1, dance::TurnHold::none}), "performer: the foot-contact height must be >= 0 metres", groovenet::Error);
 }
 
 TEST_CASE("performer: a beat-clock model takes the extractor's frames and computes the clock's context itself") {
   const int order = 4;
   ModelFile file = beat_clock_model(order, {});
-  DescriptorConfig config;
-  config.fps = 25;
   CHECK(dance::uses_beat_clock(file));
   CHECK(file.metadata.descriptor_layout[DescriptorConfig::size()] == "onset_strength");
   CHECK(dance::descriptor_config_for(file, "clock.gnm").fps == 25.0);
@@ -337,8 +324,10 @@ TEST_CASE("performer: a beat-clock model takes the extractor's frames and comput
   }
   CHECK(std::isfinite(performer.step_without_music()[0]));
   // A model trained without the clock is not read as one with it.
-  dance::store_descriptor_config(config, file, false);
+  dance::store_descriptor_layout(25, file, false);
   CHECK_FALSE(dance::uses_beat_clock(file));
+  CHECK_THROWS_WITH_AS(dance::Performer(file, "clock.gnm"), "clock.gnm: playback.beat_clock is given, but the model's context has no beat clock",
+                       Error);
 }
 
 TEST_CASE("floor keeping turns a dancer who walks straight on back in at the edge of the floor") {
@@ -370,222 +359,12 @@ TEST_CASE("floor keeping turns a dancer who walks straight on back in at the edg
   CHECK_THROWS(decoder.set_floor_keeping(-1.0, 100.0));
 }
 
-TEST_CASE("a warped take is the take in model time: more frames for a fast beat, velocities per model second") {
-  dance::DanceTake t = take("a", 120, 1.0);
-  t.descriptors = dance::with_beat_clock(t.descriptors, t.descriptor_dimension, 25.0);
-  const std::size_t period_column = t.descriptor_dimension + dance::BeatClock::kPeriodOutput;
-  t.descriptor_dimension += dance::BeatClock::kOutputs;
-  for (int f = 0; f < 120; ++f) t.descriptors[std::size_t(f) * t.descriptor_dimension + period_column] = 0.44f;  // a beat 1.25x the reference's
-  dance::TempoWarpSettings settings;  // reference 0.55 s
-  const dance::DanceTake warped = dance::warped_take(t, period_column, 25.0, settings);
-  CHECK(warped.motion.frames.rows() == 1 + 148);  // 1 + floor(119 * 1.25)
-  CHECK(warped.descriptors.size() == std::size_t(warped.motion.frames.rows()) * t.descriptor_dimension);
-  CHECK(warped.motion.frame_time == t.motion.frame_time);
-  // The model reads the clock's period in model time: the reference, once the rate settled.
-  CHECK(warped.descriptors[100 * t.descriptor_dimension + period_column] == doctest::Approx(0.55).epsilon(1e-5));
-  // The walker covers 20 cm per second of music; a model second is 1/1.25 of one.
-  const dance::TrainingSet set = dance::build_training_set({warped}, {}, 4);
-  const motion::FeatureClip clip = set.motion_block.representation.encode(warped.motion);
-  const std::vector<std::string> names = set.motion_block.representation.names();
-  for (std::size_t k = 0; k < names.size(); ++k)
-    if (names[k] == "root.floor_velocity.z") CHECK(clip.frames(60, Eigen::Index(k)) == doctest::Approx(16.0).epsilon(0.05));
-  CHECK_THROWS_AS(dance::warped_take(t, t.descriptor_dimension, 25.0, settings), Error);
-}
-
-TEST_CASE("a warped take's model frames hear the context at their own time between two output frames") {
-  dance::DanceTake t = take("a", 120, 1.0);
-  const std::size_t width = t.descriptor_dimension + dance::BeatClock::kOutputs, period_column = t.descriptor_dimension + 1;
-  std::vector<float> rows(120 * width, 0.0f);
-  for (std::size_t f = 0; f < 120; ++f) {
-    std::copy_n(t.descriptors.data() + f * t.descriptor_dimension, t.descriptor_dimension, rows.data() + f * width);
-    rows[f * width] = float(f);                        // a ramp: interpolation between frames is exact on it
-    rows[f * width + period_column] = f < 60 ? 0.44f : 0.5f;  // the beat slows halfway
-  }
-  t.descriptors = rows;
-  t.descriptor_dimension = width;
-  dance::TempoWarpSettings settings;  // reference 0.55 s: 1.25 then 1.1 model frames per frame
-  settings.smoothing_seconds = 0;
-  const dance::WarpedFrames frames = dance::warp_frames(t.descriptors.data() + period_column, width, 120, 25.0, settings);
-  const dance::DanceTake made_at = dance::warped_take(t, period_column, 25.0, settings);
-  settings.context_between_frames = true;
-  const dance::DanceTake between = dance::warped_take(t, period_column, 25.0, settings);
-  REQUIRE(between.descriptors.size() == made_at.descriptors.size());
-  std::size_t moved = 0;
-  for (std::size_t k = 0; k < frames.positions.size(); ++k) {
-    CAPTURE(k);
-    CHECK(made_at.descriptors[k * width] == doctest::Approx(double(frames.made_at[k])));
-    CHECK(between.descriptors[k * width] == doctest::Approx(frames.positions[k]).epsilon(1e-5));
-    if (double(frames.made_at[k]) - frames.positions[k] > 0.05) ++moved;
-    // The clock's period in model time, each output frame's own rate: the reference, but for the
-    // model frame that lies across the change of beat.
-    const double period = double(between.descriptors[k * width + period_column]);
-    if (frames.made_at[k] != 60) CHECK(period == doctest::Approx(0.55).epsilon(1e-5));
-  }
-  CHECK(moved > frames.positions.size() / 2);  // at 1.25 and 1.1 most model frames lie between two
-}
-
-TEST_CASE("performer: a tempo-warped model dances 10% faster to the same clicks 10% faster, allocating nothing") {
-  const int order = 4;
-  dance::BeatClockSettings clock;
-  clock.tempo_prior_seconds = 0.55;
-  ModelFile file = beat_clock_model(order, clock);
-  dance::store_beat_clock_settings(clock, file);
-  // Both ways of hearing and showing the model's frames (tempo_warp.hpp).
-  for (const bool timed_between_frames : {false, true}) {
-    CAPTURE(timed_between_frames);
-    dance::TempoWarpSettings warp;
-    warp.context_between_frames = warp.cubic_display = timed_between_frames;
-    dance::store_tempo_warp(warp, file);
-    dance::Performer performer(file, "warp.gnm");
-    REQUIRE(performer.tempo_warp() != nullptr);
-    CHECK(performer.tempo_warp()->settings().cubic_display == timed_between_frames);
-
-    // Clicks every 0.5 s, then the same 10% faster: the median rate follows by 1.1.
-    auto median_rate = [&](double period_s) {
-      const std::size_t dimension = DescriptorConfig::size(), frames = 750;
-      const std::vector<float> d = groovenet::testing::click_descriptors(frames, period_s * 25, 2.0);
-      performer.reset();
-      std::vector<double> rates;
-      std::size_t allocations = 0;
-      for (std::size_t f = 0; f < frames; ++f) {
-        const std::size_t before = groovenet::testing::allocation_count();
-        const float* positions = performer.step(d.data() + f * dimension);
-        allocations += groovenet::testing::allocation_count() - before;
-        CHECK(std::isfinite(positions[0]));
-        if (f > 400) rates.push_back(performer.tempo_rate());
-      }
-      CHECK(allocations == 0);
-      std::nth_element(rates.begin(), rates.begin() + std::ptrdiff_t(rates.size() / 2), rates.end());
-      return rates[rates.size() / 2];
-    };
-    const double normal = median_rate(0.5), fast = median_rate(0.5 / 1.1);
-    CHECK(normal == doctest::Approx(0.55 / 0.5).epsilon(0.03));
-    CHECK(fast / normal == doctest::Approx(1.1).epsilon(0.02));
-    // Without music it keeps the reference tempo.
-    performer.step_without_music();
-    CHECK(performer.tempo_rate() == 1.0);
-  }
-  // A warped model without the clock cannot keep time and is refused.
-  ModelFile no_clock = model_for(dance::build_training_set({take("a", 120, 1.0)}, {}, order), order);
-  dance::store_tempo_warp(dance::TempoWarpSettings{}, no_clock);
-  CHECK_THROWS_WITH(dance::Performer(no_clock, "bad.gnm"), doctest::Contains("bad.gnm: a tempo-warped model needs the beat clock"));
-}
-
-TEST_CASE("performer: a warped model's frames hear the context where warp_frames puts them between output frames") {
-  ModelFile file = beat_clock_model(4, {});
-  dance::TempoWarpSettings warp;  // reference 0.55 s
-  warp.context_between_frames = true;
-  dance::store_tempo_warp(warp, file);
-  dance::Performer performer(file, "warp.gnm");
-  CHECK(performer.model_context() == nullptr);
-  // Clicks every 0.44 s (about 1.25 model frames per frame once the clock has them), and the
-  // first descriptor a ramp from -2 to +2 training standard deviations, so that the context it
-  // gives is linear in time and its value tells where in time the model frame was heard.
-  const std::size_t dimension = DescriptorConfig::size(), frames = 400;
-  std::vector<float> d = groovenet::testing::click_descriptors(frames, 0.44 * 25, 2.0);
-  const double mean = file.metadata.audio.mean[0], std = file.metadata.audio.std[0];
-  auto z = [&](std::size_t t) { return -2.0 + 4.0 * double(t) / double(frames); };
-  for (std::size_t t = 0; t < frames; ++t) d[t * dimension] = float(mean + std * z(t));
-  // The stepping loop of warp_frames, replayed from the rates the Performer reports: the last
-  // model frame made in output frame t lies phase / rate of a frame before it.
-  double phase = 0;
-  std::size_t checked = 0, between = 0;
-  for (std::size_t t = 0; t < frames; ++t) {
-    performer.step(d.data() + t * dimension);
-    const double rate = performer.tempo_rate();
-    int made = 1;
-    if (t > 0) {
-      phase += rate;
-      for (made = 0; phase >= 1; ++made) phase -= 1;
-    }
-    if (made == 0 || t == 0) continue;
-    const double back = phase / rate;
-    CAPTURE(t);
-    CHECK(double(performer.model_context()[0]) == doctest::Approx(z(t) - back * (z(t) - z(t - 1))).epsilon(1e-4));
-    ++checked;
-    if (back > 0.05) ++between;
-  }
-  CHECK(checked > 350);
-  CHECK(between > checked / 2);  // most model frames fall between two output frames
-  // Without the setting every model frame hears its output frame's own context.
-  dance::store_tempo_warp(dance::TempoWarpSettings{}, file);
-  dance::Performer plain(file, "warp.gnm");
-  for (std::size_t t = 0; t < 100; ++t) {
-    plain.step(d.data() + t * dimension);
-    CHECK(double(plain.model_context()[0]) == doctest::Approx(z(t)).epsilon(1e-4));
-  }
-}
-
-TEST_CASE("performer: a tempo-locked model plays at its own period over the clock's, allocating nothing") {
-  const int order = 4;
-  ModelFile file = beat_clock_model(order, {});
-  dance::TempoLockSettings instant;
-  instant.smoothing_seconds = 0;
-  dance::store_tempo_lock(instant, file);
-  dance::Performer performer(file, "lock.gnm");
-  REQUIRE(performer.tempo_lock() != nullptr);
-  ModelFile unlocked_file = file;
-  dance::store_tempo_lock(std::nullopt, unlocked_file);
-  dance::Performer unlocked(unlocked_file, "unlocked.gnm");
-  REQUIRE(unlocked.tempo_lock() == nullptr);
-  const std::size_t dimension = DescriptorConfig::size(), frames = 400, joints = performer.joint_count();
-  const std::vector<float> d = groovenet::testing::click_descriptors(frames, 0.5 * 25, 2.0);
-  std::size_t allocations = 0, locked = 0, same_before = 0, differ_after = 0;
-  for (std::size_t f = 0; f < frames; ++f) {
-    const std::size_t before = groovenet::testing::allocation_count();
-    const float* positions = performer.step(d.data() + f * dimension);
-    allocations += groovenet::testing::allocation_count() - before;
-    CHECK(std::isfinite(positions[0]));
-    // Until the lock has measured the dance it plays exactly as unlocked; then it is retimed.
-    const float* plain_positions = unlocked.step(d.data() + f * dimension);
-    const bool same = std::equal(positions, positions + 3 * joints, plain_positions);
-    if (!performer.tempo_lock()->engaged()) same_before += same ? 1 : 0;
-    else differ_after += same ? 0 : 1;
-    const double rate = performer.tempo_rate();
-    CHECK(rate >= std::sqrt(0.5));
-    CHECK(rate < std::sqrt(2.0));
-    // With no smoothing the rate is the dance's period over the clock's, folded.
-    const dance::TempoLock& lock = *performer.tempo_lock();
-    if (lock.engaged()) {
-      ++locked;
-      CHECK(rate == doctest::Approx(dance::folded_ratio(lock.dance_period_seconds(), performer.beat_clock()->period_seconds())));
-    } else {
-      CHECK(rate == 1.0);
-    }
-  }
-  CHECK(allocations == 0);
-  CHECK(locked > 200);  // measured from 6 s on
-  CHECK(same_before == frames - locked);
-  CHECK(differ_after > locked / 2);
-  // Without music it plays at the model's own speed.
-  performer.step_without_music();
-  CHECK(performer.tempo_rate() == 1.0);
-  performer.set_tempo_lock(std::nullopt);
-  CHECK(performer.tempo_lock() == nullptr);
-
-  // The lock needs the clock, and a warped model sets its own rate.
-  ModelFile no_clock = model_for(dance::build_training_set({take("a", 120, 1.0)}, {}, order), order);
-  dance::Performer plain(no_clock, "plain.gnm");
-  CHECK_THROWS_WITH(plain.set_tempo_lock(dance::TempoLockSettings{}), doctest::Contains("the tempo lock needs a model with the beat clock"));
-  dance::store_tempo_lock(dance::TempoLockSettings{}, no_clock);
-  CHECK_THROWS_WITH(dance::Performer(no_clock, "bad.gnm"), doctest::Contains("the tempo lock needs a model with the beat clock"));
-  ModelFile warped = beat_clock_model(order, {});
-  dance::store_tempo_warp(dance::TempoWarpSettings{}, warped);
-  dance::Performer warped_performer(warped, "warp.gnm");
-  CHECK_THROWS_WITH(warped_performer.set_tempo_lock(dance::TempoLockSettings{}), doctest::Contains("cannot also be tempo-locked"));
-}
-
 TEST_CASE("performer: a pattern model with a pattern clock is chosen by pattern, and its beat picks the label") {
   const int order = 4, patterns = 2, bins = 4;
   const dance::TrainingSet set = dance::build_training_set({take("a", 60, 1.0)}, {}, order);
-  ModelFile plain;
-  plain.model = Fcrbm::initialised({int(set.motion_block.representation.dimension()), 16, 12, 12, 12, order, 5, patterns * bins}, 3, 0.05f);
-  plain.model.params.L.setRandom();  // every label its own features, so a wrong label shows
-  plain.metadata.fps = 25;
-  plain.metadata.motion = set.motion;
-  plain.metadata.skeleton = dance::motion_block_to_json(set.motion_block);
+  const ModelFile plain = pattern_model(set, order, patterns * bins, 0.05f);
   ModelFile clocked = plain;
-  dance::store_pattern_clock({bins, 0.32}, clocked);  // 8 frames a beat at 25 fps: 2 frames a bin
+  change_playback(clocked, [&](dance::PlaybackConfig& p) { p.pattern_clock = dance::PatternClock{bins, 0.32}; });  // 8 frames a beat at 25 fps: 2 frames a bin
   clocked.metadata.label_names = {"first", "second"};
   dance::Performer by_label(plain, "plain.gnm"), by_pattern(clocked, "clocked.gnm");
   CHECK(by_label.label_count() == patterns * bins);
@@ -623,18 +402,13 @@ TEST_CASE("performer: a pattern model's gains per pattern follow the label held,
   const int order = 4, patterns = 2;
   const dance::TrainingSet set = dance::build_training_set({take("a", 60, 1.0)}, {}, order);
   const auto dimension = std::size_t(set.motion_block.representation.dimension());
-  ModelFile plain;
-  plain.model = Fcrbm::initialised({int(dimension), 16, 12, 12, 12, order, 5, patterns}, 3, 0.5f);  // large weights: it moves
-  plain.model.params.L.setRandom();
-  plain.metadata.fps = 25;
-  plain.metadata.motion = set.motion;
-  plain.metadata.skeleton = dance::motion_block_to_json(set.motion_block);
+  const ModelFile plain = pattern_model(set, order, patterns, 0.5f);  // large weights: it moves
   ModelFile gained = plain;
   dance::MotionGain settings;
   settings.per_pattern = {std::vector<float>(dimension, 1.0f), std::vector<float>(dimension, 2.5f)};
-  dance::store_motion_gain(settings, gained);
+  change_playback(gained, [&](dance::PlaybackConfig& p) { p.motion_gain = settings; });
   dance::Performer without(plain, "plain.gnm"), with(gained, "gained.gnm");
-  CHECK(with.motion_gain().per_pattern.size() == 2);
+  CHECK(with.playback().motion_gain.per_pattern.size() == 2);
   // Pattern 0's gains are 1: the same dance. Pattern 1's are 2.5: another.
   double apart0 = 0, apart1 = 0;
   for (int t = 0; t < 50; ++t) {
@@ -649,6 +423,11 @@ TEST_CASE("performer: a pattern model's gains per pattern follow the label held,
   }
   CHECK(apart0 < 1e-5);
   CHECK(apart1 > 1e-3);
+  {
+    const std::size_t before = groovenet::testing::allocation_count();
+    with.step_label(0);  // a change of pattern too
+    CHECK(groovenet::testing::allocation_count() == before);
+  }
 
   settings.per_pattern.push_back(std::vector<float>(dimension, 1.0f));
   CHECK_THROWS_WITH_AS(with.set_motion_gain(settings), "performer: motion gains for 3 patterns, the model has 2", Error);

@@ -1,10 +1,8 @@
 // Motion gain: its step response and its gain at 2 Hz against the closed forms of a one-pole
 // mean, that off passes every frame bit for bit, that a gain set while running does not jump,
 // and the refusals.
-#include "dance/model_descriptors.hpp"
 #include "dance/motion_gain.hpp"
 #include "dance/motion_gain_fit.hpp"
-#include "model/model_file.hpp"
 #include "util/error.hpp"
 
 #include <doctest/doctest.h>
@@ -144,25 +142,6 @@ TEST_CASE("motion gain: per-dimension gains scale each dimension, and must be on
   CHECK_THROWS_WITH_AS(stage.configure(settings, 25), doctest::Contains("dimension 1 must be in"), Error);
 }
 
-TEST_CASE("motion gain: the model header keeps the settings, reads their absence as off, and refuses a wrong count") {
-  ModelFile file;
-  file.model.dims.visible = 2;
-  CHECK_FALSE(dance::motion_gain_for(file, 2).enabled());
-  dance::MotionGain settings;
-  settings.mean_seconds = 1.5f;
-  settings.per_dimension = {2.5f, 0.5f};
-  dance::store_motion_gain(settings, file);
-  const dance::MotionGain back = dance::motion_gain_for(file, 2);
-  CHECK(back.gain == 1.0f);
-  CHECK(back.mean_seconds == 1.5f);
-  CHECK(back.per_dimension == std::vector<float>{2.5f, 0.5f});
-  CHECK_THROWS_WITH_AS(dance::motion_gain_for(file, 3), doctest::Contains("2 per-dimension motion gains for 3 dimensions"), Error);
-  file.metadata.provenance["motion_gain"]["per_dimension"] = {2.5, "x"};
-  CHECK_THROWS_WITH_AS(dance::motion_gain_for(file, 2), doctest::Contains("per_dimension holds a non-number"), Error);
-  dance::store_motion_gain(dance::MotionGain{}, file);  // off: the entry goes
-  CHECK_FALSE(file.metadata.provenance.contains("motion_gain"));
-}
-
 TEST_CASE("motion gain: per-pattern gains take the first pattern at once, then glide to the next over half a second") {
   const double fps = 25;
   dance::MotionGainStage stage;
@@ -213,21 +192,4 @@ TEST_CASE("motion gain: per-pattern gains are refused with the wrong count, out 
   settings.per_pattern = {{1.0f, 2.0f}};
   settings.per_dimension = {1.0f, 2.0f};
   CHECK_THROWS_WITH_AS(stage.configure(settings, 25), doctest::Contains("per dimension and per pattern at once"), Error);
-}
-
-TEST_CASE("motion gain: the model header keeps per-pattern gains and refuses a malformed entry") {
-  ModelFile file;
-  file.model.dims.visible = 2;
-  dance::MotionGain settings;
-  settings.per_pattern = {{2.5f, 0.5f}, {1.0f, 3.0f}, {1.25f, 1.25f}};
-  dance::store_motion_gain(settings, file);
-  const dance::MotionGain back = dance::motion_gain_for(file, 2);
-  CHECK(back.enabled());
-  CHECK(back.per_dimension.empty());
-  CHECK(back.per_pattern == settings.per_pattern);
-  CHECK_THROWS_WITH_AS(dance::motion_gain_for(file, 3), doctest::Contains("pattern 0 has 2 motion gains for 3 dimensions"), Error);
-  file.metadata.provenance["motion_gain"]["per_pattern"] = {{2.5, 0.5}, 7};
-  CHECK_THROWS_WITH_AS(dance::motion_gain_for(file, 2), doctest::Contains("per_pattern[1] must be an array of numbers"), Error);
-  file.metadata.provenance["motion_gain"]["per_pattern"] = "loud";
-  CHECK_THROWS_WITH_AS(dance::motion_gain_for(file, 2), doctest::Contains("per_pattern must be an array of arrays of numbers"), Error);
 }

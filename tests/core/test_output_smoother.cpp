@@ -1,6 +1,4 @@
-#include "dance/model_descriptors.hpp"
 #include "dance/output_smoother.hpp"
-#include "model/model_file.hpp"
 #include "util/error.hpp"
 
 #include <doctest/doctest.h>
@@ -66,22 +64,4 @@ TEST_CASE("output smoother: settings outside the range are refused with what was
   CHECK_THROWS_WITH_AS(smoother.configure({0.2f, 5}), doctest::Contains("got 5"), Error);
   CHECK(smoother.settings().amount == 0.0f);
   CHECK(smoother.settings().order == 1);
-}
-
-TEST_CASE("output smoother: the model header round-trips its settings, and files without an order read as one section") {
-  ModelFile file;
-  CHECK(dance::output_smoothing_for(file).amount == 0.0f);
-  CHECK(dance::output_smoothing_for(file).order == 1);
-  dance::store_output_smoothing({0.25f, 2}, file);
-  CHECK(dance::output_smoothing_for(file).amount == 0.25f);
-  CHECK(dance::output_smoothing_for(file).order == 2);
-  file.metadata.provenance.erase("output_smoothing_order");  // as written before the order existed
-  CHECK(dance::output_smoothing_for(file).order == 1);
-  for (const char* bad : {"0", "5", "1.5", "\"2\""}) {
-    CAPTURE(bad);
-    file.metadata.provenance["output_smoothing_order"] = nlohmann::json::parse(bad);
-    CHECK_THROWS_WITH_AS(dance::output_smoothing_for(file), doctest::Contains("provenance.output_smoothing_order must be an integer from 1 to 4"),
-                         Error);
-  }
-  CHECK_THROWS_AS(dance::store_output_smoothing({0.25f, 0}, file), Error);
 }

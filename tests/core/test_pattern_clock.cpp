@@ -1,5 +1,4 @@
-// The pattern clock: phase bins, the free-running phase that picks a pattern model's label, and
-// the header entry that carries it.
+// The pattern clock: phase bins and the free-running phase that picks a pattern model's label.
 #include "dance/pattern_clock.hpp"
 #include "util/error.hpp"
 
@@ -31,27 +30,4 @@ TEST_CASE("pattern clock: the phase runs one period per period and gives pattern
   CHECK(phase.step(0) == 0);
   CHECK(phase.step(0) == 1);
   CHECK_THROWS_AS(dance::PatternPhase({4, 1.0}, 0.0), Error);
-}
-
-TEST_CASE("pattern clock: stored in the model's provenance and read back, bad entries refused") {
-  ModelFile file;
-  file.model.dims.labels = 12;
-  CHECK_FALSE(dance::pattern_clock_for(file, "m.gnm").has_value());
-  dance::store_pattern_clock({4, 0.5}, file);
-  const auto clock = dance::pattern_clock_for(file, "m.gnm");
-  REQUIRE(clock.has_value());
-  CHECK(clock->bins == 4);
-  CHECK(clock->period_s == 0.5);
-
-  file.model.dims.labels = 10;
-  CHECK_THROWS_WITH_AS(dance::pattern_clock_for(file, "m.gnm"),
-                       "m.gnm: provenance.pattern_clock: the model's 10 labels are not patterns times 4 phase bins", Error);
-  file.model.dims.labels = 12;
-  dance::store_pattern_clock({0, 0.5}, file);
-  CHECK_THROWS_WITH_AS(dance::pattern_clock_for(file, "m.gnm"), "m.gnm: provenance.pattern_clock.bins must be in [1, 64]", Error);
-  dance::store_pattern_clock({4, -1}, file);
-  CHECK_THROWS_WITH_AS(dance::pattern_clock_for(file, "m.gnm"), "m.gnm: provenance.pattern_clock.period_s must be in (0, 60) seconds", Error);
-  file.metadata.provenance["pattern_clock"] = {{"bins", "4"}, {"period_s", 0.5}};
-  CHECK_THROWS_WITH_AS(dance::pattern_clock_for(file, "m.gnm"),
-                       "m.gnm: provenance.pattern_clock must hold an integer 'bins' and a number 'period_s'", Error);
 }

@@ -188,13 +188,6 @@ TEST_CASE("the song heard later is counted as a third test, with no positive con
   CHECK(evaluation_summary_markdown(delay_only).find("tempo changes of ±10% (the song heard 20 ms later) by") != std::string::npos);
 }
 
-TEST_CASE("the report's first line says when the dance was tempo-locked") {
-  EvaluationReport report = report_with_control(0.01);
-  CHECK(evaluation_summary_markdown(report).find("tempo lock") == std::string::npos);
-  report.tempo_lock = true;
-  CHECK(evaluation_summary_markdown(report).find(", tempo lock (the dance retimed onto the beat clock); clips of up to") != std::string::npos);
-}
-
 TEST_CASE("the JSON report keeps the controls' changes beside the test's") {
   const test::TemporaryFolder folder("groovenet-eval-report");
   write_evaluation_report(folder.path.string(), report_with_control(0.01));
@@ -202,7 +195,6 @@ TEST_CASE("the JSON report keeps the controls' changes beside the test's") {
   CHECK(j["stretch"].get<double>() == doctest::Approx(0.1));
   CHECK(j["control_stretch"].get<double>() == doctest::Approx(0.01));
   CHECK(j["stretch_engine"].get<std::string>() == "finer");
-  CHECK(j["tempo_lock"].get<bool>() == false);
   REQUIRE(j["songs"].size() == 2);
   const nlohmann::json& a = j["songs"][0];
   REQUIRE(a["tempo_changes"].size() == 2);

@@ -1,6 +1,6 @@
-// `generate` and `eval` share their generation options (native/generation_options.hpp): a
-// foot-contact or smoothing setting given alone keeps the model's other one, and a turn setting
-// for a model without a clean-up is refused with a message that says what to add.
+// `generate`, `eval`, `eval-patterns` and `fit-motion-gain` share their generation options
+// (native/generation_options.hpp): each playback setting given overrides that field of the
+// model's playback section and keeps the others.
 #include "generation_options.hpp"
 #include "model_io.hpp"
 #include "util/error.hpp"
@@ -15,81 +15,56 @@
 using namespace groovenet;
 
 namespace {
-// The shipped model: its header has a 2.5 cm clean-up that does not hold turns, and output
-// smoothing of two sections of 0.3.
-ModelFile shipped() { return cli::load_model_file(std::string(GROOVENET_MODELS_DIR) + "/tang-beat-clock.gnm"); }
+// The shipped default model: its playback section has a 2.5 cm foot-contact clean-up, output
+// smoothing of two sections of 0.4 and per-dimension motion gains of 1 overall.
+ModelFile shipped() { return cli::load_model_file(std::string(GROOVENET_MODELS_DIR) + "/tang-beat-timbre.gnm"); }
 }  // namespace
 
-TEST_CASE("generation options: each foot-contact setting alone keeps the model's other one") {
+TEST_CASE("generation options: the foot-contact height overrides the model's") {
   const ModelFile file = shipped();
   cli::GenerationOptions options;
-  const auto plain = cli::make_performer(file, "m.gnm", options);
-  CHECK(plain->foot_cleanup().contact_height == doctest::Approx(0.025));
-  CHECK(plain->foot_cleanup().turns == dance::TurnHold::none);
-
-  options.foot_cleanup_turns = "two-feet";
-  const auto turning = cli::make_performer(file, "m.gnm", options);
-  CHECK(turning->foot_cleanup().contact_height == doctest::Approx(0.025));
-  CHECK(turning->foot_cleanup().turns == dance::TurnHold::two_feet);
-
-  options.foot_cleanup_turns.clear();
+  CHECK(cli::make_performer(file, "m.gnm", options)->playback().foot_contact_height_m == doctest::Approx(0.025));
   options.foot_cleanup_m = 0.05;
-  const auto higher = cli::make_performer(file, "m.gnm", options);
-  CHECK(higher->foot_cleanup().contact_height == doctest::Approx(0.05));
-  CHECK(higher->foot_cleanup().turns == dance::TurnHold::none);
-
+  CHECK(cli::make_performer(file, "m.gnm", options)->playback().foot_contact_height_m == doctest::Approx(0.05));
   options.foot_cleanup_m = 0;  // off
-  CHECK(cli::make_performer(file, "m.gnm", options)->foot_cleanup().contact_height == 0.0);
+  CHECK(cli::make_performer(file, "m.gnm", options)->playback().foot_contact_height_m == 0.0);
 }
 
 TEST_CASE("generation options: each smoothing setting alone keeps the model's other one") {
   const ModelFile file = shipped();
   cli::GenerationOptions options;
   const auto plain = cli::make_performer(file, "m.gnm", options);
-  CHECK(plain->output_smoothing().amount == doctest::Approx(0.3));
-  CHECK(plain->output_smoothing().order == 2);
+  CHECK(plain->playback().output_smoothing.amount == doctest::Approx(0.4));
+  CHECK(plain->playback().output_smoothing.order == 2);
 
-  options.smoothing = 0.5f;
+  options.output_smoothing = 0.5f;
   const auto stronger = cli::make_performer(file, "m.gnm", options);
-  CHECK(stronger->output_smoothing().amount == doctest::Approx(0.5));
-  CHECK(stronger->output_smoothing().order == 2);
+  CHECK(stronger->playback().output_smoothing.amount == doctest::Approx(0.5));
+  CHECK(stronger->playback().output_smoothing.order == 2);
 
-  options.smoothing = -1;
-  options.smoothing_order = 1;
+  options.output_smoothing = -1;
+  options.output_smoothing_order = 1;
   const auto one = cli::make_performer(file, "m.gnm", options);
-  CHECK(one->output_smoothing().amount == doctest::Approx(0.3));
-  CHECK(one->output_smoothing().order == 1);
+  CHECK(one->playback().output_smoothing.amount == doctest::Approx(0.4));
+  CHECK(one->playback().output_smoothing.order == 1);
 
   CLI::App app;
   cli::GenerationOptions parsed;
   cli::add_generation_options(app, parsed);
-  CHECK_THROWS_AS(app.parse(std::vector<std::string>{"5", "--smoothing-order"}), CLI::ValidationError);
+  CHECK_THROWS_AS(app.parse(std::vector<std::string>{"5", "--output-smoothing-order"}), CLI::ValidationError);
+  app.parse(std::vector<std::string>{"2", "--output-smoothing-order", "0.3", "--output-smoothing"});  // CLI11 takes the arguments reversed
+  CHECK(parsed.output_smoothing == 0.3f);
+  CHECK(parsed.output_smoothing_order == 2);
 }
 
-TEST_CASE("generation options: turns for a model without a clean-up need a contact height") {
+TEST_CASE("generation options: the fitted gains can be left out, and a model without a playback section is refused") {
   ModelFile file = shipped();
-  file.metadata.provenance.erase("foot_cleanup_height_m");
-  file.metadata.provenance.erase("foot_cleanup_turns");
   cli::GenerationOptions options;
-  options.foot_cleanup_turns = "always";
-  CHECK_THROWS_WITH_AS(cli::make_performer(file, "m.gnm", options),
-                       "--foot-cleanup-turns: the model has no foot-contact clean-up; give --foot-cleanup too", Error);
-  options.foot_cleanup_m = 0.03;
-  const auto performer = cli::make_performer(file, "m.gnm", options);
-  CHECK(performer->foot_cleanup().contact_height == doctest::Approx(0.03));
-  CHECK(performer->foot_cleanup().turns == dance::TurnHold::always);
-}
-
-TEST_CASE("generation options: the command line names the turn settings and refuses others") {
-  CLI::App app;
-  cli::GenerationOptions options;
-  cli::add_generation_options(app, options);
-  app.parse(std::vector<std::string>{"two-feet", "--foot-cleanup-turns"});  // CLI11 takes the arguments reversed
-  CHECK(options.foot_cleanup_turns == "two-feet");
-  cli::GenerationOptions bad;
-  CLI::App strict;
-  cli::add_generation_options(strict, bad);
-  CHECK_THROWS_AS(strict.parse(std::vector<std::string>{"both", "--foot-cleanup-turns"}), CLI::ValidationError);
+  CHECK(cli::make_performer(file, "m.gnm", options)->playback().motion_gain.per_dimension.size() == 48);
+  options.no_fitted_gains = true;
+  CHECK(cli::make_performer(file, "m.gnm", options)->playback().motion_gain.per_dimension.empty());
+  file.metadata.playback = nullptr;
+  CHECK_THROWS_WITH_AS(cli::make_performer(file, "m.gnm", options), doctest::Contains("m.gnm: no playback section"), Error);
 }
 
 namespace {
@@ -121,13 +96,15 @@ TEST_CASE("generation options: the motion gain reaches the Performer, and a gain
   const ModelFile file = shipped();
   cli::GenerationOptions options;
   const auto plain = cli::make_performer(file, "m.gnm", options);
-  CHECK_FALSE(plain->motion_gain().enabled());
+  CHECK(plain->playback().motion_gain.gain == 1.0f);
+  options.no_fitted_gains = true;  // one gain for every dimension: the dance scales with it
+  const auto unfitted = cli::make_performer(file, "m.gnm", options);
   options.motion_gain = 2.0f;
   options.motion_gain_seconds = 1.5f;
   const auto amplified = cli::make_performer(file, "m.gnm", options);
-  CHECK(amplified->motion_gain().gain == 2.0f);
-  CHECK(amplified->motion_gain().mean_seconds == 1.5f);
-  const double before = mean_joint_step(*plain), after = mean_joint_step(*amplified);
+  CHECK(amplified->playback().motion_gain.gain == 2.0f);
+  CHECK(amplified->playback().motion_gain.mean_seconds == 1.5f);
+  const double before = mean_joint_step(*unfitted), after = mean_joint_step(*amplified);
   MESSAGE("mean joint step: gain 1 " << before << " m, gain 2 " << after << " m");
   CHECK(before > 0);
   CHECK(after > 1.5 * before);

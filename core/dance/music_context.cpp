@@ -1,0 +1,52 @@
+#include "dance/music_context.hpp"
+
+#include "util/error.hpp"
+
+#include <algorithm>
+
+namespace groovenet::dance {
+namespace {
+ContextNormaliser make_normaliser(const ModelFile& file, const std::string& source) {
+  const std::size_t context = std::size_t(file.model.dims.context);
+  if (context == 1) throw Error(source + ": a context of one unit leaves no room for descriptors");
+  const auto descriptors = Eigen::Index(context - 1);  // the last unit is the constant
+  Eigen::VectorXf mean = normaliser_values(file.metadata.audio.mean, context, "audio normaliser mean", source, 0.0f).head(descriptors);
+  Eigen::VectorXf deviation = normaliser_values(file.metadata.audio.std, context, "audio normaliser std", source, 1.0f).head(descriptors);
+  if ((deviation.array() <= 0).any()) throw Error(source + ": an audio normaliser std is not positive");
+  return ContextNormaliser(std::move(mean), std::move(deviation));
+}
+}  // namespace
+
+MusicContext::MusicContext(const ModelFile& file, const PlaybackConfig& playback, const std::string& source)
+    : normaliser_(make_normaliser(file, source)), descriptor_dimension_(std::size_t(normaliser_.dimension())) {
+  if (playback.beat_clock) {
+    descriptor_dimension_ -= BeatClock::kOutputs;
+    beat_clock_ = std::make_unique<BeatClock>(file.metadata.fps, descriptor_dimension_, *playback.beat_clock);
+  }
+  raw_.resize(normaliser_.dimension());
+  context_.resize(normaliser_.dimension() + 1);
+}
+
+void MusicContext::reset() {
+  if (beat_clock_) beat_clock_->reset();
+}
+
+const float* MusicContext::hear(const float* descriptors) {
+  const float* raw = descriptors;
+  if (beat_clock_) {
+    std::copy_n(descriptors, descriptor_dimension_, raw_.data());
+    beat_clock_->step(descriptors, raw_.data() + descriptor_dimension_);
+    raw = raw_.data();
+  }
+  normaliser_.apply(raw, context_.data(), kContextLimit);
+  context_[normaliser_.dimension()] = 1.0f;
+  return context_.data();
+}
+
+const float* MusicContext::silence() {
+  context_.setZero();
+  context_[context_.size() - 1] = 1.0f;
+  return context_.data();
+}
+
+}  // namespace groovenet::dance

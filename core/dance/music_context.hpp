@@ -1,0 +1,44 @@
+#pragma once
+// The first stage of a music model's Performer: the FCRBM's context from an extractor frame.
+// The frame's descriptors, followed by the beat clock's values for a model that has the clock
+// (beat_clock.hpp, computed here from the frames heard so far), z-scored by the training
+// statistics and clipped to kContextLimit, then the constant unit (model_descriptors.hpp).
+// Everything is allocated in the constructor; the steps allocate nothing.
+#include "dance/beat_clock.hpp"
+#include "dance/context_normaliser.hpp"
+#include "dance/playback_config.hpp"
+#include "model/model_file.hpp"
+
+#include <Eigen/Core>
+
+#include <memory>
+#include <string>
+
+namespace groovenet::dance {
+
+class MusicContext {
+ public:
+  // Throws groovenet::Error naming `source` for statistics of the wrong size or a context of one
+  // unit (no room for descriptors).
+  MusicContext(const ModelFile& file, const PlaybackConfig& playback, const std::string& source);
+
+  // Raw values per extractor frame (without the clock's, which are computed here).
+  std::size_t descriptor_dimension() const { return descriptor_dimension_; }
+  const BeatClock* beat_clock() const { return beat_clock_.get(); }
+  // Back to silence (a new song).
+  void reset();
+  // The context for one extractor frame of descriptor_dimension() values. A non-finite
+  // descriptor (it should not happen) reads as the mean, so it cannot poison the history.
+  const float* hear(const float* descriptors);
+  // Every value at its training mean (z = 0, the clock's included): the evaluation's
+  // motion-only baseline.
+  const float* silence();
+
+ private:
+  ContextNormaliser normaliser_;
+  std::unique_ptr<BeatClock> beat_clock_;  // null for a model without it
+  std::size_t descriptor_dimension_;
+  Eigen::VectorXf raw_, context_;
+};
+
+}  // namespace groovenet::dance
