@@ -1,5 +1,5 @@
 // `groovenet fit-motion-gain` writes the model it was given with one motion gain per dimension
-// and the smoothing it fitted at in the header, and its weights untouched; a pattern model gets
+// and the smoothing it fitted at in its playback section, and its weights untouched; a pattern model gets
 // one gain per pattern, fitted on its own take's parts; --max-jerk finds the lightest smoothing
 // whose gained dance keeps the jerk bound on the training songs; a missing file is refused, named. Needs
 // the native CLI, the shipped models and the Tang take DANCE_R_7 under ../shared/data; skipped,
@@ -15,7 +15,7 @@ import { nativeCli, sharedData } from './wasm-module.mjs';
 
 const tang = path.join(sharedData, 'tang');
 const models = path.join(path.dirname(fileURLToPath(import.meta.url)), '..', '..', 'models');
-const shipped = path.join(models, 'tang-beat-clock.gnm');
+const shipped = path.join(models, 'tang-beat-timbre.gnm');
 const skip = !existsSync(nativeCli) ? `no native CLI at ${nativeCli}`
   : !existsSync(path.join(tang, 'DANCE_R_7')) ? `no Tang take DANCE_R_7 under ${tang}` : false;
 
@@ -47,18 +47,18 @@ function tensorBytes(file) {
 
 test('fit-motion-gain stores a gain per dimension and the smoothing it fitted at, and keeps the weights', { skip }, () => inScratch((dir) => {
   const out = path.join(dir, 'gained.gnm');
-  const run = fit(['-m', shipped, '-o', out, '--max-gain', '2.5', '--smoothing', '0.4', '--smoothing-order', '3']);
+  const run = fit(['-m', shipped, '-o', out, '--max-gain', '2.5', '--output-smoothing', '0.4', '--output-smoothing-order', '3']);
   assert.equal(run.status, 0, run.stderr);
   assert.match(run.stderr, /frames of 1 training takes; gains/);
   const h = header(out);
-  const gains = h.provenance.motion_gain.per_dimension;
+  const gains = h.playback.motion_gain.per_dimension;
   assert.equal(gains.length, h.dims.visible);
   for (const g of gains) assert.ok(g >= 0.25 && g <= 2.5, `gain ${g} outside [0.25, 2.5]`);
   assert.ok(gains.some((g) => g > 1), 'the model moves less than the dancer somewhere');
-  assert.equal(h.provenance.motion_gain.gain, 1);
-  assert.equal(h.provenance.motion_gain.mean_seconds, 2);
-  assert.ok(Math.abs(h.provenance.output_smoothing - 0.4) < 1e-6);
-  assert.equal(h.provenance.output_smoothing_order, 3);
+  assert.equal(h.playback.motion_gain.gain, 1);
+  assert.equal(h.playback.motion_gain.mean_seconds, 2);
+  assert.ok(Math.abs(h.playback.output_smoothing.amount - 0.4) < 1e-6);
+  assert.equal(h.playback.output_smoothing.order, 3);
   assert.equal(h.provenance.motion_gain_fit.takes, 1);
   // What the gains cost on the same song: the dance danced again with them moves faster and is
   // jerkier than without, and both are set against the real dancer's figures.
@@ -77,7 +77,7 @@ test('fit-motion-gain --max-jerk raises the smoothing step by step to the lighte
   const out = path.join(dir, 'bounded.gnm');
   // On this one take the shipped model's gained dance is over 2x the dancer's jerk at light
   // smoothing, so a bound of 1.2 needs several steps.
-  const run = fit(['-m', shipped, '-o', out, '--max-gain', '2.5', '--smoothing', '0.3', '--smoothing-order', '2', '--max-jerk', '1.2']);
+  const run = fit(['-m', shipped, '-o', out, '--max-gain', '2.5', '--output-smoothing', '0.3', '--output-smoothing-order', '2', '--max-jerk', '1.2']);
   assert.equal(run.status, 0, run.stderr);
   const h = header(out);
   const steps = h.provenance.motion_gain_fit.smoothing_search;
@@ -89,16 +89,16 @@ test('fit-motion-gain --max-jerk raises the smoothing step by step to the lighte
   const last = steps[steps.length - 1];
   assert.ok(last.jerk_ratio <= 1.2, JSON.stringify(steps));
   assert.ok(steps.every((step, k) => k === 0 || step.jerk_ratio < steps[k - 1].jerk_ratio), 'more smoothing, less jerk');
-  assert.ok(Math.abs(h.provenance.output_smoothing - last.output_smoothing) < 1e-6);
-  assert.equal(h.provenance.output_smoothing_order, 2);
+  assert.ok(Math.abs(h.playback.output_smoothing.amount - last.output_smoothing) < 1e-6);
+  assert.equal(h.playback.output_smoothing.order, 2);
   assert.equal(h.provenance.motion_gain_fit.max_jerk_ratio, 1.2);
   const fit_ = h.provenance.motion_gain_fit;
   assert.ok(Math.abs(fit_.with_gain.mean_jerk_m_per_s3 / fit_.real.mean_jerk_m_per_s3 - last.jerk_ratio) < 1e-9);
   // A bound that no smoothing up to 0.9 meets is refused, and nothing is written.
   const never = path.join(dir, 'never.gnm');
-  const refused = fit(['-m', shipped, '-o', never, '--max-gain', '2.5', '--smoothing', '0.8', '--smoothing-order', '1', '--max-jerk', '0.1']);
+  const refused = fit(['-m', shipped, '-o', never, '--max-gain', '2.5', '--output-smoothing', '0.8', '--output-smoothing-order', '1', '--max-jerk', '0.1']);
   assert.notEqual(refused.status, 0);
-  assert.match(refused.stderr, /tang-beat-clock\.gnm: no smoothing from 0\.80 to 0\.90 in 1 sections keeps the gained dance's jerk on the training songs within 0\.10x/);
+  assert.match(refused.stderr, /tang-beat-timbre\.gnm: no smoothing from 0\.80 to 0\.90 in 1 sections keeps the gained dance's jerk on the training songs within 0\.10x/);
   assert.ok(!existsSync(never), 'no output after a refusal');
 }));
 
@@ -112,7 +112,7 @@ test('fit-motion-gain fits a pattern model one gain per pattern on its parts, an
   const h = header(out);
   const parts = h.label_names.length;
   assert.match(run.stderr, new RegExp(`${parts} patterns of DANCE_R_7, matched by speed`));
-  const perPattern = h.provenance.motion_gain.per_pattern;
+  const perPattern = h.playback.motion_gain.per_pattern;
   assert.equal(perPattern.length, parts);
   for (const gains of perPattern) {
     assert.equal(gains.length, h.dims.visible);

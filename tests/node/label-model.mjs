@@ -2,7 +2,7 @@
 // skeleton, motion normaliser and FCRBM weights, dims.labels = n, and a label matrix L (n x K)
 // whose row i is a fixed pseudo-random context: the label then stands in for a kind of music,
 // and each label gives its own dance. Written here, in the test, so that no label-mode model is
-// committed. withProvenance() rewrites a model's provenance the same way. The file format is
+// committed. withPlayback() rewrites a model's playback section the same way. The file format is
 // core/model/model_file.hpp's: magic, version, header length, JSON header, 64-byte aligned
 // float32 tensors.
 const MAGIC = 'GRVNFCRB';
@@ -45,11 +45,13 @@ export function labelModelFrom(modelBytes, { labels = 3, names = null, seed = 7,
   return bytes;
 }
 
-// The same model with `changes` merged into its header's provenance (the tensors untouched).
-export function withProvenance(modelBytes, changes) {
+// The same model with `changes` merged into its header's playback section (the tensors
+// untouched); a change of undefined removes that field.
+export function withPlayback(modelBytes, changes) {
   const { header, dataStart } = readModelHeader(modelBytes);
   const next = structuredClone(header);
-  next.provenance = { ...next.provenance, ...changes };
+  next.playback = { ...next.playback, ...changes };
+  for (const [key, value] of Object.entries(changes)) if (value === undefined) delete next.playback[key];
   return assemble(next, modelBytes.subarray(dataStart, dataStart + header.data_bytes)).bytes;
 }
 

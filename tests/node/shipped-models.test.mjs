@@ -1,9 +1,7 @@
 // Tier 3: every model in models/ is one the page can offer: a card beside it, and it dances
-// through the page's Performer (the WASM core) with finite, moving poses. The tempo-warped one
-// carries its warp and clock settings and its descriptors' oversampling in its header, so the page
-// dances it as `eval` measured it; the timbre one (the default), trained without 40 descriptors,
-// does not hear them in the page either, and carries the motion gains and smoothing it was
-// measured with.
+// through the page's Performer (the WASM core) with finite, moving poses. The timbre one (the
+// default), trained without 40 descriptors, does not hear them in the page either, and its
+// playback section carries the motion gains and smoothing it was measured with.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
@@ -42,7 +40,7 @@ function danceTenSeconds(performer) {
 }
 
 test('every shipped model has its card and dances in the page\'s Performer', () => {
-  for (const name of ['tang-beat-clock.gnm', 'tang-beat-timbre.gnm', 'tang-beat-warp.gnm']) assert.ok(shipped.includes(name), shipped.join(', '));
+  for (const name of ['tang-beat-timbre.gnm', 'tang-patterns-R_7.gnm']) assert.ok(shipped.includes(name), shipped.join(', '));
   for (const file of shipped) {
     const card = path.join(models, file.replace(/\.gnm$/, '.md'));
     assert.ok(existsSync(card), `${file} has no model card (${path.basename(card)})`);
@@ -56,27 +54,13 @@ test('every shipped model has its card and dances in the page\'s Performer', () 
   }
 });
 
-test('the tempo-warped model\'s header holds the settings it was measured with', () => {
-  const { header } = readModelHeader(new Uint8Array(readFileSync(path.join(models, 'tang-beat-warp.gnm'))));
-  const { tempo_warp: warp, beat_clock: clock } = header.provenance;
-  assert.equal(warp.reference_period_s, 0.55);
-  assert.equal(warp.context_between_frames, true);
-  assert.equal(warp.cubic_display, true);
-  assert.equal(clock.octave_floor_seconds, 0.389);
-  assert.equal(clock.period_memory_seconds, 1000000);
-  // Trained on descriptors analysed four windows per hop (models/tang-beat-warp.md, "The hop
-  // grid"): the page's Performer hands that to the worklet's extractor.
-  assert.equal(header.provenance.descriptor_oversampling, 4);
-  using(new gn.Performer(new Uint8Array(readFileSync(path.join(models, 'tang-beat-warp.gnm'))), 5, 1), (performer) =>
-    assert.equal(performer.oversampling, 4));
-});
-
 test('the default (timbre) model\'s header holds the gains and smoothing it was measured with', () => {
   const { header } = readModelHeader(new Uint8Array(readFileSync(path.join(models, 'tang-beat-timbre.gnm'))));
-  const p = header.provenance;
-  assert.ok(Math.abs(p.output_smoothing - 0.4) < 1e-6);
-  assert.equal(p.output_smoothing_order, 2);
-  const gains = p.motion_gain.per_dimension;
+  const p = header.provenance, playback = header.playback;
+  assert.equal(playback.version, 1);
+  assert.ok(Math.abs(playback.output_smoothing.amount - 0.4) < 1e-6);
+  assert.equal(playback.output_smoothing.order, 2);
+  const gains = playback.motion_gain.per_dimension;
   assert.equal(gains.length, header.dims.visible);
   assert.ok(gains.every((g) => g >= 1.9 && g <= 2.5), gains.join(', '));
   assert.equal(p.motion_gain_fit.max_gain, 2.5);

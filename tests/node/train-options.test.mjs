@@ -12,12 +12,7 @@ import { nativeCli } from './wasm-module.mjs';
 const skip = existsSync(nativeCli) ? false : `no native CLI at ${nativeCli}: build it first (scripts/build native)`;
 
 const contradictions = [
-  [['--tempo-warp', '0.55'], /train: --tempo-warp needs --beat-clock/],
-  [['--tempo-lock'], /train: --tempo-lock needs --beat-clock/],
   [['--epochs', '8', '--average-from', '9'], /train: --average-from 9 is after the last epoch \(8\): no update would be averaged/],
-  [['--foot-cleanup-turns', 'two-feet'], /train: --foot-cleanup-turns needs --foot-cleanup/],
-  [['--per-song-context', '--running-context', '10'], /train: --per-song-context and --running-context exclude each other/],
-  [['--beat-clock', '--tempo-warp', '0.55', '--running-context', '10'], /train: --tempo-warp and --running-context exclude each other/],
   // Descriptor names are checked before loading too.
   [['--leave-out-descriptors', 'rms', 'loudness'], /context selection: no descriptor is called 'loudness'/],
   [['--leave-out-descriptors', 'dissonance', 'dissonance'], /context selection: 'dissonance' is named twice/],
