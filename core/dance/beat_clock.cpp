@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace groovenet::dance {
 namespace {
@@ -20,34 +19,6 @@ constexpr double kCompression = 1e5;
 
 double wrap_half(double x) { return x - std::floor(x + 0.5); }  // into [-0.5, 0.5)
 }  // namespace
-
-double fold_into_octave(double period, double floor) {
-  if (!(floor > 0) || !(period > 0)) return period;
-  while (period < floor) period *= 2;
-  while (period >= 2 * floor) period /= 2;
-  return period;
-}
-
-bool valid_octave_floor(double seconds) {
-  return seconds == 0 || (seconds >= metrics::kMinPeriodS && seconds <= metrics::kMaxPeriodS / 2);
-}
-
-std::string beat_clock_timing_problem(const BeatClockSettings& settings) {
-  const auto shown = [](double x) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", x);
-    return std::string(text);
-  };
-  if (!(settings.tempo_prior_seconds >= 0) || !(settings.tempo_prior_octaves > 0))
-    return "the tempo prior's period must be >= 0 and its width positive, got " + shown(settings.tempo_prior_seconds) + " s and " +
-           shown(settings.tempo_prior_octaves) + " octaves";
-  if (!(settings.period_memory_seconds >= 0) || !std::isfinite(settings.period_memory_seconds))
-    return "the period memory must be 0 or a positive number of seconds, got " + shown(settings.period_memory_seconds);
-  if (!valid_octave_floor(settings.octave_floor_seconds))
-    return "the octave floor must be 0 or in [" + shown(metrics::kMinPeriodS) + ", " + shown(metrics::kMaxPeriodS / 2) + "] s, got " +
-           shown(settings.octave_floor_seconds);
-  return {};
-}
 
 std::vector<std::string> BeatClock::names() { return {"onset_strength", "beat_period", "beat_phase.sin", "beat_phase.cos"}; }
 
@@ -62,17 +33,11 @@ BeatClock::BeatClock(double fps, std::size_t descriptor_dimension, BeatClockSett
   if (window < max_lag_ + 2)
     throw Error("beat clock: a window of " + std::to_string(settings.window_seconds) + " s is shorter than the longest period");
   if (!(settings.default_period_seconds * fps >= double(min_lag_))) throw Error("beat clock: the default period is too short");
-  if (const std::string problem = beat_clock_timing_problem(settings); !problem.empty()) throw Error("beat clock: " + problem);
   previous_log_bark_.assign(descriptor_index::kBarkBands, 0.0);
   ring_.assign(window, 0.0);
   detrend_.assign(std::max<std::size_t>(1, std::size_t(std::lround(settings.detrend_seconds * fps))), 0.0);
-  // A clock with a period memory reads its autocorrelation from running sums, not from a copy of
-  // the window; a clock without one needs no sums.
-  const bool remembers = settings.period_memory_seconds > 0;
-  window_.assign(remembers ? 0 : window, 0.0);
+  window_.assign(window, 0.0);
   correlation_.assign(max_lag_ + 2, 0.0);
-  lag_products_.assign(remembers ? max_lag_ + 2 : 0, 0.0);
-  decay_ = remembers ? std::exp(-1.0 / (settings.period_memory_seconds * fps)) : 1.0;
   reset();
 }
 
@@ -82,8 +47,6 @@ void BeatClock::reset() {
   head_ = filled_ = detrend_head_ = detrend_filled_ = 0;
   detrend_sum_ = 0;
   has_previous_ = false;
-  std::fill(lag_products_.begin(), lag_products_.end(), 0.0);
-  weighted_sum_ = weight_ = 0;
   period_frames_ = settings_.default_period_seconds * fps_;
   phase_ = 0;
 }
@@ -136,14 +99,6 @@ double BeatClock::measured_phase() const {
   return phase - std::floor(phase);
 }
 
-void BeatClock::accumulate_lag_products() {
-  const double x = history(0);
-  for (std::size_t lag = 0; lag < lag_products_.size(); ++lag)
-    lag_products_[lag] = decay_ * lag_products_[lag] + (lag < filled_ ? x * history(double(lag)) : 0.0);
-  weighted_sum_ = decay_ * weighted_sum_ + x;
-  weight_ = decay_ * weight_ + 1.0;
-}
-
 void BeatClock::step(const float* descriptors, float* out) {
   const double onset = onset_strength(descriptors);
   // The mean of the last second is taken off, as the evaluation's envelope does, so that a
@@ -156,28 +111,12 @@ void BeatClock::step(const float* descriptors, float* out) {
   head_ = (head_ + 1) % ring_.size();
   filled_ = std::min(filled_ + 1, ring_.size());
 
-  const bool remembers = settings_.period_memory_seconds > 0;
-  if (remembers) accumulate_lag_products();
-
   // The period, once the window holds two of the longest.
   if (filled_ >= max_lag_ + 2) {
-    if (remembers) {
-      // The biased autocorrelation of the mean-removed signal, as metrics::autocorrelation gives
-      // over a window, from the decayed sums: every lag loses the same weight x mean^2.
-      const double mean = weighted_sum_ / weight_, offset = weight_ * mean * mean;
-      const double energy = lag_products_[0] - offset;
-      for (std::size_t lag = 0; lag < correlation_.size(); ++lag)
-        correlation_[lag] = energy > 1e-300 ? (lag_products_[lag] - offset) / energy : 0.0;
-    } else {
-      for (std::size_t i = 0; i < filled_; ++i) window_[i] = history(double(filled_ - 1 - i));
-      metrics::autocorrelation(window_.data(), filled_, max_lag_ + 1, correlation_.data());
-    }
-    const metrics::Periodicity peak =
-        settings_.tempo_prior_seconds > 0
-            ? metrics::preferred_peak(correlation_.data(), min_lag_, max_lag_, fps_, settings_.tempo_prior_seconds,
-                                      settings_.tempo_prior_octaves)
-            : metrics::dominant_peak(correlation_.data(), min_lag_, max_lag_, fps_);
-    if (peak.period_s > 0) period_frames_ = fold_into_octave(peak.period_s, settings_.octave_floor_seconds) * fps_;
+    for (std::size_t i = 0; i < filled_; ++i) window_[i] = history(double(filled_ - 1 - i));
+    metrics::autocorrelation(window_.data(), filled_, max_lag_ + 1, correlation_.data());
+    const metrics::Periodicity peak = metrics::dominant_peak(correlation_.data(), min_lag_, max_lag_, fps_);
+    if (peak.period_s > 0) period_frames_ = peak.period_s * fps_;
   }
 
   // The loop: one period per period, pulled towards the comb's phase once there is a beat to see.

@@ -1,5 +1,6 @@
 #include "dance/music_context.hpp"
 
+#include "dance/model_descriptors.hpp"
 #include "util/error.hpp"
 
 #include <algorithm>
@@ -17,11 +18,11 @@ ContextNormaliser make_normaliser(const ModelFile& file, const std::string& sour
 }
 }  // namespace
 
-MusicContext::MusicContext(const ModelFile& file, const PlaybackConfig& playback, const std::string& source)
+MusicContext::MusicContext(const ModelFile& file, const std::string& source)
     : normaliser_(make_normaliser(file, source)), descriptor_dimension_(std::size_t(normaliser_.dimension())) {
-  if (playback.beat_clock) {
+  if (uses_beat_clock(file)) {
     descriptor_dimension_ -= BeatClock::kOutputs;
-    beat_clock_ = std::make_unique<BeatClock>(file.metadata.fps, descriptor_dimension_, *playback.beat_clock);
+    beat_clock_ = std::make_unique<BeatClock>(file.metadata.fps, descriptor_dimension_);
   }
   raw_.resize(normaliser_.dimension());
   context_.resize(normaliser_.dimension() + 1);

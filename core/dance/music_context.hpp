@@ -6,7 +6,6 @@
 // Everything is allocated in the constructor; the steps allocate nothing.
 #include "dance/beat_clock.hpp"
 #include "dance/context_normaliser.hpp"
-#include "dance/playback_config.hpp"
 #include "model/model_file.hpp"
 
 #include <Eigen/Core>
@@ -20,7 +19,7 @@ class MusicContext {
  public:
   // Throws groovenet::Error naming `source` for statistics of the wrong size or a context of one
   // unit (no room for descriptors).
-  MusicContext(const ModelFile& file, const PlaybackConfig& playback, const std::string& source);
+  MusicContext(const ModelFile& file, const std::string& source);
 
   // Raw values per extractor frame (without the clock's, which are computed here).
   std::size_t descriptor_dimension() const { return descriptor_dimension_; }

@@ -50,7 +50,7 @@ Performer::Performer(const ModelFile& file, const PlaybackConfig& playback, cons
       patterns_ /= playback.pattern_clock->bins;  // the page and eval-patterns choose the pattern; the phase picks its label
     }
   } else {
-    music_ = std::make_unique<MusicContext>(file, playback, source);
+    music_ = std::make_unique<MusicContext>(file, source);
   }
   if (!file.metadata.label_names.empty() && int(file.metadata.label_names.size()) != patterns_) {
     throw Error(source + ": label_names names " + std::to_string(file.metadata.label_names.size()) + " patterns, the model has " +

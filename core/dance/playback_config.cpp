@@ -1,6 +1,5 @@
 #include "dance/playback_config.hpp"
 
-#include "dance/model_descriptors.hpp"
 #include "util/error.hpp"
 
 #include <nlohmann/json.hpp>
@@ -74,15 +73,6 @@ MotionGain read_motion_gain(Fields gain) {
   return settings;
 }
 
-BeatClockSettings read_beat_clock(Fields clock) {
-  BeatClockSettings settings;
-  settings.tempo_prior_seconds = clock.number("tempo_prior_seconds");
-  settings.tempo_prior_octaves = clock.number("tempo_prior_octaves");
-  settings.octave_floor_seconds = clock.number("octave_floor_seconds");
-  settings.period_memory_seconds = clock.number("period_memory_seconds");
-  clock.no_others();
-  return settings;
-}
 }  // namespace
 
 PlaybackConfig playback_config_for(const ModelFile& file, const std::string& source) {
@@ -98,7 +88,6 @@ PlaybackConfig playback_config_for(const ModelFile& file, const std::string& sou
   config.analysis.window_seconds = analysis.number("window_seconds");
   config.analysis.lowpass_hz = analysis.number("lowpass_hz");
   analysis.no_others();
-  if (playback.has("beat_clock")) config.beat_clock = read_beat_clock(playback.object("beat_clock"));
   if (playback.has("pattern_clock")) {
     Fields clock = playback.object("pattern_clock");
     config.pattern_clock = PatternClock{clock.integer("bins"), clock.number("period_s")};
@@ -122,11 +111,6 @@ void validate_playback_config(const PlaybackConfig& config, const ModelFile& fil
   if (!(config.analysis.lowpass_hz >= 0)) fail("analysis.lowpass_hz must be >= 0 (0: no low-pass)");
 
   const FcrbmDims& dims = file.model.dims;
-  const bool clock_in_context = !dims.label_mode() && uses_beat_clock(file);
-  if (clock_in_context && !config.beat_clock) fail("beat_clock is missing: the model's context holds the beat clock's values");
-  if (!clock_in_context && config.beat_clock) fail("beat_clock is given, but the model's context has no beat clock");
-  if (config.beat_clock)
-    if (const std::string problem = beat_clock_timing_problem(*config.beat_clock); !problem.empty()) fail("beat_clock: " + problem);
 
   int patterns = dims.labels;
   if (config.pattern_clock) {
@@ -165,13 +149,6 @@ void store_playback_config(const PlaybackConfig& config, ModelFile& file) {
                     {"per_dimension", config.motion_gain.per_dimension},
                     {"per_pattern", config.motion_gain.per_pattern}}},
                   {"foot_contact_height_m", config.foot_contact_height_m}};
-  if (config.beat_clock) {
-    const BeatClockSettings& clock = *config.beat_clock;
-    section["beat_clock"] = {{"tempo_prior_seconds", clock.tempo_prior_seconds},
-                             {"tempo_prior_octaves", clock.tempo_prior_octaves},
-                             {"octave_floor_seconds", clock.octave_floor_seconds},
-                             {"period_memory_seconds", clock.period_memory_seconds}};
-  }
   if (config.pattern_clock) section["pattern_clock"] = {{"bins", config.pattern_clock->bins}, {"period_s", config.pattern_clock->period_s}};
   file.metadata.playback = std::move(section);
 }

@@ -2,12 +2,11 @@
 // How a model is meant to be shown: every setting the Performer applies around the FCRBM, kept in
 // one versioned section of the model file's header,
 //   "playback": {"version": 1, "analysis": {...}, "output_smoothing": {...}, "motion_gain": {...},
-//                "foot_contact_height_m": h, and "beat_clock" or "pattern_clock" where the model has one}
+//                "foot_contact_height_m": h, and for a pattern model with one, "pattern_clock": {...}}
 // read and checked here and nowhere else. Training writes it; fit-motion-gain rewrites it; the
 // CLI's generation options override fields of it before the Performer is built. The provenance
 // records how the model was trained and is never read for playback.
 #include "audio/descriptor_config.hpp"
-#include "dance/beat_clock.hpp"
 #include "dance/motion_gain.hpp"
 #include "dance/output_smoother.hpp"
 #include "dance/pattern_clock.hpp"
@@ -29,9 +28,6 @@ struct MusicAnalysis {
 struct PlaybackConfig {
   static constexpr int kVersion = 1;
   MusicAnalysis analysis;
-  // A music model whose context holds the beat clock's values: the clock's settings it was
-  // trained with. Absent for any other model.
-  std::optional<BeatClockSettings> beat_clock;
   // A pattern model whose labels are patterns times beat-phase bins (pattern_clock.hpp).
   std::optional<PatternClock> pattern_clock;
   OutputSmoothing output_smoothing;
@@ -39,9 +35,8 @@ struct PlaybackConfig {
   double foot_contact_height_m = 0;  // foot-contact clean-up (foot_contact.hpp); 0: off
 };
 
-// The model's playback section, checked against the model (the beat clock against its descriptor
-// layout, the pattern clock and per-pattern gains against its labels, per-dimension gains against
-// its visible units). Throws groovenet::Error naming `source` and the field
+// The model's playback section, checked against the model (the pattern clock and per-pattern
+// gains against its labels, per-dimension gains against its visible units). Throws groovenet::Error naming `source` and the field
 // ("model.gnm: playback.output_smoothing.order must be an integer 1..4").
 PlaybackConfig playback_config_for(const ModelFile& file, const std::string& source);
 // The same checks on a config about to be used or stored for `file`.

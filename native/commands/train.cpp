@@ -45,7 +45,6 @@ struct TrainCommandOptions {
   FcrbmDims dims{0, 200, 200, 200, 200, 12, 0, 0};
   TrainingOptions training;
   bool beat_clock = false;
-  dance::BeatClockSettings clock;
   bool init_autoregressive = false;
   AutoregressiveOptions autoregressive;
   dance::OutputSmoothing output_smoothing;
@@ -99,7 +98,7 @@ void run_train(const TrainCommandOptions& options) {
     // The clock runs over each take from its first frame, as the Performer runs it over a song.
     for (auto* list : {&takes.train, &takes.validation})
       for (dance::DanceTake& take : *list) {
-        take.descriptors = dance::with_beat_clock(take.descriptors, take.descriptor_dimension, descriptors.fps, options.clock);
+        take.descriptors = dance::with_beat_clock(take.descriptors, take.descriptor_dimension, descriptors.fps);
         take.descriptor_dimension += dance::BeatClock::kOutputs;
       }
   }
@@ -160,7 +159,6 @@ void run_train(const TrainCommandOptions& options) {
   dance::store_descriptor_layout(descriptors.fps, file, options.beat_clock);
   dance::PlaybackConfig playback;
   playback.analysis = dance::music_analysis_of(descriptors);
-  if (options.beat_clock) playback.beat_clock = options.clock;
   playback.output_smoothing = options.output_smoothing;
   playback.foot_contact_height_m = options.foot_cleanup_m;
   dance::store_playback_config(playback, file);
@@ -343,19 +341,6 @@ void register_train(CLI::App& app) {
                     "also start a direct context-to-pose term (through an always-on hidden unit)");
   command->add_flag("--beat-clock", options->beat_clock,
                     "add the causal beat clock's onset strength, period and phase to the context (dance/beat_clock.hpp)");
-  command->add_option("--clock-tempo-prior", options->clock.tempo_prior_seconds,
-                      "beat clock period by a tempo prior centred here, seconds (0: the evaluation's near-tie rule)")
-      ->check(CLI::Range(0.0, 3.0))
-      ->capture_default_str();
-  command->add_option("--clock-octave", options->clock.octave_floor_seconds,
-                      "fold the beat clock's period into [S, 2 S) seconds, so that it holds its octave (0: off)")
-      ->check(CLI::Range(0.0, 1.5))
-      ->capture_default_str();
-  command->add_option("--clock-memory", options->clock.period_memory_seconds,
-                      "measure the beat clock's period over the whole song so far, older frames fading with this time "
-                      "constant, seconds (0: over its last 12 s only)")
-      ->check(CLI::Range(0.0, 1e6))
-      ->capture_default_str();
   command->add_option("--context-pca", options->context_pca,
                       "reduce the descriptors to this many whitened principal components (dance/context_pca.hpp; -1: all)")
       ->check(CLI::Range(-1, int(DescriptorConfig::size())))

@@ -72,12 +72,11 @@ ModelFile model_for(const dance::TrainingSet& set, int order) {
   return file;
 }
 
-// A random beat-clock model on the walker takes, whose context has the clock's values computed
-// with `clock` (a tempo prior, or the defaults).
-ModelFile beat_clock_model(int order, const dance::BeatClockSettings& clock) {
+// A random beat-clock model on the walker takes, whose context has the clock's values.
+ModelFile beat_clock_model(int order) {
   std::vector<dance::DanceTake> takes = {take("a", 120, 1.0), take("b", 90, 2.0)};
   for (dance::DanceTake& t : takes) {
-    t.descriptors = dance::with_beat_clock(t.descriptors, t.descriptor_dimension, 25.0, clock);
+    t.descriptors = dance::with_beat_clock(t.descriptors, t.descriptor_dimension, 25.0);
     t.descriptor_dimension += dance::BeatClock::kOutputs;
   }
   ModelFile file = model_for(dance::build_training_set(takes, {}, order), order);
@@ -85,9 +84,6 @@ ModelFile beat_clock_model(int order, const dance::BeatClockSettings& clock) {
                                    int(DescriptorConfig::size() + dance::BeatClock::kOutputs) + 1, 0},
                                   7, 0.05f);
   dance::store_descriptor_layout(25, file, true);
-  dance::PlaybackConfig playback;
-  playback.beat_clock = clock;
-  dance::store_playback_config(playback, file);
   return file;
 }
 
@@ -303,7 +299,7 @@ TEST_CASE("performer: the foot-contact clean-up holds a foot on the floor, and w
 
 TEST_CASE("performer: a beat-clock model takes the extractor's frames and computes the clock's context itself") {
   const int order = 4;
-  ModelFile file = beat_clock_model(order, {});
+  ModelFile file = beat_clock_model(order);
   CHECK(dance::uses_beat_clock(file));
   CHECK(file.metadata.descriptor_layout[DescriptorConfig::size()] == "onset_strength");
   CHECK(dance::descriptor_config_for(file, "clock.gnm").fps == 25.0);
@@ -326,8 +322,6 @@ TEST_CASE("performer: a beat-clock model takes the extractor's frames and comput
   // A model trained without the clock is not read as one with it.
   dance::store_descriptor_layout(25, file, false);
   CHECK_FALSE(dance::uses_beat_clock(file));
-  CHECK_THROWS_WITH_AS(dance::Performer(file, "clock.gnm"), "clock.gnm: playback.beat_clock is given, but the model's context has no beat clock",
-                       Error);
 }
 
 TEST_CASE("floor keeping turns a dancer who walks straight on back in at the edge of the floor") {

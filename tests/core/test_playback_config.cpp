@@ -37,8 +37,6 @@ TEST_CASE("playback config: every setting round-trips through the model file") {
   ModelFile file = music_model(true);
   dance::PlaybackConfig config;
   config.analysis = {0.05, 4.0};
-  config.beat_clock = dance::BeatClockSettings{};
-  config.beat_clock->tempo_prior_octaves = 0.75;
   config.output_smoothing = {0.4f, 2};
   config.motion_gain.gain = 1.5f;
   config.motion_gain.mean_seconds = 3.0f;
@@ -51,8 +49,6 @@ TEST_CASE("playback config: every setting round-trips through the model file") {
   const dance::PlaybackConfig back = dance::playback_config_for(loaded, "m.gnm");
   CHECK(back.analysis.window_seconds == 0.05);
   CHECK(back.analysis.lowpass_hz == 4.0);
-  REQUIRE(back.beat_clock.has_value());
-  CHECK(back.beat_clock->tempo_prior_octaves == 0.75);
   CHECK_FALSE(back.pattern_clock.has_value());
   CHECK(back.output_smoothing.amount == 0.4f);
   CHECK(back.output_smoothing.order == 2);
@@ -128,9 +124,7 @@ TEST_CASE("playback config: each bad field is refused with the file and the fiel
   CHECK(refused("/motion_gain/per_dimension", {1.0, 1.0, 1.0}).find("3 per-dimension motion gains for 2 dimensions") != std::string::npos);
   CHECK(refused("/motion_gain/per_pattern", {{1.0, 1.0}}) ==
         "model.gnm: playback.motion_gain.per_pattern is given, but the model dances to music, not patterns");
-  CHECK(refused("/beat_clock", {{"tempo_prior_seconds", 0}, {"tempo_prior_octaves", 0.5}, {"octave_floor_seconds", 0},
-                                 {"period_memory_seconds", 0}}) ==
-        "model.gnm: playback.beat_clock is given, but the model's context has no beat clock");
+  CHECK(refused("/beat_clock", {{"tempo_prior_seconds", 0}}) == "model.gnm: playback.beat_clock is not a playback setting");
   CHECK(refused("/pattern_clock", {{"bins", 4}, {"period_s", 0.5}}) ==
         "model.gnm: playback.pattern_clock is given, but the model dances to music, not patterns");
   CHECK(refused("/output_smoothing_order", 2) == "model.gnm: playback.output_smoothing_order is not a playback setting");
@@ -142,10 +136,7 @@ TEST_CASE("playback config: each bad field is refused with the file and the fiel
   CHECK_THROWS_WITH_AS(dance::playback_config_for(missing, "model.gnm"), "model.gnm: playback.motion_gain is missing", Error);
 }
 
-TEST_CASE("playback config: a beat-clock model must carry its clock's settings, and an oversampled analysis is refused") {
-  ModelFile file = music_model(true);
-  CHECK_THROWS_WITH_AS(dance::store_playback_config({}, file), "model: playback.beat_clock is missing: the model's context holds the beat clock's values",
-                       Error);
+TEST_CASE("playback config: an oversampled analysis is refused") {
   DescriptorConfig oversampled;
   oversampled.oversampling = 4;
   CHECK_THROWS_WITH_AS(dance::music_analysis_of(oversampled), "playback: a model's music is analysed one window per frame (oversampling 1)", Error);
