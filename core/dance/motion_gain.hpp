@@ -1,13 +1,12 @@
 #pragma once
-// Motion gain (Performer::set_motion_gain): the shown frame's deviation from its own slow running
+// Motion gain (output_shaping.hpp): the shown frame's deviation from its own slow running
 // mean, scaled by `gain`: y = m + gain (x - m), with m a one-pole mean over `mean_seconds`.
 //
 // Why: trained by CD on every take, the model's next frame is close to a conditional mean given
-// the music and the past, and what each dancer adds beyond what those determine averages out. The
-// shipped model's joints move at 0.14 m/s relative to its root, the real dancers' at 0.63. This is
-// the remedy of speech synthesis for the same over-smoothing (the "global variance" of Toda and
-// Tokuda, 2007, applied as a fixed gain): the moves the model makes are kept, only larger, and the
-// slow part (where the dancer stands, the posture it drifts through) passes unchanged. Like the
+// the music and the past, and what each dancer adds beyond what those determine averages out: the
+// model's joints move far less than the real dancers'. This is the remedy of speech synthesis for
+// the same over-smoothing (the "global variance" of Toda and Tokuda, 2007, applied as a fixed
+// gain): the moves the model makes are kept, only larger, and the slow part (where the dancer stands, the posture it drifts through) passes unchanged. Like the
 // smoothing, it acts on what is shown only: the model's own history is unchanged, so its dynamics
 // are too.
 // Allocates only in resize().
@@ -26,9 +25,8 @@ struct MotionGain {
   std::vector<float> per_dimension;
   // Empty, or for a pattern model one set of per-dimension gains per pattern (each like
   // per_dimension, which must then be empty), used while that pattern's label is held
-  // (MotionGainStage::select_pattern). The patterns of a dance move at different speeds (R_7's
-  // three parts at 0.29-0.75 m/s), and the model falls short of them by different factors: one set of
-  // gains for every pattern would move the calm ones too much or the energetic one too little.
+  // (MotionGainStage::select_pattern). The patterns of a dance move at different speeds, and the
+  // model falls short of them by different factors: one set of gains for every pattern would move the calm ones too much or the energetic one too little.
   std::vector<std::vector<float>> per_pattern;
   static constexpr float kMinGain = 0.25f, kMaxGain = 4.0f, kMaxMeanSeconds = 60.0f;
   // A change of pattern glides the gains over this time constant: switched at once, every joint

@@ -3,8 +3,7 @@
 // representation, the real dancers' deviation from their running mean over the model's own
 // deviation from its running mean, on the same training songs. The mean is the gain stage's own
 // (RunningMean over mean_seconds), so a fitted gain makes the shown dance deviate as the real one
-// does. One gain for every dimension doubled the dance's energy but moved some dimensions far
-// more than real dancers do (FID_k 108 -> 192-492, models/tang-beat-clock.md).
+// does. One gain for every dimension moves some dimensions far more than real dancers do.
 #include "dance/motion_gain.hpp"
 
 #include <Eigen/Core>

@@ -1,11 +1,10 @@
 #pragma once
-// Output smoothing (Performer::set_output_smoothing): a low-pass on the frames that are shown,
-// made of `order` identical one-pole sections y += (1 - s) (x - y) in cascade. One section rolls
-// off at 6 dB per octave, so the jerk of what is left (third differences, which weigh the
-// highest frequencies most) is still dominated by frame-to-frame jitter; two sections roll off at
-// 12 dB per octave. For the same attenuation at the frame rate's Nyquist frequency, two sections
-// of 0.3 keep 87% of a 2 Hz motion's amplitude at 25 fps where one of 0.55 keeps 77%, and delay
-// the motion by 0.86 frames instead of 1.22. The delay is order * s / (1 - s) frames; DC passes
+// Output smoothing (output_shaping.hpp): a low-pass on the frames that are shown, made of
+// `order` identical one-pole sections y += (1 - s) (x - y) in cascade. One section rolls off at
+// 6 dB per octave, so the jerk of what is left (third differences, which weigh the highest
+// frequencies most) is still dominated by frame-to-frame jitter; two sections roll off at 12 dB
+// per octave and, for the same attenuation at the frame rate's Nyquist frequency, keep more of
+// the dance's own motion with less delay. The delay is order * s / (1 - s) frames; DC passes
 // unchanged.
 // Allocates only in resize().
 #include <Eigen/Core>

@@ -86,7 +86,7 @@ void Performer::reset() {
 }
 
 MusicContext& Performer::music(const char* step) const {
-  if (!music_) throw Error(std::string("performer: this model is driven by patterns, not music (") + step + ")");
+  if (!music_) throw Error(std::string("performer: this model is driven by labels, not descriptors (") + step + ")");
   return *music_;
 }
 

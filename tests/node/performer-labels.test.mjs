@@ -9,7 +9,7 @@ import { loadGrooveNet, projectRoot, using } from './wasm-module.mjs';
 import { labelModelFrom } from './label-model.mjs';
 
 const gn = await loadGrooveNet();
-const shipped = new Uint8Array(readFileSync(path.join(projectRoot, 'models', 'tang-interim-small.gnm')));
+const shipped = new Uint8Array(readFileSync(path.join(projectRoot, 'models', 'tang-beat-timbre.gnm')));
 
 function stream(performer, label, frames) {
   performer.reset();
