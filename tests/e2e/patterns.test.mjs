@@ -13,7 +13,7 @@ import { labelModelFrom } from '../node/label-model.mjs';
 import { songSample, writeWav } from './wav.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..', '..');
-const shipped = path.join(root, 'models', 'tang-interim-small.gnm');
+const shipped = path.join(root, 'models', 'tang-beat-timbre.gnm');
 
 let session, page, errors, scratch, named, unnamed, song;
 
@@ -78,7 +78,7 @@ test('a label-mode model without names gets "pattern 1..n"; the shipped model hi
   await page.setInputFiles('#file-input', unnamed);
   await page.waitForFunction(() => window.grooveNetDebug.patterns().names.length === 4, null, { timeout: 10000 });
   assert.deepEqual((await buttons()).map((b) => b.text), ['pattern 1', 'pattern 2', 'pattern 3', 'pattern 4']);
-  await page.selectOption('#model-select', 'tang-interim-small.gnm');
+  await page.selectOption('#model-select', 'tang-beat-timbre.gnm');
   await page.waitForFunction(() => window.grooveNetDebug.patterns().names.length === 0, null, { timeout: 10000 });
   assert.equal(await page.isHidden('#patterns'), true);
 });
