@@ -424,9 +424,9 @@ EvaluationReport report_settings(const EvalOptions& options, const dance::Perfor
   report.model = options.model;
   report.fps = performer.fps();
   report.gibbs = options.generation.gibbs;
-  report.smoothing = performer.output_smoothing();
-  report.motion_gain = performer.motion_gain();
-  report.foot_contact_height_m = performer.foot_cleanup().contact_height;
+  report.smoothing = performer.playback().output_smoothing;
+  report.motion_gain = performer.playback().motion_gain;
+  report.foot_contact_height_m = performer.playback().foot_contact_height_m;
   report.seconds = options.seconds;
   report.long_seconds = options.long_seconds;
   report.stretch = options.stretch;

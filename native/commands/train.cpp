@@ -10,7 +10,7 @@
 #include "dance/context_pca.hpp"
 #include "dance/context_selection.hpp"
 #include "dance/model_descriptors.hpp"
-#include "dance/model_timing.hpp"
+#include "dance/playback_config.hpp"
 #include "dance/training_set.hpp"
 #include "model/autoregressive_init.hpp"
 #include "model/cd_trainer.hpp"
@@ -44,7 +44,7 @@ struct TrainCommandOptions {
   bool init_autoregressive = false;
   AutoregressiveOptions autoregressive;
   dance::OutputSmoothing output_smoothing;
-  dance::FootCleanupSettings foot_cleanup;  // contact height in metres
+  double foot_cleanup_m = 0;  // the foot-contact clean-up's contact height (0: off)
   std::string cache = default_cache_folder();
   bool no_cache = false;
   float init_scale = 0.01f;
@@ -83,7 +83,7 @@ void run_train(const TrainCommandOptions& options) {
     // The clock runs over each take from its first frame, as the Performer runs it over a song.
     for (auto* list : {&takes.train, &takes.validation})
       for (dance::DanceTake& take : *list) {
-        take.descriptors = dance::with_beat_clock(take.descriptors, take.descriptor_dimension, descriptors.fps, dance::BeatClockSettings{});
+        take.descriptors = dance::with_beat_clock(take.descriptors, take.descriptor_dimension, descriptors.fps);
         take.descriptor_dimension += dance::BeatClock::kOutputs;
       }
   }
@@ -124,10 +124,12 @@ void run_train(const TrainCommandOptions& options) {
                               {"dims", {{"hidden", dims.hidden}, {"factors", dims.factors}, {"order", dims.order},
                                         {"visible", dims.visible}, {"context", context_units}}}};
   if (projected) file.metadata.provenance["context_left_out"] = options.left_out_descriptors;
-  dance::store_descriptor_config(descriptors, file, options.beat_clock);
-  if (options.beat_clock) dance::store_beat_clock_settings(dance::BeatClockSettings{}, file);
-  dance::store_output_smoothing(options.output_smoothing, file);
-  dance::store_foot_cleanup(options.foot_cleanup, file);
+  dance::store_descriptor_layout(descriptors.fps, file, options.beat_clock);
+  dance::PlaybackConfig playback;
+  playback.analysis = dance::music_analysis_of(descriptors);
+  playback.output_smoothing = options.output_smoothing;
+  playback.foot_contact_height_m = options.foot_cleanup_m;
+  dance::store_playback_config(playback, file);
   file.model = Fcrbm::initialised(dims, std::uint32_t(options.training.seed), options.init_scale);
   if (options.init_autoregressive) {
     const AutoregressiveOptions& ar = options.autoregressive;
@@ -217,7 +219,7 @@ void register_train(CLI::App& app) {
                    "one-pole sections of that smoothing in cascade (dance/output_smoother.hpp)")
       ->check(CLI::Range(1, dance::OutputSmoothing::kMaxOrder))
       ->capture_default_str();
-  command->add_option("--foot-cleanup", options->foot_cleanup.contact_height,
+  command->add_option("--foot-cleanup", options->foot_cleanup_m,
                       "foot-contact clean-up the model is shown with: contact height in metres (dance/foot_contact.hpp; 0: off)")
       ->check(CLI::Range(0.0, 0.99))
       ->capture_default_str();

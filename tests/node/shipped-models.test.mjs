@@ -1,7 +1,7 @@
-// Tier 3: the models in models/ are the two the project ships, each with its card, and each
-// dances through the page's Performer (the WASM core) with finite, moving poses. The default
-// (timbre) one carries the motion gains and smoothing it was measured with, and does not hear
-// the descriptors it was trained without.
+// Tier 3: every model in models/ is one the page can offer: a card beside it, and it dances
+// through the page's Performer (the WASM core) with finite, moving poses. The timbre one (the
+// default), trained without 40 descriptors, does not hear them in the page either, and its
+// playback section carries the motion gains and smoothing it was measured with.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
@@ -56,10 +56,11 @@ test('the shipped models have their cards and dance in the page\'s Performer', (
 
 test('the default (timbre) model\'s header holds the gains and smoothing it was measured with', () => {
   const { header } = readModelHeader(new Uint8Array(readFileSync(path.join(models, 'tang-beat-timbre.gnm'))));
-  const p = header.provenance;
-  assert.ok(Math.abs(p.output_smoothing - 0.4) < 1e-6);
-  assert.equal(p.output_smoothing_order, 2);
-  const gains = p.motion_gain.per_dimension;
+  const p = header.provenance, playback = header.playback;
+  assert.equal(playback.version, 1);
+  assert.ok(Math.abs(playback.output_smoothing.amount - 0.4) < 1e-6);
+  assert.equal(playback.output_smoothing.order, 2);
+  const gains = playback.motion_gain.per_dimension;
   assert.equal(gains.length, header.dims.visible);
   assert.ok(gains.every((g) => g >= 1.9 && g <= 2.5), gains.join(', '));
   assert.equal(p.motion_gain_fit.max_gain, 2.5);
