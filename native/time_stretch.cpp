@@ -55,9 +55,7 @@ std::vector<float> change_tempo(const std::vector<float>& mono, double sample_ra
     drain();
   }
   drain();
-  // Rubber Band's phase vocoder loses level on dense music: through the faster engine the 7
-  // evaluation songs played 10% faster or slower came out 13-24% lower in RMS (up to 2.3 dB),
-  // 2-5% at 1%, T_2 0.2% at 0.01%.
+  // Rubber Band's phase vocoder loses level on dense music, more the larger the change.
   // The test asks about a tempo change alone, and a quieter song is a second change that the
   // model hears in its energy descriptors, so the output is given back the input's RMS.
   const float in = rms(mono.data(), mono.size()), got = rms(out.data(), out.size());

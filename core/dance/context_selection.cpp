@@ -28,7 +28,6 @@ ContextProjection leave_out_context_rows(int full_rows, int descriptor_rows, con
   if (kept_descriptors == 0) throw Error("context selection: every descriptor would be left out");
 
   ContextProjection projection;
-  projection.reduced_rows = descriptor_rows;
   projection.components = kept_descriptors;
   projection.q = Eigen::MatrixXf::Zero(full_rows - int(left_out.size()), full_rows);
   Eigen::Index out = 0;

@@ -1,12 +1,11 @@
 #pragma once
 // A context without some descriptors: the rows named are left out of every training context, the
 // others (and the constant unit after them) pass unchanged. The beat clock's outputs may be left
-// out as well, to measure what one of them adds to the dance. It is a ContextProjection whose Q is rows of the identity, so a model
-// trained on the smaller context is unfolded onto the full one exactly as a PCA model is
-// (context_pca.hpp), with zero weights on the rows left out: the saved model takes the full
-// context, and the Performer and the page need no change. Used to keep out the descriptors that
+// out as well, to measure what one of them adds to the dance. It is a ContextProjection whose Q is
+// rows of the identity, so a model trained on the smaller context is unfolded onto the full one
+// (context_projection.hpp), with zero weights on the rows left out. Used to keep out the descriptors that
 // a phase vocoder's texture moves most, which the model would otherwise hear as another song.
-#include "dance/context_pca.hpp"
+#include "dance/context_projection.hpp"
 
 #include <string>
 #include <vector>

@@ -5,25 +5,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace groovenet::motion {
 
-Motion resample(const Motion& motion, double frame_time) {
-  if (!(frame_time > 0) || !std::isfinite(frame_time)) throw Error("resample: frame time must be positive");
+namespace {
+// Output frame k is the input at fractional frame index positions[k], clamped to the clip.
+Motion frames_at(const Motion& motion, const std::vector<double>& positions, double frame_time) {
   const Eigen::Index in_frames = motion.frames.rows();
-  if (in_frames == 0) throw Error("resample: zero frames");
-  const double duration = double(in_frames - 1) * motion.frame_time;
-  // A tiny slack so 1901 frames at 1/30 s give exactly 3801 at 1/60 s despite rounding.
-  const auto out_frames = Eigen::Index(std::floor(duration / frame_time + 1e-6)) + 1;
-  std::vector<double> positions(static_cast<std::size_t>(out_frames));
-  for (Eigen::Index k = 0; k < out_frames; ++k) positions[std::size_t(k)] = double(k) * frame_time / motion.frame_time;
-  return resample_at(motion, positions, frame_time);
-}
-
-Motion resample_at(const Motion& motion, const std::vector<double>& positions, double frame_time) {
-  if (!(frame_time > 0) || !std::isfinite(frame_time)) throw Error("resample: frame time must be positive");
-  const Eigen::Index in_frames = motion.frames.rows();
-  if (in_frames == 0) throw Error("resample: zero frames");
   const Skeleton& skeleton = motion.skeleton;
   Motion out;
   out.skeleton = skeleton;
@@ -52,6 +41,20 @@ Motion resample_at(const Motion& motion, const std::vector<double>& positions, d
     }
   }
   return out;
+}
+
+}  // namespace
+
+Motion resample(const Motion& motion, double frame_time) {
+  if (!(frame_time > 0) || !std::isfinite(frame_time)) throw Error("resample: frame time must be positive");
+  const Eigen::Index in_frames = motion.frames.rows();
+  if (in_frames == 0) throw Error("resample: zero frames");
+  const double duration = double(in_frames - 1) * motion.frame_time;
+  // A tiny slack so 1901 frames at 1/30 s give exactly 3801 at 1/60 s despite rounding.
+  const auto out_frames = Eigen::Index(std::floor(duration / frame_time + 1e-6)) + 1;
+  std::vector<double> positions(static_cast<std::size_t>(out_frames));
+  for (Eigen::Index k = 0; k < out_frames; ++k) positions[std::size_t(k)] = double(k) * frame_time / motion.frame_time;
+  return frames_at(motion, positions, frame_time);
 }
 
 }  // namespace groovenet::motion

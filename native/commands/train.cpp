@@ -7,7 +7,7 @@
 #include "audio/descriptor_config.hpp"
 #include "commands.hpp"
 #include "dance/beat_clock.hpp"
-#include "dance/context_pca.hpp"
+#include "dance/context_projection.hpp"
 #include "dance/context_selection.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/playback_config.hpp"

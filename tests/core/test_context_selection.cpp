@@ -80,6 +80,16 @@ TEST_CASE("context selection: an unfolded model ignores the rows left out and da
   song.context.row(4).setConstant(-50.0f);
   const float largest = test::largest_unfolded_difference(reduced, full, song, projection, 40);
   CHECK(largest < 1e-4f);
+
+  // A checkpoint is saved unfolded and resumes folded: the round trip gives the reduced weights.
+  const FcrbmParams back = dance::fold_context_weights(full.params, projection);
+  CHECK(back.Wy.isApprox(reduced.params.Wy, 1e-5f));
+  CHECK(back.Ay.isApprox(reduced.params.Ay, 1e-5f));
+  CHECK(back.By.isApprox(reduced.params.By, 1e-5f));
+  CHECK(back.Wv == reduced.params.Wv);
+  const Fcrbm wrong = Fcrbm::initialised(FcrbmDims{3, 4, 4, 4, 4, 2, 6, 0}, 1);
+  CHECK_THROWS_WITH_AS(dance::unfold_context(wrong, projection), "context projection: the model has 6 context units, the projection 5", Error);
+  CHECK_THROWS_WITH_AS(dance::fold_context_weights(wrong.params, projection), "context projection: the full model has 6 context units, the projection 7", Error);
 }
 
 TEST_CASE("context selection: descriptor names map to their rows; bad requests are refused with the reason") {

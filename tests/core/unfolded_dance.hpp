@@ -1,9 +1,9 @@
 #pragma once
-// What the context-projection tests share (PCA, descriptors left out): a model trained on a
+// What the context-projection tests share (descriptors left out): a model trained on a
 // projected context and the same model unfolded onto the full one, danced side by side from the
 // same history and sampling seed, the first on the projected frames and the second on the full
 // ones; the largest difference between their poses.
-#include "dance/context_pca.hpp"
+#include "dance/context_projection.hpp"
 #include "model/dancer.hpp"
 
 #include <Eigen/Core>

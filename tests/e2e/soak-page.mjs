@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// The page soak (issue 7): the served site in headless Chromium dances to real music for N minutes
+// The page soak: the served site in headless Chromium dances to real music for N minutes
 // while this samples, every few seconds, the JS heap (after a forced GC), the page's WASM memory,
 // the resident memory of all Chromium processes, the frame rate, the model step time, the frames
 // danced, non-finite poses, the root's position and the longest waits (soak-watch.mjs looks at

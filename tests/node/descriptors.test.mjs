@@ -1,5 +1,5 @@
 // Tier 3: the WASM DescriptorExtractor's JavaScript API, in both modules (page/node and
-// AudioWorklet), checked against the native CLI on the same samples (issue 4: the same file
+// AudioWorklet), checked against the native CLI on the same samples (the same file
 // gives the same frames natively and in WASM within 1e-4 relative).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
