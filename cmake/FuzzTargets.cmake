@@ -1,15 +1,14 @@
 # libFuzzer targets of the parsers (tests/fuzz/), with AddressSanitizer and
-# UndefinedBehaviorSanitizer, in their own build folder (scripts/fuzz uses build/fuzz):
-#   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DGROOVENET_FUZZ=ON
-#   cmake --build build/fuzz --target fuzzers
+# UndefinedBehaviorSanitizer, in the sanitized tree beside the sanitized test suites, so that one
+# instrumented build of the core serves both (`scripts/build sanitize` makes build/sanitize).
 # Every target links groovenet::eigen, so its interface carries the instrumentation to the core.
 # CTest there (label fuzz) makes the seed corpus and runs each target for GROOVENET_FUZZ_SECONDS.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "GROOVENET_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
-set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-target_compile_options(groovenet_eigen INTERFACE ${fuzz_flags})
-target_link_options(groovenet_eigen INTERFACE -fsanitize=address,undefined)
+# The sanitizers come from NativeTargets.cmake; here only libFuzzer's coverage feedback. The test
+# suites linked against this core take the coverage hooks from the sanitizer runtime, unused.
+target_compile_options(groovenet_eigen INTERFACE -fsanitize=fuzzer-no-link)
 
 set(GROOVENET_FUZZ_SECONDS 10 CACHE STRING "seconds each fuzz target runs under CTest")
 set(GROOVENET_FUZZ_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "real files for the seed corpus (optional)")

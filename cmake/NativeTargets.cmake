@@ -1,9 +1,12 @@
 # Native half of the build: the `groovenet` CLI and the native test tier.
 
 # -DGROOVENET_SANITIZE=ON builds everything with AddressSanitizer and UndefinedBehaviorSanitizer;
-# scripts/test runs the whole native suite that way too (build/sanitize).
+# scripts/test runs the whole native suite that way too (build/sanitize, with the fuzzers).
+# The fuzzers need the sanitizers, so GROOVENET_FUZZ turns them on as well.
 option(GROOVENET_SANITIZE "Build with ASan and UBSan" OFF)
-if(GROOVENET_SANITIZE)
+# -DGROOVENET_FUZZ=ON (clang only) adds the libFuzzer targets of tests/fuzz/ (scripts/fuzz).
+option(GROOVENET_FUZZ "Build the libFuzzer targets (clang, ASan + UBSan)" OFF)
+if(GROOVENET_SANITIZE OR GROOVENET_FUZZ)
   set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   # Every target links groovenet::eigen, so its interface carries the flags to all of them.
   target_compile_options(groovenet_eigen INTERFACE ${sanitizers})
@@ -48,7 +51,7 @@ target_link_libraries(groovenet_native_tests PRIVATE groovenet_core groovenet::d
 # The generation-option tests read the shipped model.
 target_compile_definitions(groovenet_native_tests PRIVATE GROOVENET_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 set(native_test_properties LABELS native)
-if(GROOVENET_SANITIZE)
+if(GROOVENET_SANITIZE OR GROOVENET_FUZZ)
   # fontconfig (cairo's text) keeps its caches until exit on purpose; LeakSanitizer would count them.
   list(APPEND native_test_properties ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_SOURCE_DIR}/tests/native/lsan.supp")
 endif()
@@ -71,12 +74,13 @@ if(GROOVENET_NATIVE_ARCH)
   message(STATUS "Native build for -march=${GROOVENET_NATIVE_ARCH}")
 endif()
 
-# -DGROOVENET_FUZZ=ON (clang only) adds the libFuzzer targets of tests/fuzz/ (scripts/fuzz).
-option(GROOVENET_FUZZ "Build the libFuzzer targets (clang, ASan + UBSan)" OFF)
 if(GROOVENET_FUZZ)
   include(FuzzTargets)
 endif()
 
 # What a user gets must not change by accident: `generate` writes the recorded BVH bit for bit.
-add_test(NAME native:golden-bvh COMMAND ${CMAKE_SOURCE_DIR}/scripts/golden-bvh --cli $<TARGET_FILE:groovenet>)
-set_tests_properties(native:golden-bvh PROPERTIES LABELS native)
+# The record is of the release build, so a sanitized tree (another compiler, no CLI built) skips it.
+if(NOT GROOVENET_SANITIZE AND NOT GROOVENET_FUZZ)
+  add_test(NAME native:golden-bvh COMMAND ${CMAKE_SOURCE_DIR}/scripts/golden-bvh --cli $<TARGET_FILE:groovenet>)
+  set_tests_properties(native:golden-bvh PROPERTIES LABELS native)
+endif()
