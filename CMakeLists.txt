@@ -37,8 +37,9 @@ target_compile_definitions(groovenet_core_tests PRIVATE
   GROOVENET_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   GROOVENET_SHARED_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared/data")
 
-# Benchmark kernel used to choose the WASM SIMD path (see bench/README.md).
-add_executable(groovenet_kernel_bench bench/factored_kernel_bench.cpp)
+# Benchmark kernel used to choose the WASM SIMD path (see bench/README.md). Not part of the
+# default build: scripts/bench-wasm-simd builds it by name.
+add_executable(groovenet_kernel_bench EXCLUDE_FROM_ALL bench/factored_kernel_bench.cpp)
 target_link_libraries(groovenet_kernel_bench PRIVATE groovenet::eigen)
 
 if(EMSCRIPTEN)
