@@ -31,7 +31,7 @@ foreach(target bvh tang model_file descriptors)
   set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   add_dependencies(fuzzers fuzz_${target})
   # New inputs go to a scratch folder; the seeds stay as made. A crash leaves its input in
-  # build/fuzz/artifacts/ and fails the test.
+  # artifacts/ of the build folder and fails the test.
   add_test(NAME fuzz:${target}
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
       $<TARGET_FILE:fuzz_${target}> -max_total_time=${GROOVENET_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=20

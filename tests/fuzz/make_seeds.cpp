@@ -1,7 +1,7 @@
 // Writes the seed corpora of the fuzz targets: small synthetic inputs made by the project's own
 // code (always), and, when the shared data folder is given and present, small inputs cut from
 // real files (a BVH clip cut to a few frames, Tang takes cut to a few frames, short audio
-// snippets as raw float32). Nothing it writes is committed: it goes to build/fuzz/corpus.
+// snippets as raw float32). Nothing it writes is committed: it goes to build/sanitize/corpus.
 //   groovenet_fuzz_seeds <corpus-dir> <project-dir> [<shared-data-dir>]
 #include "audio_file.hpp"
 #include "dance/motion_block.hpp"
