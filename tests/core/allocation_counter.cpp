@@ -1,4 +1,5 @@
 #include "allocation_counter.hpp"
+#include "address_sanitizer.hpp"
 
 #include <atomic>
 #include <cstdlib>
@@ -19,16 +20,7 @@ void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
-// AddressSanitizer brings its own malloc, which must stay. gcc says so by __SANITIZE_ADDRESS__,
-// clang by __has_feature.
-#if defined(__SANITIZE_ADDRESS__)
-#define GROOVENET_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define GROOVENET_UNDER_ASAN 1
-#endif
-#endif
-
+// AddressSanitizer brings its own malloc, which must stay.
 #if defined(__GLIBC__) && !defined(GROOVENET_UNDER_ASAN)
 #define GROOVENET_COUNT_MALLOC 1
 // glibc lets a program replace malloc; forwarding to glibc's own implementation keeps every

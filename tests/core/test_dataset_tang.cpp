@@ -1,3 +1,4 @@
+#include "address_sanitizer.hpp"
 #include "dataset/tang.hpp"
 #include "motion/bvh.hpp"
 #include "motion/kinematics.hpp"
@@ -163,10 +164,15 @@ TEST_CASE("tang: every take of the real data is fitted within 2 cm mean error") 
     if (std::filesystem::exists(entry.path() / "skeletons.json")) names.push_back(entry.path().filename().string());
   }
   std::sort(names.begin(), names.end());
-#ifdef __EMSCRIPTEN__
+#if defined(__EMSCRIPTEN__)
   // Parsing 38 takes of JSON takes minutes in node: WASM checks one take (the native suite
   // checks them all), built from that take alone.
   names = {"DANCE_W_23"};
+#elif defined(GROOVENET_UNDER_ASAN)
+  // Under the sanitizers every take runs the same code, many times slower: every eighth take.
+  std::vector<std::string> some;
+  for (std::size_t i = 0; i < names.size(); i += 8) some.push_back(names[i]);
+  names = some;
 #endif
   REQUIRE(!names.empty());
   std::vector<TangTake> takes;
