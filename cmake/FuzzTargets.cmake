@@ -1,15 +1,14 @@
 # libFuzzer targets of the parsers (tests/fuzz/), with AddressSanitizer and
-# UndefinedBehaviorSanitizer, in their own build folder (scripts/fuzz uses build/fuzz):
-#   cmake -S . -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DGROOVENET_FUZZ=ON
-#   cmake --build build/fuzz --target fuzzers
+# UndefinedBehaviorSanitizer, in the sanitized tree beside the sanitized test suites, so that one
+# instrumented build of the core serves both (`scripts/build sanitize` makes build/sanitize).
 # Every target links groovenet::eigen, so its interface carries the instrumentation to the core.
 # CTest there (label fuzz) makes the seed corpus and runs each target for GROOVENET_FUZZ_SECONDS.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "GROOVENET_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
 endif()
-set(fuzz_flags -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-target_compile_options(groovenet_eigen INTERFACE ${fuzz_flags})
-target_link_options(groovenet_eigen INTERFACE -fsanitize=address,undefined)
+# The sanitizers come from NativeTargets.cmake; here only libFuzzer's coverage feedback. The test
+# suites linked against this core take the coverage hooks from the sanitizer runtime, unused.
+target_compile_options(groovenet_eigen INTERFACE -fsanitize=fuzzer-no-link)
 
 set(GROOVENET_FUZZ_SECONDS 10 CACHE STRING "seconds each fuzz target runs under CTest")
 set(GROOVENET_FUZZ_SHARED_DATA "${CMAKE_SOURCE_DIR}/../shared/data" CACHE PATH "real files for the seed corpus (optional)")
@@ -32,7 +31,7 @@ foreach(target bvh tang model_file descriptors)
   set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   add_dependencies(fuzzers fuzz_${target})
   # New inputs go to a scratch folder; the seeds stay as made. A crash leaves its input in
-  # build/fuzz/artifacts/ and fails the test.
+  # artifacts/ of the build folder and fails the test.
   add_test(NAME fuzz:${target}
     COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1
       $<TARGET_FILE:fuzz_${target}> -max_total_time=${GROOVENET_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=20

@@ -1,4 +1,5 @@
 #include "allocation_counter.hpp"
+#include "address_sanitizer.hpp"
 
 #include <atomic>
 #include <cstdlib>
@@ -19,7 +20,8 @@ void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+// AddressSanitizer brings its own malloc, which must stay.
+#if defined(__GLIBC__) && !defined(GROOVENET_UNDER_ASAN)
 #define GROOVENET_COUNT_MALLOC 1
 // glibc lets a program replace malloc; forwarding to glibc's own implementation keeps every
 // other allocation function (free, posix_memalign...) consistent with these. (operator new
