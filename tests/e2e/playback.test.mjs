@@ -20,6 +20,9 @@ before(async () => {
 after(() => session?.close());
 
 const state = () => page.evaluate(() => window.grooveNetDebug.state());
+// Pause and play resolve when the AudioContext has suspended or resumed, after the click returns.
+const playbackBecomes = (wanted) =>
+  page.waitForFunction((w) => window.grooveNetDebug.state().playback === w, wanted, { timeout: 5000 });
 
 async function rmsOverTime(seconds) {
   const values = [];
@@ -44,12 +47,12 @@ test('a dropped song plays through the descriptor worklet, and its loudness move
 
 test('pause, play and stop', { skip }, async () => {
   await page.click('#play-pause');
-  assert.equal((await state()).playback, 'paused');
+  await playbackBecomes('paused');
   const frames = (await state()).framesReceived;
   await page.waitForTimeout(400);
   assert.ok((await state()).framesReceived - frames <= 2, 'frames kept coming while paused');
   await page.click('#play-pause');
-  assert.equal((await state()).playback, 'playing');
+  await playbackBecomes('playing');
   await page.click('#stop');
   assert.equal((await state()).playback, 'stopped');
   assert.ok(await page.isDisabled('#stop'));
