@@ -59,7 +59,6 @@ nlohmann::json header_of(const DescriptorTable& t) {
           {"hop_samples", t.config.hop_samples()},
           {"lowpass_hz", t.config.lowpass_hz},
           {"delay_frames", t.config.delay_frames()},
-          {"oversampling", t.config.oversampling},
           {"frames", t.frame_count()},
           {"dimension", t.dimension()},
           {"names", DescriptorConfig::names()},

@@ -64,7 +64,6 @@ std::string tang_cache_path(const std::string& folder, const std::string& root, 
   key << kFormat << '|' << version() << '|' << config.fps << '|' << config.window_seconds << '|' << config.lowpass_hz << '|'
       << config.lowpass_delay_frames;
   // Oversampled analyses were added later: the keys of one window per frame stay as they were.
-  if (config.oversampling != 1) key << "|oversampling:" << config.oversampling;
   for (const std::string& name : names) {
     const fs::path take = fs::absolute(fs::path(root) / name);
     key << '|' << name << '|' << file_stamp(take / "skeletons.json") << '|' << file_stamp(take / "config.json") << '|'

@@ -15,15 +15,13 @@ using groovenet::DescriptorConfig;
 using groovenet::DescriptorExtractor;
 using groovenet::wasm::rethrow_as_js_error;
 
-// The JS shape of a config: {sampleRate, fps, windowSeconds, lowpassHz, lowpassDelayFrames,
-// oversampling}.
+// The JS shape of a config: {sampleRate, fps, windowSeconds, lowpassHz, lowpassDelayFrames}.
 struct JsDescriptorConfig {
   double sampleRate = 48000.0;
   double fps = 60.0;
   double windowSeconds = 0.0667;
   double lowpassHz = 5.0;
   unsigned lowpassDelayFrames = 0;
-  unsigned oversampling = 1;
 };
 
 DescriptorConfig to_core(const JsDescriptorConfig& js) {
@@ -33,7 +31,6 @@ DescriptorConfig to_core(const JsDescriptorConfig& js) {
   c.window_seconds = js.windowSeconds;
   c.lowpass_hz = js.lowpassHz;
   c.lowpass_delay_frames = js.lowpassDelayFrames;
-  c.oversampling = js.oversampling;
   return c;
 }
 
@@ -81,8 +78,7 @@ EMSCRIPTEN_BINDINGS(groovenet_audio_descriptors) {
       .field("fps", &JsDescriptorConfig::fps)
       .field("windowSeconds", &JsDescriptorConfig::windowSeconds)
       .field("lowpassHz", &JsDescriptorConfig::lowpassHz)
-      .field("lowpassDelayFrames", &JsDescriptorConfig::lowpassDelayFrames)
-      .field("oversampling", &JsDescriptorConfig::oversampling);
+      .field("lowpassDelayFrames", &JsDescriptorConfig::lowpassDelayFrames);
   emscripten::function("defaultDescriptorConfig", &default_config);
   emscripten::function("descriptorNames", &descriptor_names);
 

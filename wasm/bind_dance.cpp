@@ -91,9 +91,6 @@ class PagePerformer {
   std::string label_names_json() const { return nlohmann::json(label_names_).dump(); }
   double window_seconds() const { return config_.window_seconds; }
   double lowpass_hz() const { return config_.lowpass_hz; }
-  // Always 1 (a model's music is analysed one window per frame); the page spreads it into the
-  // extractor's settings.
-  unsigned oversampling() const { return unsigned(config_.oversampling); }
   std::size_t recorded_frames() const { return std::min(recorded_, kRecordedFramesMax); }
 
  private:
@@ -145,6 +142,5 @@ EMSCRIPTEN_BINDINGS(groovenet_dance) {
       .property("unitsPerMetre", &PagePerformer::units_per_metre)
       .property("windowSeconds", &PagePerformer::window_seconds)
       .property("lowpassHz", &PagePerformer::lowpass_hz)
-      .property("oversampling", &PagePerformer::oversampling)
       .property("recordedFrames", &PagePerformer::recorded_frames);
 }

@@ -31,24 +31,14 @@ void DescriptorConfig::validate() const {
   if (lowpass_delay_frames > 1000) {
     throw Error(field_error("lowpass_delay_frames", double(lowpass_delay_frames), "is above 1000"));
   }
-  if (oversampling < 1 || oversampling > kMaxOversampling) {
-    const std::string range = "is outside 1.." + std::to_string(kMaxOversampling);
-    throw Error(field_error("oversampling", double(oversampling), range.c_str()));
-  }
-  if (analysis_hop_samples() == 0) {
-    throw Error(field_error("fps", fps, oversampling > 1 ? "gives an analysis hop of zero samples at that oversampling" : "gives a hop of zero samples"));
-  }
+  if (hop_samples() == 0) throw Error(field_error("fps", fps, "gives a hop of zero samples"));
 }
 
 std::size_t DescriptorConfig::window_samples() const {
   return static_cast<std::size_t>(std::lround(window_seconds * sample_rate));
 }
 
-std::size_t DescriptorConfig::analysis_hop_samples() const {
-  return static_cast<std::size_t>(std::lround(sample_rate / analysis_fps()));
-}
-
-std::size_t DescriptorConfig::hop_samples() const { return oversampling * analysis_hop_samples(); }
+std::size_t DescriptorConfig::hop_samples() const { return static_cast<std::size_t>(std::lround(sample_rate / fps)); }
 
 std::size_t fast_fft_size(std::size_t n) {
   for (std::size_t m = std::max<std::size_t>(4, (n + 3) / 4 * 4);; m += 4) {

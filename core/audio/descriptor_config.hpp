@@ -14,32 +14,19 @@ struct DescriptorConfig {
   double lowpass_hz = 5.0;        // cut-off of the linear-phase FIR; <= 0 turns the filter off
   // Half-length of the FIR in frames = its group delay d; 0 picks ceil(fps / lowpass_hz).
   std::size_t lowpass_delay_frames = 0;
-  // Analysis frames per descriptor frame, 1..kMaxOversampling. Above 1 the windows are analysed that many times
-  // per hop and low-passed at that rate before every oversampling-th frame is kept. A transient
-  // moves the descriptors of the one or two windows over it, so sampled once per hop they hold
-  // content far above half the frame rate, which folds below the 5 Hz cut-off: the same song
-  // started 20 ms later gets other descriptors (at 25 fps about as far as Rubber Band's ±10%
-  // moves them). 1: the paper's analysis, one window per hop.
-  std::size_t oversampling = 1;
-  static constexpr std::size_t kMaxOversampling = 16;
 
   // Throws groovenet::Error naming the field for a value the extractor cannot work with.
   void validate() const;
 
   std::size_t window_samples() const;  // round(window_seconds * sample_rate)
-  // Samples between analysis windows: round(sample_rate / (fps * oversampling)).
-  std::size_t analysis_hop_samples() const;
-  // Samples between descriptor frames: oversampling * analysis_hop_samples() (round(sample_rate / fps)
-  // when oversampling is 1), so every descriptor frame sits on an analysis window.
+  // Samples between analysis windows, one window per descriptor frame: round(sample_rate / fps).
   std::size_t hop_samples() const;
-  double analysis_fps() const { return fps * double(oversampling); }
   // Zero padded to the smallest multiple of 4 >= window with no prime factor above 5 (the radices
   // of RealFft's Stockham FFT; the half-length transforms need N/2 even): 3000 at 44.1 kHz, 3240 at 48 kHz.
   // Close to the window, so bins per Hz differ little between rates, and cheaper than 4096.
   std::size_t fft_size() const;
   std::size_t spectrum_size() const { return fft_size() / 2 + 1; }
-  // Group delay of the FIR in descriptor frames (0 with the filter off; oversampling times as many
-  // analysis frames). Streaming frame k is emitted once input frame k + delay_frames() is complete.
+  // Group delay of the FIR in descriptor frames (0 with the filter off). Streaming frame k is emitted once input frame k + delay_frames() is complete.
   std::size_t delay_frames() const;
 
   // The descriptor layout: one name per value of a frame, in order (see descriptor_layout.cpp).

@@ -50,9 +50,9 @@ DescriptorConfig validated(const DescriptorConfig& config) {
 
 DescriptorExtractor::DescriptorExtractor(const DescriptorConfig& config, std::size_t capacity)
     : config_(validated(config)),
-      framer_(config.window_samples(), config.analysis_hop_samples()),
+      framer_(config.window_samples(), config.hop_samples()),
       analyzer_(config),
-      fir_(DescriptorConfig::size(), config.delay_frames() * config.oversampling, config.lowpass_hz, config.analysis_fps()),
+      fir_(DescriptorConfig::size(), config.delay_frames(), config.lowpass_hz, config.fps),
       input_(capacity),
       raw_(DescriptorConfig::size()),
       output_(output_frames_needed(config, capacity) * DescriptorConfig::size()),
@@ -73,7 +73,6 @@ void DescriptorExtractor::reset() {
   frames_emitted_ = 0;
   finished_ = false;
   produced_ = 0;
-  filtered_ = 0;
   // Half a window of zeros first: frame k is then centred on sample k * hop.
   std::size_t ignored = consume(zeros_.data(), config_.window_samples() / 2);
   (void)ignored;
@@ -83,15 +82,9 @@ std::size_t DescriptorExtractor::consume(const float* samples, std::size_t n) {
   const std::size_t dim = dimension();
   framer_.push(samples, n, [&](const float* window) {
     analyzer_.analyze(window, raw_.data());
-    if (fir_.push(raw_.data(), output_.data() + produced_ * dim)) keep_if_on_hop();
+    if (fir_.push(raw_.data(), output_.data() + produced_ * dim)) ++produced_;
   });
   return produced_;
-}
-
-// A filtered analysis frame stays in output_ only when it is centred on a descriptor hop; the
-// others are overwritten by the next.
-void DescriptorExtractor::keep_if_on_hop() {
-  if (filtered_++ % config_.oversampling == 0) ++produced_;
 }
 
 std::size_t DescriptorExtractor::push(std::size_t n) {
@@ -123,7 +116,7 @@ std::size_t DescriptorExtractor::finish() {
   // The other half window of zeros completes every frame k with k * hop <= samples pushed.
   consume(zeros_.data(), config_.window_samples() - config_.window_samples() / 2);
   const std::size_t dim = dimension();
-  while (fir_.finish(output_.data() + produced_ * dim)) keep_if_on_hop();
+  while (fir_.finish(output_.data() + produced_ * dim)) ++produced_;
   frames_emitted_ += produced_;
   return produced_;
 }

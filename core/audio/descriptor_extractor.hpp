@@ -9,10 +9,6 @@
 // i.e. after sample (k + d) * hop + window / 2 has been pushed. finish() ends the stream: it pads
 // half a window of zeros and flushes the filter, so the streamed frames are then exactly the
 // offline ones (extract_descriptors), frame k for every k * hop <= samples pushed.
-//
-// Oversampling (DescriptorConfig::oversampling = m): windows are analysed every hop / m samples,
-// the filter runs at m * fps with a delay of m * delay_frames() of those frames (the same span in
-// seconds), and only every m-th filtered frame, the one centred on sample k * hop, comes out.
 #include "audio/descriptor_config.hpp"
 #include "audio/frame_analyzer.hpp"
 #include "audio/framer.hpp"
@@ -59,7 +55,6 @@ class DescriptorExtractor {
 
  private:
   std::size_t consume(const float* samples, std::size_t n);
-  void keep_if_on_hop();
 
   DescriptorConfig config_;
   Framer framer_;
@@ -70,7 +65,6 @@ class DescriptorExtractor {
   std::vector<float> output_;
   std::vector<float> zeros_;
   std::size_t produced_ = 0;  // frames in output_ during one push
-  std::size_t filtered_ = 0;  // analysis frames out of the filter since reset(), kept or not
   std::size_t frames_emitted_ = 0;
   bool finished_ = false;
 };

@@ -67,7 +67,7 @@ FrameAnalyzer::FrameAnalyzer(const DescriptorConfig& config)
       bins_(config.spectrum_size()),
       spectrum_(config.spectrum_size(), 0.0f),
       power_(config.spectrum_size(), 0.0f),
-      previous_spectra_(config.oversampling * config.spectrum_size(), 0.0f),
+      previous_spectrum_(config.spectrum_size(), 0.0f),
       fft_(config.fft_size()),
       mel_(kMelBands, 0.0, below_nyquist(kMfccHighHz, config), config.sample_rate, config.spectrum_size()),
       mel_bands_(kMelBands),
@@ -135,8 +135,7 @@ FrameAnalyzer::FrameAnalyzer(const DescriptorConfig& config)
 }
 
 void FrameAnalyzer::reset() {
-  std::fill(previous_spectra_.begin(), previous_spectra_.end(), 0.0f);
-  analyzed_ = 0;
+  std::fill(previous_spectrum_.begin(), previous_spectrum_.end(), 0.0f);
 }
 
 void FrameAnalyzer::analyze(const float* window, float* out) {
@@ -175,10 +174,9 @@ void FrameAnalyzer::analyze(const float* window, float* out) {
   }
   out[kCrest] = band_max == 0.0f ? 0.0f : float(band_max / (band_sum / double(kBarkBands)));
 
-  float* hop_before = previous_spectra_.data() + (analyzed_++ % config_.oversampling) * bins;
-  const double flux = squared_distance_double(spectrum_.data(), hop_before, bins);
+  const double flux = squared_distance_double(spectrum_.data(), previous_spectrum_.data(), bins);
   out[kFlux] = float(std::sqrt(flux * power_scale_));
-  std::copy(spectrum_.begin(), spectrum_.end(), hop_before);
+  std::copy(spectrum_.begin(), spectrum_.end(), previous_spectrum_.begin());
 
   out[kComplexity] = float(complexity_peaks_.detect(spectrum_.data(), bins));
 

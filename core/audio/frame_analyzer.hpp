@@ -3,7 +3,7 @@
 // The chain follows Essentia's: normalised Hann window, zero padding to a power of two, magnitude
 // spectrum, then each descriptor from the spectrum or its peaks. Every buffer is made in the
 // constructor; analyze() does not allocate. Stateful only for the spectral flux (the spectrum one
-// descriptor hop earlier: with oversampling, that many windows back), which reset() clears.
+// descriptor hop earlier), which reset() clears.
 #include "audio/descriptor_config.hpp"
 #include "audio/mel_filterbank.hpp"
 #include "audio/peak_detection.hpp"
@@ -45,10 +45,7 @@ class FrameAnalyzer {
   std::vector<std::complex<float>> bins_;
   std::vector<float> spectrum_;
   std::vector<float> power_;  // spectrum_ squared, for the band energies, mel bands and YIN
-  // The last config.oversampling spectra, a ring: the flux compares each window with the one a
-  // descriptor hop before it, so it measures the same change at any oversampling.
-  std::vector<float> previous_spectra_;
-  std::size_t analyzed_ = 0;  // windows since reset(), for the ring's slot
+  std::vector<float> previous_spectrum_;  // the flux compares each window with the one before
   float peak_magnitude_ = 0.0f;
   float power_scale_ = 1.0f;  // turns sums of |X_k|^2 into mean squares (see the constructor)
   RealFft fft_;

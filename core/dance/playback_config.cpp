@@ -154,7 +154,6 @@ void store_playback_config(const PlaybackConfig& config, ModelFile& file) {
 }
 
 MusicAnalysis music_analysis_of(const DescriptorConfig& config) {
-  if (config.oversampling != 1) throw Error("playback: a model's music is analysed one window per frame (oversampling 1)");
   return {config.window_seconds, config.lowpass_hz};
 }
 

@@ -44,8 +44,7 @@ void validate_playback_config(const PlaybackConfig& config, const ModelFile& fil
 // Writes the section (after validate_playback_config), replacing any earlier one.
 void store_playback_config(const PlaybackConfig& config, ModelFile& file);
 
-// The analysis of a descriptor configuration; throws for an oversampled one (a model's music is
-// analysed one window per frame).
+// The part of a descriptor configuration that the playback section keeps.
 MusicAnalysis music_analysis_of(const DescriptorConfig& config);
 // The extractor settings for the model: its fps and the section's analysis (sample_rate is left
 // for the caller to set).

@@ -4,7 +4,6 @@
 #include "audio/descriptor_extractor.hpp"
 #include "audio_file.hpp"
 #include "commands.hpp"
-#include "descriptor_options.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -23,7 +22,6 @@ struct BenchOptions {
   // The shipped models' descriptor rate (models/*.md): 25 fps, 66.7 ms windows. The page uses the
   // rate of the model it dances to; --fps 60 gives the paper's mocap rate (2.4x the frames).
   double fps = 25.0;
-  std::size_t oversampling = 1;
   double seconds = 60.0;
   int rounds = 5;
   std::size_t block = 128;
@@ -44,7 +42,6 @@ std::vector<float> synthetic(double rate, double seconds) {
 void run_bench(const BenchOptions& o) {
   DescriptorConfig config;
   config.fps = o.fps;
-  config.oversampling = o.oversampling;
   std::vector<float> samples;
   std::string source = "synthetic tone + noise";
   if (o.input.empty()) {
@@ -80,8 +77,8 @@ void run_bench(const BenchOptions& o) {
   std::sort(cpu_times.begin(), cpu_times.end());
   const double median = times[times.size() / 2];
   const double cpu = cpu_times[cpu_times.size() / 2];
-  std::printf("bench-features: %s, %.1f s at %.0f Hz, %.4g fps x %zu windows (window %zu, FFT %zu), %zu frames of %zu descriptors, blocks of %zu\n",
-              source.c_str(), duration, config.sample_rate, config.fps, config.oversampling, config.window_samples(), config.fft_size(), frames,
+  std::printf("bench-features: %s, %.1f s at %.0f Hz, %.4g fps (window %zu, FFT %zu), %zu frames of %zu descriptors, blocks of %zu\n",
+              source.c_str(), duration, config.sample_rate, config.fps, config.window_samples(), config.fft_size(), frames,
               extractor.dimension(), o.block);
   std::printf("native: CPU median %.3f s over %d rounds = %.0fx real time, %.1f us per frame\n", cpu,
               o.rounds, duration / cpu, cpu / double(frames) * 1e6);
@@ -93,7 +90,6 @@ void register_bench_features(CLI::App& app) {
   CLI::App* command = app.add_subcommand("bench-features", "speed of the audio descriptor extractor (x real time)");
   command->add_option("audio", o->input, "audio file to run on (default: synthetic signal)");
   command->add_option("--fps", o->fps, "descriptor frames per second (25: the shipped models; 60: the paper)")->check(CLI::PositiveNumber)->capture_default_str();
-  add_oversampling_option(command, &o->oversampling);
   command->add_option("--seconds", o->seconds, "length of the synthetic signal")->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--rounds", o->rounds, "timed rounds (the median is reported)")->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--block", o->block, "samples per push")->check(CLI::PositiveNumber)->capture_default_str();

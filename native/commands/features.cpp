@@ -2,7 +2,6 @@
 // audio file, computed by the same core code as the AudioWorklet, aligned with the audio (frame
 // k centred on time k / fps; the low-pass filter's delay is compensated offline).
 #include "commands.hpp"
-#include "descriptor_options.hpp"
 #include "file_descriptors.hpp"
 #include "png_plot.hpp"
 #include "svg_plot.hpp"
@@ -23,7 +22,6 @@ struct FeaturesOptions {
   double fps = 60.0;
   double window_ms = 66.7;
   double lowpass_hz = 5.0;
-  std::size_t oversampling = 1;
   bool quiet = false;
 };
 
@@ -53,7 +51,6 @@ void run_features(const FeaturesOptions& o) {
   config.fps = o.fps;
   config.window_seconds = o.window_ms * 1e-3;
   config.lowpass_hz = o.lowpass_hz;
-  config.oversampling = o.oversampling;
   const DescriptorTable table = extract_file_descriptors(o.input, config, [&](double fraction) {
     if (!o.quiet) std::fprintf(stderr, "\r%s: %3.0f%%", o.input.c_str(), fraction * 100.0);
   });
@@ -78,7 +75,6 @@ void register_features(CLI::App& app) {
   command->add_option("-o,--output", o->output, "output: .csv (named columns) or .f32 (binary with a JSON header)")
       ->required();
   command->add_option("--fps", o->fps, "frames per second (hop = 1/fps)")->check(CLI::PositiveNumber)->capture_default_str();
-  add_oversampling_option(command, &o->oversampling);
   command->add_option("--window-ms", o->window_ms, "analysis window in milliseconds")
       ->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--lowpass-hz", o->lowpass_hz, "cut-off of the linear-phase low-pass FIR; 0 for raw frames")

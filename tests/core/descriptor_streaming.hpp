@@ -1,6 +1,6 @@
 #pragma once
 // Streams a signal through a DescriptorExtractor the way the AudioWorklet does, for the tests of
-// the streamed frames (test_descriptor_streaming.cpp, test_descriptor_oversampling.cpp).
+// the streamed frames (test_descriptor_streaming.cpp).
 #include "audio/descriptor_extractor.hpp"
 
 #include <algorithm>

@@ -136,9 +136,3 @@ TEST_CASE("playback config: each bad field is refused with the file and the fiel
   CHECK_THROWS_WITH_AS(dance::playback_config_for(missing, "model.gnm"), "model.gnm: playback.motion_gain is missing", Error);
 }
 
-TEST_CASE("playback config: an oversampled analysis is refused") {
-  DescriptorConfig oversampled;
-  oversampled.oversampling = 4;
-  CHECK_THROWS_WITH_AS(dance::music_analysis_of(oversampled), "playback: a model's music is analysed one window per frame (oversampling 1)", Error);
-  CHECK(dance::music_analysis_of(DescriptorConfig{}).window_seconds == DescriptorConfig{}.window_seconds);
-}

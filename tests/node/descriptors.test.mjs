@@ -124,7 +124,7 @@ function checkAgainstNative(settings, flags, expectedHeader) {
 }
 
 test('WASM (both modules) and the native CLI give the same frames for the same file', () => {
-  const native = checkAgainstNative({}, [], { hop_samples: 735, delay_frames: 12, oversampling: 1 });
+  const native = checkAgainstNative({}, [], { hop_samples: 735, delay_frames: 12 });
   const dimension = native.header.dimension;
   // The signal moves: pitch follows the glide (180 -> 300 Hz over 3 s), a real comparison.
   const pitch = native.header.names.indexOf('pitch');
@@ -133,9 +133,8 @@ test('WASM (both modules) and the native CLI give the same frames for the same f
   assert.ok(Math.abs(pitchAt(120) - 260) < 5, `pitch at 2 s: ${pitchAt(120)}`);
 });
 
-test('with four windows per frame at 25 fps, WASM and the native CLI still give the same frames', () => {
-  const native = checkAgainstNative({ fps: 25, oversampling: 4 }, ['--fps', '25', '--oversampling', '4'],
-    { hop_samples: 1764, delay_frames: 5, oversampling: 4 });
+test('at the shipped models\' 25 fps, WASM and the native CLI give the same frames', () => {
+  const native = checkAgainstNative({ fps: 25 }, ['--fps', '25'], { hop_samples: 1764, delay_frames: 5 });
   assert.equal(native.header.frames, Math.floor((3 * 44100) / 1764) + 1);
   const pitch = native.header.names.indexOf('pitch');
   assert.ok(Math.abs(native.frames[25 * native.header.dimension + pitch] - 220) < 5, 'pitch at 1 s');

@@ -17,7 +17,6 @@ test('the page is told the analysis of the model\'s playback section', () => {
     assert.equal(performer.fps, 25);
     assert.equal(performer.windowSeconds, 0.0667);
     assert.equal(performer.lowpassHz, 5);
-    assert.equal(performer.oversampling, 1);
   });
   const other = withPlayback(shipped, { analysis: { window_seconds: 0.05, lowpass_hz: 4 } });
   using(new gn.Performer(other, 30, 1), (performer) => assert.equal(performer.lowpassHz, 4));

@@ -10,7 +10,7 @@ import createGrooveNetWorklet from '../wasm/groovenet-worklet.mjs';
 class DescriptorProcessor extends AudioWorkletProcessor {
   constructor(options) {
     super();
-    const { wasmModule, fps, windowSeconds, lowpassHz, oversampling = 1 } = options.processorOptions;
+    const { wasmModule, fps, windowSeconds, lowpassHz } = options.processorOptions;
     this.module = createGrooveNetWorklet({
       locateFile: (file) => file,
       instantiateWasm(imports, receiveInstance) {
@@ -19,7 +19,7 @@ class DescriptorProcessor extends AudioWorkletProcessor {
         return instance.exports;
       },
     });
-    const config = { ...this.module.defaultDescriptorConfig(), sampleRate, fps, windowSeconds, lowpassHz, oversampling };
+    const config = { ...this.module.defaultDescriptorConfig(), sampleRate, fps, windowSeconds, lowpassHz };
     this.extractor = new this.module.DescriptorExtractor(config, 128);
     this.dimension = this.extractor.dimension;
     this.input = this.extractor.inputView();

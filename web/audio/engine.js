@@ -5,7 +5,7 @@ const WORKLET_URL = new URL('audio/descriptor-worklet.js', document.baseURI);
 const WORKLET_WASM_URL = new URL('wasm/groovenet-worklet.wasm', document.baseURI);
 
 // The descriptor settings when no model says otherwise (a model brings its own).
-export const DEFAULT_ANALYSIS = { windowSeconds: 0.0667, fps: 60, lowpassHz: 5, oversampling: 1 };
+export const DEFAULT_ANALYSIS = { windowSeconds: 0.0667, fps: 60, lowpassHz: 5 };
 
 export class AudioEngine {
   constructor({ onFrame = () => {}, onError = () => {}, onStopped = () => {}, onEnded = () => {} } = {}) {
@@ -20,9 +20,8 @@ export class AudioEngine {
     this.latencySeconds = 0;
   }
 
-  // The descriptor settings of the model that dances (fps, windowSeconds, lowpassHz,
-  // oversampling), and the extractor's latency: what is heard is delayed by it, so that dance and
-  // music stay in sync.
+  // The descriptor settings of the model that dances (fps, windowSeconds, lowpassHz), and the
+  // extractor's latency: what is heard is delayed by it, so that dance and music stay in sync.
   configure(analysis, latencySeconds) {
     this.analysis = analysis;
     this.latencySeconds = latencySeconds;

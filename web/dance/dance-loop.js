@@ -37,8 +37,8 @@ export class DanceLoop {
   get fps() { return this.performer.fps; }
   get gibbs() { return this.performer.gibbs; }
   get analysis() {
-    const { fps, windowSeconds, lowpassHz, oversampling } = this.performer;
-    return { fps, windowSeconds, lowpassHz, oversampling };
+    const { fps, windowSeconds, lowpassHz } = this.performer;
+    return { fps, windowSeconds, lowpassHz };
   }
 
   get labelMode() { return this.labels.length > 0; }
