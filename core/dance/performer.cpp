@@ -42,13 +42,10 @@ Performer::Performer(const ModelFile& file, const PlaybackConfig& playback, cons
       dancer_(file.model, with_pose_limit(options)),
       shaping_(make_shaping(file, block_, source)),
       pose_(block_, file.metadata.fps, playback.foot_contact_height_m) {
-  const FcrbmDims& dims = file.model.dims;
-  if (dims.label_mode()) {
-    patterns_ = dims.labels;
-    if (playback.pattern_clock) {
-      phase_ = PatternPhase(*playback.pattern_clock, fps_);
-      patterns_ /= playback.pattern_clock->bins;  // the page and eval-patterns choose the pattern; the phase picks its label
-    }
+  if (file.model.dims.label_mode()) {
+    // The page and eval-patterns choose the pattern; the pattern clock's phase picks its label.
+    patterns_ = pattern_count(file.model.dims, playback);
+    if (playback.pattern_clock) phase_ = PatternPhase(*playback.pattern_clock, fps_);
   } else {
     music_ = std::make_unique<MusicContext>(file, source);
   }

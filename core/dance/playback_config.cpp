@@ -112,7 +112,6 @@ void validate_playback_config(const PlaybackConfig& config, const ModelFile& fil
 
   const FcrbmDims& dims = file.model.dims;
 
-  int patterns = dims.labels;
   if (config.pattern_clock) {
     const PatternClock& clock = *config.pattern_clock;
     if (!dims.label_mode()) fail("pattern_clock is given, but the model dances to music, not patterns");
@@ -121,8 +120,8 @@ void validate_playback_config(const PlaybackConfig& config, const ModelFile& fil
     if (dims.labels % clock.bins)
       fail("pattern_clock: the model's " + std::to_string(dims.labels) + " labels are not patterns times " + std::to_string(clock.bins) +
            " phase bins");
-    patterns = dims.labels / clock.bins;
   }
+  const int patterns = pattern_count(dims, config);
 
   const OutputSmoothing& smoothing = config.output_smoothing;
   if (!(smoothing.amount >= 0 && smoothing.amount < 1)) fail("output_smoothing.amount must be in [0, 1)");
@@ -151,6 +150,10 @@ void store_playback_config(const PlaybackConfig& config, ModelFile& file) {
                   {"foot_contact_height_m", config.foot_contact_height_m}};
   if (config.pattern_clock) section["pattern_clock"] = {{"bins", config.pattern_clock->bins}, {"period_s", config.pattern_clock->period_s}};
   file.metadata.playback = std::move(section);
+}
+
+int pattern_count(const FcrbmDims& dims, const PlaybackConfig& config) {
+  return config.pattern_clock ? dims.labels / config.pattern_clock->bins : dims.labels;
 }
 
 MusicAnalysis music_analysis_of(const DescriptorConfig& config) {

@@ -41,6 +41,9 @@ struct PlaybackConfig {
 PlaybackConfig playback_config_for(const ModelFile& file, const std::string& source);
 // The same checks on a config about to be used or stored for `file`.
 void validate_playback_config(const PlaybackConfig& config, const ModelFile& file, const std::string& source);
+// The patterns a model dances: its labels, or with a pattern clock its labels over the clock's
+// phase bins; 0 for a music model. For a config that passed validate_playback_config.
+int pattern_count(const FcrbmDims& dims, const PlaybackConfig& config);
 // Writes the section (after validate_playback_config), replacing any earlier one.
 void store_playback_config(const PlaybackConfig& config, ModelFile& file);
 
