@@ -31,7 +31,8 @@ const out = path.resolve(values.out);
 const wasmDir = path.resolve(values['wasm-dir']);
 const three = path.join(root, 'node_modules', 'three', 'build');
 
-const defaultModel = 'tang-beat-timbre.gnm';
+// The default model is named once, in models/default-model: the CLI dances with it when no -m is given.
+const defaultModel = readFileSync(path.join(root, 'models', 'default-model'), 'utf8').split('\n')[0].trim();
 const defaultPath = path.join(root, 'models', defaultModel);
 for (const [what, file] of [['the WASM build', path.join(wasmDir, 'groovenet.mjs')], ['Three.js (npm ci)', path.join(three, 'three.module.js')]]) {
   if (!existsSync(file)) {

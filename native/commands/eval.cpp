@@ -11,6 +11,7 @@
 #include "audio/descriptor_config.hpp"
 #include "audio_file.hpp"
 #include "commands.hpp"
+#include "default_model.hpp"
 #include "console_progress.hpp"
 #include "generation_options.hpp"
 #include "dance/model_descriptors.hpp"
@@ -478,7 +479,7 @@ void register_eval(CLI::App& app) {
   auto options = std::make_shared<EvalOptions>();
   CLI::App* command = app.add_subcommand("eval", "Measure a model's dances on unheard songs against real motion and baselines");
   command->add_option("data", options->data, "the Tang data folder (DANCE_* takes)")->required()->check(CLI::ExistingDirectory);
-  command->add_option("-m,--model", options->model, "model file (.gnm)")->required();
+  command->add_option("-m,--model", options->model, "model file (.gnm); default: the shipped default model (models/default-model)");
   command->add_option("-o,--output", options->output, "report folder to write")->required();
   command->add_option("--song", options->songs,
                       "more songs to evaluate on (audio files), summed apart from the data's unheard songs in the report");
@@ -517,7 +518,10 @@ void register_eval(CLI::App& app) {
   add_generation_options(*command, options->generation);
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes and descriptors")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit and describe every take again, and store nothing");
-  command->callback([options] { run_eval(*options); });
+  command->callback([options] {
+    options->model = model_path_or_default(options->model, "eval");
+    run_eval(*options);
+  });
 }
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include "audio/descriptor_extractor.hpp"
 #include "audio_file.hpp"
 #include "commands.hpp"
+#include "default_model.hpp"
 #include "generation_options.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/performer.hpp"
@@ -96,13 +97,16 @@ void register_generate(CLI::App& app) {
   auto options = std::make_shared<GenerateOptions>();
   CLI::App* command = app.add_subcommand("generate", "Generate a dance for a song as BVH");
   command->add_option("song", options->song, "audio file")->required();
-  command->add_option("-m,--model", options->model, "model file (.gnm)")->required();
+  command->add_option("-m,--model", options->model, "model file (.gnm); default: the shipped default model (models/default-model)");
   command->add_option("-o,--output", options->output, "BVH file to write")->required();
   command->add_option("--audio-span", options->audio_span, "also write the audio the dance covers (WAV)");
   command->add_option("--start", options->start_seconds, "start in the song, seconds")->capture_default_str();
   command->add_option("--seconds", options->seconds, "length, seconds (default: to the end)");
   add_generation_options(*command, options->generation);
-  command->callback([options] { run_generate(*options); });
+  command->callback([options] {
+    options->model = model_path_or_default(options->model, "generate");
+    run_generate(*options);
+  });
 }
 }  // namespace
 

@@ -15,6 +15,7 @@
 #include "audio/descriptor_extractor.hpp"
 #include "audio_file.hpp"
 #include "commands.hpp"
+#include "default_model.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/performer.hpp"
 #include "model_io.hpp"
@@ -236,7 +237,7 @@ void run_soak(const SoakOptions& o) {
 void register_soak(CLI::App& app) {
   auto o = std::make_shared<SoakOptions>();
   CLI::App* command = app.add_subcommand("soak", "long run of one model in one process: memory, NaN, root drift and freezes");
-  command->add_option("-m,--model", o->model, "model file (.gnm)")->required();
+  command->add_option("-m,--model", o->model, "model file (.gnm); default: the shipped default model (models/default-model)");
   command->add_option("--song", o->songs, "audio file(s), streamed in turn and looped (default: a synthetic beat)");
   command->add_option("--minutes", o->minutes, "minutes of dance")->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--report-every", o->report_minutes, "minutes of dance between reports")->check(CLI::PositiveNumber)->capture_default_str();
@@ -247,7 +248,10 @@ void register_soak(CLI::App& app) {
   command->add_flag("--realtime", o->realtime, "pace frames to the wall clock, as the page does");
   command->add_option("--gibbs", o->gibbs, "Gibbs iterations per frame")->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--seed", o->seed, "random seed")->capture_default_str();
-  command->callback([o] { run_soak(*o); });
+  command->callback([o] {
+    o->model = model_path_or_default(o->model, "soak");
+    run_soak(*o);
+  });
 }
 }  // namespace
 
