@@ -28,8 +28,10 @@ add_executable(groovenet ${GROOVENET_CLI_SOURCES})
 target_include_directories(groovenet PRIVATE ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(groovenet PRIVATE groovenet_core CLI11::CLI11 PkgConfig::SNDFILE PkgConfig::RUBBERBAND PkgConfig::SAMPLERATE PkgConfig::CAIRO Threads::Threads)
 target_compile_options(groovenet PRIVATE -Wall -Wextra)
-# Where `generate`, `eval` and `soak` find the shipped default model when no -m is given.
-target_compile_definitions(groovenet PRIVATE GROOVENET_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+# Where `generate`, `eval` and `soak` find the shipped default model when no -m is given; on one
+# file only, so that the absolute path keeps the other files' compiler cache valid across clones.
+set_source_files_properties(${CMAKE_SOURCE_DIR}/native/default_model.cpp PROPERTIES
+  COMPILE_DEFINITIONS GROOVENET_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 set_target_properties(groovenet PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # Tier 1: the core's doctest suite, one CTest entry per test case.
