@@ -40,4 +40,20 @@ Song exactly_faster(const Song& song, double factor);
 // does not is moved by where the frames fall, not by the music. The delay must be in [0, 10] s.
 Song heard_later(const Song& song, double delay_s, const DescriptorConfig& model_config);
 
+// The bar line nearest `time_s`: the tracked beat nearest it among every `beats_per_bar`-th from
+// the first one. The tracker finds beats, not downbeats, so the bar is counted from the first
+// beat. Throws groovenet::Error without beats or with beats_per_bar < 1.
+double bar_line_near(const std::vector<double>& beats_s, int beats_per_bar, double time_s);
+
+// Two songs joined at a bar line, each about `seconds` long: `first` from its start to its bar
+// line nearest `seconds`, then `second` from its first tracked beat on for `seconds` (the end of
+// a song that is shorter). Described again as one song, so its descriptors cross the join as a
+// listener's would. The join, in seconds of the medley, is in `join_s`.
+struct Medley {
+  Song song;
+  double join_s = 0;
+};
+Medley join_songs(const Song& first, int first_beats_per_bar, const Song& second, int second_beats_per_bar, double seconds,
+                  const DescriptorConfig& model_config);
+
 }  // namespace groovenet::cli

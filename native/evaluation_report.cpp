@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -126,6 +127,169 @@ std::string controls(const EvaluationReport& report) {
   return out + ")";
 }
 
+std::string count_of(int part, int whole) { return std::to_string(part) + " / " + std::to_string(whole); }
+
+// "never" for a switch that did not happen, else seconds to a tenth.
+std::string seconds_or_never(std::optional<double> s) { return s ? fixed(*s, 1) : "never"; }
+
+// The median switch time, a "never" counting as later than any time.
+std::optional<double> median_switch(const std::vector<MedleyReport>& medleys, bool real) {
+  std::vector<double> times;
+  for (const MedleyReport& m : medleys)
+    if (!real || m.real) times.push_back((real ? m.real_switch_s : m.switch_s).value_or(INFINITY));
+  if (times.empty()) return std::nullopt;
+  std::sort(times.begin(), times.end());
+  const std::size_t n = times.size();
+  const double median = n % 2 ? times[n / 2] : 0.5 * (times[n / 2 - 1] + times[n / 2]);
+  if (!std::isfinite(median)) return std::nullopt;
+  return median;
+}
+
+void style_tables(const EvaluationReport& report, std::vector<Table>& out) {
+  const StyleJudgeReport& j = report.style_judge;
+  if (j.k == 0) return;
+  const metrics::StyleCrossValidation& cv = j.leave_one_take_out;
+  const metrics::StyleCrossValidation& val = j.validation;
+  Table judge{"Style judge (the " + std::to_string(j.k) + " nearest of the " + std::to_string(j.reference_clips) + " clips of " + fixed(j.window_s, 0) +
+                  " s every " + fixed(j.hop_s, 0) + " s of the " + std::to_string(j.reference_takes) +
+                  " training takes' real motion vote, each style's clips weighing as much in all): cross-validated on real motion, leave "
+                  "one take out over all " + std::to_string(cv.takes) + " takes: clips " + count_of(cv.clips_correct, cv.clips) + ", takes " +
+                  count_of(cv.takes_correct, cv.takes) + " (by their clips' majority); the validation takes against the training takes: clips " +
+                  count_of(val.clips_correct, val.clips) + ", takes " + count_of(val.takes_correct, val.takes),
+              {"style", "leave one take out: clips recognised", "takes recognised"},
+              {}};
+  for (const std::string& s : cv.styles) judge.header.push_back("clips judged " + s);
+  judge.header.insert(judge.header.end(), {"validation takes: clips recognised", "takes recognised"});
+  for (const metrics::StyleAccuracy& a : cv.per_style) {
+    std::vector<std::string> row{a.style, count_of(a.clips_correct, a.clips), count_of(a.takes_correct, a.takes)};
+    for (int n : a.judged_as) row.push_back(std::to_string(n));
+    const auto v = std::find_if(val.per_style.begin(), val.per_style.end(), [&](const metrics::StyleAccuracy& b) { return b.style == a.style; });
+    if (v != val.per_style.end() && v->takes > 0) {
+      row.push_back(count_of(v->clips_correct, v->clips));
+      row.push_back(count_of(v->takes_correct, v->takes));
+    } else {
+      row.insert(row.end(), {"—", "—"});
+    }
+    judge.rows.push_back(row);
+  }
+  if (!cv.takes_without_reference.empty()) {
+    judge.title += "; held out, these takes leave no reference of their style, so they cannot be recognised:";
+    for (const std::string& take : cv.takes_without_reference) judge.title += " " + take;
+  }
+  out.push_back(judge);
+
+  // The songs whose style is known (the data's), condition by condition.
+  Table summary{"Style of the dances on the unheard songs of the data (each dance judged by the style most of its windows are; speed: the "
+                "mean joint speed, against the real dancers of the song's style)",
+                {"condition", "songs", "style recognised", "mean joint speed (m/s)", "× real dancers of the style"},
+                {}};
+  for (const std::string& condition : evaluation_conditions()) {
+    int songs = 0, recognised = 0;
+    double speed = 0, ratio_sum = 0;
+    for (const SongReport& song : report.songs) {
+      const auto it = song.styles.find(condition);
+      if (song.style.empty() || it == song.styles.end() || it->second.windows == 0) continue;
+      ++songs;
+      recognised += it->second.style == song.style ? 1 : 0;
+      speed += it->second.body_speed;
+      const auto real = report.style_judge.real_body_speed.find(song.style);
+      ratio_sum += real == report.style_judge.real_body_speed.end() ? NAN : it->second.body_speed / real->second;
+    }
+    if (songs == 0) continue;
+    summary.rows.push_back({condition, std::to_string(songs), count_of(recognised, songs), fixed(speed / songs, 3), fixed(ratio_sum / songs, 2)});
+  }
+  out.push_back(summary);
+
+  Table per_song{"Style judged per song and condition (the share of its windows judged so)", {"song", "style"}, {}};
+  for (const std::string& condition : evaluation_conditions()) per_song.header.push_back(condition);
+  per_song.header.insert(per_song.header.end(), {"model: mean joint speed (m/s)", "real dancers of the style (m/s)"});
+  for (const SongReport& song : report.songs) {
+    std::vector<std::string> row{song.name, song.style.empty() ? "—" : song.style};
+    for (const std::string& condition : evaluation_conditions()) {
+      const auto it = song.styles.find(condition);
+      row.push_back(it == song.styles.end() || it->second.windows == 0 ? "—"
+                                                                       : it->second.style + " (" + fixed(it->second.agreement, 2) + ")");
+    }
+    const auto model = song.styles.find("model");
+    const auto real = report.style_judge.real_body_speed.find(song.style);
+    row.push_back(model == song.styles.end() ? "—" : fixed(model->second.body_speed, 3));
+    row.push_back(real == report.style_judge.real_body_speed.end() ? "—" : fixed(real->second, 3));
+    per_song.rows.push_back(row);
+  }
+  out.push_back(per_song);
+
+  Table speed{"Mean joint speed per style: the model's dances against the real dancers of that style (every take's windows)",
+              {"style", "songs", "model (m/s)", "real dancers (m/s)", "model / real"},
+              {}};
+  for (const auto& [style, real] : report.style_judge.real_body_speed) {
+    int songs = 0;
+    double sum = 0;
+    for (const SongReport& song : report.songs) {
+      const auto it = song.styles.find("model");
+      if (song.style != style || it == song.styles.end() || it->second.windows == 0) continue;
+      ++songs;
+      sum += it->second.body_speed;
+    }
+    speed.rows.push_back({style, std::to_string(songs), songs ? fixed(sum / songs, 3) : "—", fixed(real, 3), songs ? fixed(sum / songs / real, 2) : "—"});
+  }
+  int songs = 0;
+  double sum = 0;
+  for (const SongReport& song : report.songs) {
+    const auto it = song.styles.find("model");
+    if (song.style.empty() || it == song.styles.end() || it->second.windows == 0) continue;
+    ++songs;
+    sum += it->second.body_speed;
+  }
+  if (songs)
+    speed.rows.push_back({"all (every real window)", std::to_string(songs), fixed(sum / songs, 3), fixed(report.style_judge.real_body_speed_all, 3),
+                          fixed(sum / songs / report.style_judge.real_body_speed_all, 2)});
+  out.push_back(speed);
+
+  if (report.medley_seconds > 0) {
+    Table medley{"Medleys: two unheard songs of different styles joined at a bar line, about " + fixed(report.medley_seconds, 0) +
+                     " s of each, danced; the judge on " + fixed(j.window_s, 0) +
+                     "-s windows labelled at their end; switch: seconds after the join from which every window is judged the second "
+                     "song's style. Median: model " + seconds_or_never(median_switch(report.medleys, false)) + " s, real motion joined " +
+                     seconds_or_never(median_switch(report.medleys, true)) + " s",
+                 {"medley", "styles", "join (s)", "judged before the join", "model: switch (s)", "real motion joined: switch (s)"},
+                 {}};
+    for (const MedleyReport& m : report.medleys)
+      medley.rows.push_back({m.first + " → " + m.second, m.first_style + " → " + m.second_style, fixed(m.join_s, 1),
+                             m.before_join.empty() ? "—" : m.before_join,
+                             !m.switch_s && m.before_join == m.second_style ? "never (" + m.second_style + " before the join already)"
+                                                                             : seconds_or_never(m.switch_s),
+                             m.real ? seconds_or_never(m.real_switch_s) : "—"});
+    out.push_back(medley);
+  }
+}
+
+json cross_validation_json(const metrics::StyleCrossValidation& cv) {
+  json j = {{"styles", cv.styles}, {"clips", cv.clips}, {"clips_correct", cv.clips_correct}, {"takes", cv.takes},
+            {"takes_correct", cv.takes_correct}, {"takes_without_reference", cv.takes_without_reference}, {"per_style", json::array()}};
+  for (const metrics::StyleAccuracy& a : cv.per_style)
+    j["per_style"].push_back({{"style", a.style}, {"clips", a.clips}, {"clips_correct", a.clips_correct}, {"takes", a.takes},
+                              {"takes_correct", a.takes_correct}, {"judged_as", a.judged_as}});
+  return j;
+}
+
+json optional_seconds(std::optional<double> s) { return s ? json(*s) : json(nullptr); }
+
+json style_json(const EvaluationReport& report) {
+  const StyleJudgeReport& r = report.style_judge;
+  json j = {{"window_s", r.window_s}, {"hop_s", r.hop_s}, {"k", r.k}, {"reference_clips", r.reference_clips},
+            {"reference_takes", r.reference_takes}, {"leave_one_take_out", cross_validation_json(r.leave_one_take_out)},
+            {"validation", cross_validation_json(r.validation)}, {"real_body_speed_m_per_s", r.real_body_speed}, {"real_body_speed_all_m_per_s", r.real_body_speed_all},
+            {"medley_seconds", report.medley_seconds}, {"medleys", json::array()},
+            {"median_switch_s", optional_seconds(median_switch(report.medleys, false))},
+            {"real_median_switch_s", optional_seconds(median_switch(report.medleys, true))}};
+  for (const MedleyReport& m : report.medleys)
+    j["medleys"].push_back({{"first", m.first}, {"second", m.second}, {"first_style", m.first_style}, {"second_style", m.second_style},
+                            {"join_s", m.join_s}, {"seconds", m.seconds}, {"judged_before_join", m.before_join},
+                            {"switch_s", optional_seconds(m.switch_s)}, {"real_switch_s", m.real ? optional_seconds(m.real_switch_s) : json(nullptr)},
+                            {"window_end_s", m.window_end_s}, {"labels", m.labels}});
+  return j;
+}
+
 std::vector<Table> tables(const EvaluationReport& report) {
   std::vector<Table> out;
   const bool given = has_given_songs(report);
@@ -163,6 +327,7 @@ std::vector<Table> tables(const EvaluationReport& report) {
   } else {
     summary_table("Summary over the unheard songs", SongSet::all);
   }
+  style_tables(report, out);
 
   const TempoCalibration& c = report.calibration;
   out.push_back(Table{"Calibration on all " + std::to_string(c.takes) + " takes: real motion against its own song and against another take's song",
@@ -402,12 +567,17 @@ void write_evaluation_report(const std::string& folder, const EvaluationReport& 
     s["control_tempo_changes"] = changes_json(song.control_changes);
     s["delay_changes"] = changes_json(song.delay_changes);
     s["extra_tempo_changes"] = changes_json(song.extra_changes);
+    s["style"] = song.style;
+    s["styles"] = json::object();
+    for (const auto& [name, v] : song.styles)
+      s["styles"][name] = {{"style", v.style}, {"agreement", v.agreement}, {"windows", v.windows}, {"body_speed_m_per_s", v.body_speed}};
     s["autocorrelations"] = json::array();
     for (const ChartSeries& curve : song.autocorrelations) s["autocorrelations"].push_back({{"name", curve.name}, {"lag_s", curve.x}, {"r", curve.y}});
     j["songs"].push_back(s);
   }
   for (const DistributionRow& row : report.distributions)
     j["distributions"].push_back({{"name", row.name}, {"fid_k", row.fid}, {"div_k", row.diversity}, {"windows", row.windows}});
+  j["style"] = style_json(report);
   write_file_atomically((fs::path(folder) / "report.json").string(), j.dump(1) + "\n");
 
   std::string page =

@@ -6,6 +6,7 @@
 #include "dance/output_smoother.hpp"
 #include "line_chart_svg.hpp"
 #include "metrics/dance_evaluation.hpp"
+#include "metrics/style_judge.hpp"
 #include "metrics/tempo_following.hpp"
 
 #include <map>
@@ -14,6 +15,15 @@
 #include <vector>
 
 namespace groovenet::cli {
+
+// The style judge's verdict on one dance (metrics/style_judge.hpp): the style most of its windows
+// were judged, the share of windows judged so, and its mean joint speed.
+struct StyleJudgement {
+  std::string style;
+  double agreement = 0;
+  int windows = 0;
+  double body_speed = 0;  // m/s, the mean over its windows
+};
 
 struct SongReport {
   std::string name;
@@ -40,6 +50,34 @@ struct SongReport {
   // stretch.
   std::vector<metrics::TempoChange> extra_changes;
   std::vector<ChartSeries> autocorrelations;
+  // The song's style from its take's name ("" for a song given with --song), and the judge's
+  // verdict on each condition's dance, by condition name.
+  std::string style;
+  std::map<std::string, StyleJudgement> styles;
+};
+
+// How the style judge was built and how well it recognises real motion it was not built on.
+struct StyleJudgeReport {
+  double window_s = 0, hop_s = 0;
+  int k = 0;
+  int reference_clips = 0, reference_takes = 0;  // the training takes' clips, what eval's judge votes with
+  metrics::StyleCrossValidation leave_one_take_out;  // all the takes with motion
+  metrics::StyleCrossValidation validation;          // the validation takes against the training takes
+  std::map<std::string, double> real_body_speed;     // per style, the mean over every take's windows (m/s)
+  double real_body_speed_all = 0;                    // the same over every window of every style
+};
+
+// Two unheard songs joined at a bar line and danced: the judge on sliding windows (each labelled
+// at its end), and when it turns to the second song's style and stays.
+struct MedleyReport {
+  std::string first, second, first_style, second_style;
+  double join_s = 0, seconds = 0;
+  std::string before_join;  // the style most windows that end before the join were judged
+  std::optional<double> switch_s;  // after the join; none: never
+  std::optional<double> real_switch_s;  // the same on the two takes' real motion joined (where both have motion)
+  bool real = false;                    // whether real_switch_s was measured
+  std::vector<double> window_end_s;
+  std::vector<std::string> labels;
 };
 
 struct DistributionRow {
@@ -85,6 +123,9 @@ struct EvaluationReport {
   double real_diversity = 0, real_foot_skating = 0, real_jerk = 0, real_median_energy = 0;
   std::size_t real_windows = 0;
   TempoCalibration calibration;
+  StyleJudgeReport style_judge;
+  double medley_seconds = 0;  // of each song (0: no medleys)
+  std::vector<MedleyReport> medleys;
 };
 
 // The condition names, in table order.

@@ -247,6 +247,10 @@ std::optional<double> style_switch_seconds(const std::vector<double>& window_end
                                            const std::string& target) {
   if (window_end_s.size() != labels.size())
     throw Error("style switch: " + std::to_string(window_end_s.size()) + " window times for " + std::to_string(labels.size()) + " labels");
+  std::vector<std::string> before;
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (!(window_end_s[i] > join_s)) before.push_back(labels[i]);
+  if (!before.empty() && majority_style(before) == target) return std::nullopt;
   std::optional<double> since;
   for (std::size_t i = 0; i < labels.size(); ++i) {
     if (!(window_end_s[i] > join_s)) continue;

@@ -3,7 +3,9 @@
 // plus any --song, summed apart from the data's songs as well as with them), every figure beside
 // its baselines: the real motion, the real motion of another take set against the song, the
 // model driven by another song's descriptors, and the model with its context zeroed (the
-// training mean: a motion-only model). Also: stability over --long-seconds of generation per
+// training mean: a motion-only model). The style of each dance, judged by the k nearest clips of
+// the training takes' real motion (the judge cross-validated on the real takes first), and
+// medleys of two songs of different styles, for how soon the dance takes the second one's. Also: stability over --long-seconds of generation per
 // song, tempo following when the song is played faster and slower (with two controls: a change
 // too small to matter, and the song heard later), and FID_k / Div_k against the real data,
 // beside the FID_k between two halves of the real data. One function per measurement below; the
@@ -21,6 +23,7 @@
 #include "metrics/dance_evaluation.hpp"
 #include "metrics/periodicity.hpp"
 #include "metrics/kinetic_features.hpp"
+#include "metrics/style_judge.hpp"
 #include "metrics/tempo_following.hpp"
 #include "metrics/time_scaling.hpp"
 #include "model_io.hpp"
@@ -50,6 +53,8 @@ struct EvalOptions {
   std::vector<std::string> songs;  // extra audio files
   double seconds = 120, long_seconds = 600, stretch = 0.10, control_stretch = 0.01, window_s = 10.0;
   double delay_control_ms = 20;  // half the 40-ms hop at 25 fps
+  double style_window_s = 8, style_hop_s = 2, medley_seconds = 35, medley_hop_s = 1;
+  int style_k = 10;
   std::vector<double> extra_stretches;  // none: the test at `stretch` only
   std::string stretch_engine = "finer";
   GenerationOptions generation;
@@ -127,8 +132,30 @@ struct RealData {
   std::vector<JointPositions> views;
   metrics::StabilityReference reference;
   std::vector<std::size_t> feet;
+  metrics::BodyParts parts;
   double units_per_metre = 1;
 };
+
+// The parts of the body the style judge reads, by the skeleton's joint names (the Tang
+// importer's: Hips, Head*, *Hand*, *Foot* and *Toe*).
+metrics::BodyParts body_parts(const motion::Skeleton& skeleton, const std::string& model) {
+  metrics::BodyParts parts;
+  bool pelvis = false;
+  for (std::size_t j = 0; j < skeleton.joints().size(); ++j) {
+    const std::string& name = skeleton.joint(j).name;
+    const auto has = [&](const char* part) { return name.find(part) != std::string::npos; };
+    if (name == "Hips") {
+      parts.pelvis = j;
+      pelvis = true;
+    }
+    if (has("Head")) parts.head.push_back(j);
+    if (has("Hand")) parts.hands.push_back(j);
+    if (has("Foot") || has("Toe")) parts.feet.push_back(j);
+  }
+  if (!pelvis || parts.head.empty() || parts.hands.empty() || parts.feet.empty())
+    throw Error(model + ": its skeleton lacks a joint named Hips, Head*, *Hand* or *Foot*, which the style judge reads");
+  return parts;
+}
 
 RealData load_real_data(const EvalOptions& options, const dance::Performer& performer, const DescriptorConfig& config,
                         const Progress& progress) {
@@ -145,6 +172,7 @@ RealData load_real_data(const EvalOptions& options, const dance::Performer& perf
                 std::to_string(real.clips.front().joints) + "; was it trained on this data?");
   for (const Clip& c : real.clips) real.views.push_back(c.view());
   real.reference = metrics::stability_reference(real.views);
+  real.parts = body_parts(performer.skeleton(), options.model);
   return real;
 }
 
@@ -240,6 +268,7 @@ struct DanceWindows {
 struct SongDances {
   Clip model;
   std::map<std::string, metrics::ClipMetrics> conditions;
+  std::map<std::string, Clip> baselines;  // the other conditions' dances, for the style judge
 };
 
 SongDances dance_conditions(dance::Performer& performer, const std::vector<Song>& songs, std::size_t i, const RealData& real,
@@ -253,13 +282,177 @@ SongDances dance_conditions(dance::Performer& performer, const std::vector<Song>
   const Clip with_other = perform(performer, frames, looped(other_song(songs, i)));
   dances.conditions["model, another song's descriptors"] = measure(with_other);
   if (!song.given) append_rows(windows.other, metrics::windowed_kinetic_features(with_other.view(), window_s));
+  dances.baselines["model, another song's descriptors"] = with_other;
   const Clip zero = perform(performer, frames, nullptr);
   dances.conditions["model, context zeroed"] = measure(zero);
   if (!song.given) append_rows(windows.zero, metrics::windowed_kinetic_features(zero.view(), window_s));
-  if (song.take) dances.conditions["real motion"] = measure(real_clip(*song.take, real.units_per_metre, performer.fps(), frames));
-  if (const Song* donor = next_song_with_motion(songs, i))
-    dances.conditions["real motion of another take"] = measure(real_clip(*donor->take, real.units_per_metre, performer.fps(), frames));
+  dances.baselines["model, context zeroed"] = zero;
+  if (song.take) {
+    dances.baselines["real motion"] = real_clip(*song.take, real.units_per_metre, performer.fps(), frames);
+    dances.conditions["real motion"] = measure(dances.baselines["real motion"]);
+  }
+  if (const Song* donor = next_song_with_motion(songs, i)) {
+    dances.baselines["real motion of another take"] = real_clip(*donor->take, real.units_per_metre, performer.fps(), frames);
+    dances.conditions["real motion of another take"] = measure(dances.baselines["real motion of another take"]);
+  }
   return dances;
+}
+
+// The style a take's folder name gives ("DANCE_C_7": "C"); "" for any other name.
+std::string style_of(const std::string& name) {
+  if (name.rfind("DANCE_", 0) != 0 || name.size() < 8 || name[7] != '_') return "";
+  return name.substr(6, 1);
+}
+
+// Waltz is in three, the other styles of the data in four.
+int beats_per_bar(const std::string& style) { return style == "W" ? 3 : 4; }
+
+std::vector<metrics::StyleExample> style_clips(const Clip& clip, const std::string& take, const EvalOptions& options, const RealData& real) {
+  std::vector<metrics::StyleExample> out;
+  for (const JointPositions& w : metrics::style_windows(clip.view(), options.style_window_s, options.style_hop_s))
+    out.push_back({style_of(take), take, metrics::style_features(w, real.parts)});
+  return out;
+}
+
+// The style judge: the training takes' clips vote. Cross-validated first on real motion: every
+// take against all the others, and the validation takes against the training takes.
+struct StyleSetup {
+  std::unique_ptr<metrics::StyleJudge> judge;
+  StyleJudgeReport report;
+};
+
+StyleSetup style_judge(const EvalOptions& options, const RealData& real) {
+  std::vector<metrics::StyleExample> train, validation;
+  std::map<std::string, std::pair<double, int>> speed;  // per style: sum of window speeds, windows
+  for (std::size_t i = 0; i < real.clips.size(); ++i) {
+    const bool is_train = i < real.takes.train.size();
+    const std::string& name = is_train ? real.takes.train[i].name : real.takes.validation[i - real.takes.train.size()].name;
+    if (style_of(name).empty()) continue;
+    for (metrics::StyleExample& e : style_clips(real.clips[i], name, options, real)) {
+      speed[e.style].first += e.features(metrics::kBodySpeed);
+      speed[e.style].second += 1;
+      (is_train ? train : validation).push_back(std::move(e));
+    }
+  }
+  if (train.empty()) throw Error(options.data + ": no training take is long enough for the style judge's " +
+                                 std::to_string(options.style_window_s) + "-s clips");
+  StyleSetup setup;
+  StyleJudgeReport& r = setup.report;
+  r.window_s = options.style_window_s;
+  r.hop_s = options.style_hop_s;
+  r.k = options.style_k;
+  r.reference_clips = int(train.size());
+  r.reference_takes = int(real.takes.train.size());
+  double speed_sum = 0;
+  int windows = 0;
+  for (const auto& [style, sum] : speed) {
+    r.real_body_speed[style] = sum.first / sum.second;
+    speed_sum += sum.first;
+    windows += sum.second;
+  }
+  r.real_body_speed_all = windows ? speed_sum / windows : 0.0;
+  std::vector<metrics::StyleExample> all = train;
+  all.insert(all.end(), validation.begin(), validation.end());
+  r.leave_one_take_out = metrics::leave_one_take_out(all, options.style_k);
+  if (!validation.empty()) r.validation = metrics::judge_held_out(train, validation, options.style_k);
+  setup.judge = std::make_unique<metrics::StyleJudge>(std::move(train), options.style_k);
+  return setup;
+}
+
+StyleJudgement judge_style(const metrics::StyleJudge& judge, const Clip& clip, const EvalOptions& options, const RealData& real) {
+  StyleJudgement out;
+  std::vector<std::string> labels;
+  for (const metrics::StyleExample& e : style_clips(clip, "", options, real)) {
+    labels.push_back(judge.judge(e.features).style);
+    out.body_speed += e.features(metrics::kBodySpeed);
+  }
+  out.windows = int(labels.size());
+  if (labels.empty()) return out;
+  out.body_speed /= double(labels.size());
+  out.style = metrics::majority_style(labels);
+  out.agreement = double(std::count(labels.begin(), labels.end(), out.style)) / double(labels.size());
+  return out;
+}
+
+// Real motion of two takes joined as a medley joins their songs: the first take up to the join,
+// the second from `start_s` of its song on, moved on the floor so that its pelvis starts where
+// the first one's ended (a jump there would read as speed).
+Clip joined_real_motion(const RealData& real, const dance::DanceTake& first, const dance::DanceTake& second, double join_s, double start_s,
+                        double seconds, double fps) {
+  const Clip a = real_clip(first, real.units_per_metre, fps, std::size_t(std::lround(join_s * fps)));
+  const Clip b = real_clip(second, real.units_per_metre, fps, std::size_t(-1));
+  const std::size_t stride = 3 * b.joints, from = std::min(b.xyz.size() / stride, std::size_t(std::lround(start_s * fps)));
+  const std::size_t to = std::min(b.xyz.size() / stride, from + std::size_t(std::lround(seconds * fps)));
+  Clip out = a;
+  if (a.xyz.empty() || from >= to) return out;
+  const std::size_t pelvis = real.parts.pelvis;
+  const float dx = a.xyz[a.xyz.size() - stride + 3 * pelvis] - b.xyz[from * stride + 3 * pelvis];
+  const float dz = a.xyz[a.xyz.size() - stride + 3 * pelvis + 2] - b.xyz[from * stride + 3 * pelvis + 2];
+  for (std::size_t t = from; t < to; ++t)
+    for (std::size_t j = 0; j < b.joints; ++j) {
+      const float* p = &b.xyz[t * stride + 3 * j];
+      out.xyz.insert(out.xyz.end(), {p[0] + dx, p[1], p[2] + dz});
+    }
+  return out;
+}
+
+// The judge on sliding windows of a medley's dance, each labelled at its end.
+void judge_windows(const metrics::StyleJudge& judge, const Clip& clip, const EvalOptions& options, const RealData& real,
+                   std::vector<double>& end_s, std::vector<std::string>& labels) {
+  const JointPositions whole = clip.view();
+  for (const JointPositions& w : metrics::style_windows(whole, options.style_window_s, options.medley_hop_s)) {
+    end_s.push_back(double(std::size_t(w.xyz - whole.xyz) / (3 * whole.joints) + w.frames) / whole.fps);
+    labels.push_back(judge.judge(metrics::style_features(w, real.parts)).style);
+  }
+}
+
+// Each of the data's unheard songs followed by the next one of another style (of the same kind,
+// with motion or without, where there is one), joined at a bar line and danced: how many seconds
+// after the join the judge turns to the second style and stays, for the model's dance and, where
+// both songs have motion, for their real motion joined (the judge's own delay).
+std::vector<MedleyReport> medleys(const EvalOptions& options, dance::Performer& performer, const DescriptorConfig& config,
+                                  const RealData& real, const std::vector<Song>& songs, const metrics::StyleJudge& judge) {
+  std::vector<MedleyReport> out;
+  if (!(options.medley_seconds > 0)) return out;
+  std::vector<const Song*> data;
+  for (const Song& song : songs)
+    if (!song.given && !style_of(song.name).empty()) data.push_back(&song);
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const Song& first = *data[i];
+    const Song* second = nullptr;
+    for (const bool same_kind : {true, false})
+      for (std::size_t k = 1; k < data.size() && !second; ++k) {
+        const Song* next = data[(i + k) % data.size()];
+        if (style_of(next->name) != style_of(first.name) && (!same_kind || bool(next->take) == bool(first.take))) second = next;
+      }
+    if (!second) break;
+    MedleyReport m;
+    m.first = first.name;
+    m.second = second->name;
+    m.first_style = style_of(first.name);
+    m.second_style = style_of(second->name);
+    const Medley medley = join_songs(first, beats_per_bar(m.first_style), *second, beats_per_bar(m.second_style), options.medley_seconds, config);
+    m.join_s = medley.join_s;
+    m.seconds = double(medley.song.frames) / performer.fps();
+    std::fprintf(stderr, "eval: medley %s (join at %.1f s)\n", medley.song.name.c_str(), m.join_s);
+    judge_windows(judge, perform(performer, medley.song.frames, looped(medley.song)), options, real, m.window_end_s, m.labels);
+    std::vector<std::string> before;
+    for (std::size_t w = 0; w < m.labels.size(); ++w)
+      if (m.window_end_s[w] <= m.join_s) before.push_back(m.labels[w]);
+    m.before_join = metrics::majority_style(before);
+    m.switch_s = metrics::style_switch_seconds(m.window_end_s, m.labels, m.join_s, m.second_style);
+    if (first.take && second->take) {
+      const double start = bar_line_near(second->music.beats.beats_s, beats_per_bar(m.second_style), 0.0);
+      std::vector<double> end_s;
+      std::vector<std::string> labels;
+      judge_windows(judge, joined_real_motion(real, *first.take, *second->take, m.join_s, start, options.medley_seconds, performer.fps()),
+                    options, real, end_s, labels);
+      m.real = true;
+      m.real_switch_s = metrics::style_switch_seconds(end_s, labels, m.join_s, m.second_style);
+    }
+    out.push_back(std::move(m));
+  }
+  return out;
 }
 
 // Stability over a long run, the song looped.
@@ -342,7 +535,8 @@ TempoTests tempo_tests(const EvalOptions& options, dance::Performer& performer, 
 
 // Every measurement of one song, in the order the Performer dances them.
 SongReport evaluate_song(const EvalOptions& options, dance::Performer& performer, const DescriptorConfig& config, const RealData& real,
-                         const std::vector<Song>& songs, std::size_t i, const std::optional<StretchEngine>& engine, DanceWindows& windows) {
+                         const std::vector<Song>& songs, std::size_t i, const std::optional<StretchEngine>& engine, DanceWindows& windows,
+                         const metrics::StyleJudge& judge) {
   const double fps = performer.fps();
   const Song& song = songs[i];
   SongReport row;
@@ -356,6 +550,9 @@ SongReport evaluate_song(const EvalOptions& options, dance::Performer& performer
 
   const SongDances dances = dance_conditions(performer, songs, i, real, frames, options.window_s, windows);
   row.conditions = dances.conditions;
+  row.style = song.given ? "" : style_of(song.name);
+  row.styles["model"] = judge_style(judge, dances.model, options, real);
+  for (const auto& [condition, clip] : dances.baselines) row.styles[condition] = judge_style(judge, clip, options, real);
   row.clock_period_s = dances.model.clock_period_s;
   if (row.clock_period_s > 0) row.clock_matches_music = metrics::period_matches(row.clock_period_s, row.music_period_s);
   // Autocorrelations for the report's plots: where their peaks fall is the tempo.
@@ -448,6 +645,7 @@ void run_eval(const EvalOptions& options) {
   const Progress progress = console_progress("eval");
 
   const RealData real = load_real_data(options, *performer, config, progress);
+  const StyleSetup style = style_judge(options, real);
   Calibration calibration = calibrate_on_real_motion(options, real, performer->fps(), progress);
   const std::vector<Song> songs = unheard_songs(options, real, std::move(calibration.validation_audio), config, progress);
 
@@ -455,7 +653,10 @@ void run_eval(const EvalOptions& options) {
   report.calibration = calibration.figures;
   DanceWindows windows;
   for (std::size_t i = 0; i < songs.size(); ++i)
-    report.songs.push_back(evaluate_song(options, *performer, config, real, songs, i, engine, windows));
+    report.songs.push_back(evaluate_song(options, *performer, config, real, songs, i, engine, windows, *style.judge));
+  report.style_judge = style.report;
+  report.medley_seconds = options.medley_seconds;
+  report.medleys = medleys(options, *performer, config, real, songs, *style.judge);
   Distributions d = distributions(real, windows, options.window_s);
   report.distributions = std::move(d.rows);
   report.real_diversity = d.real_diversity;
@@ -514,6 +715,20 @@ void register_eval(CLI::App& app) {
       }()))
       ->capture_default_str();
   command->add_option("--window", options->window_s, "window of the kinetic features for FID_k, seconds")->capture_default_str();
+  command->add_option("--style-window", options->style_window_s, "clip length of the style judge, seconds")
+      ->check(CLI::Range(1.0, 60.0))
+      ->capture_default_str();
+  command->add_option("--style-hop", options->style_hop_s, "hop between the style judge's clips of real motion and of each dance, seconds")
+      ->check(CLI::Range(0.1, 60.0))
+      ->capture_default_str();
+  command->add_option("--style-k", options->style_k, "nearest real clips that vote in the style judge")->check(CLI::Range(1, 1000))->capture_default_str();
+  command->add_option("--medley-seconds", options->medley_seconds,
+                      "seconds of each song in the medley test, two unheard songs of different styles joined at a bar line (0: none)")
+      ->check(CLI::Range(0.0, 300.0))
+      ->capture_default_str();
+  command->add_option("--medley-hop", options->medley_hop_s, "hop of the style judge's sliding windows over a medley's dance, seconds")
+      ->check(CLI::Range(0.04, 10.0))
+      ->capture_default_str();
   add_generation_options(*command, options->generation);
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes and descriptors")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit and describe every take again, and store nothing");

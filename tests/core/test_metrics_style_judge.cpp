@@ -193,7 +193,9 @@ TEST_CASE("style switch time: seconds after the join from which the second style
   // C from 14 s to 18 s, then W again to the end: never.
   CHECK_FALSE(style_switch_seconds(ends, labels({{13, "W"}, {5, "C"}, {2, "W"}}), 10, "C").has_value());
   CHECK_FALSE(style_switch_seconds(ends, labels({{20, "W"}}), 10, "C").has_value());
-  // Judged C before the join too: it holds from the first window after the join.
-  CHECK(style_switch_seconds(ends, labels({{20, "C"}}), 10, "C") == std::optional<double>(1.0));
+  // Judged C before the join already: no switch, whatever follows.
+  CHECK_FALSE(style_switch_seconds(ends, labels({{20, "C"}}), 10, "C").has_value());
+  // Judged C in a few windows before the join, but W in most: it holds from the first after it.
+  CHECK(style_switch_seconds(ends, labels({{3, "C"}, {7, "W"}, {10, "C"}}), 10, "C") == std::optional<double>(1.0));
   CHECK_THROWS_WITH(style_switch_seconds(ends, labels({{3, "C"}}), 10, "C"), "style switch: 20 window times for 3 labels");
 }

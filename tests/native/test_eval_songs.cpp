@@ -81,3 +81,28 @@ TEST_CASE("a delay outside 0 to 10 seconds is refused by name") {
   CHECK_THROWS_WITH_AS(heard_later(song, 11, model_config()), "beat: a delay of 11 s; it must be from 0 to 10 s", Error);
   CHECK_THROWS_WITH_AS(heard_later(song, NAN, model_config()), "beat: a delay of nan s; it must be from 0 to 10 s", Error);
 }
+
+TEST_CASE("the bar line nearest a time: every beats-per-bar-th tracked beat from the first") {
+  const std::vector<double> beats{0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0};
+  CHECK(bar_line_near(beats, 4, 3.4) == doctest::Approx(2.5));  // bars at 0.5 and 2.5 s
+  CHECK(bar_line_near(beats, 3, 3.4) == doctest::Approx(3.5));  // bars at 0.5, 2.0 and 3.5 s
+  CHECK(bar_line_near(beats, 4, 0.0) == doctest::Approx(0.5));
+  CHECK_THROWS_WITH(bar_line_near({}, 4, 1.0), "bar line: the song has no tracked beats");
+  CHECK_THROWS_WITH(bar_line_near(beats, 0, 1.0), "bar line: 0 beats per bar");
+}
+
+TEST_CASE("a medley joins the first song at its bar line to the second from its first beat") {
+  const Song a = make_song("A", beat_song(12), kRate, model_config());
+  const Song b = make_song("B", beat_song(12), kRate, model_config());
+  REQUIRE(a.music.beats.beats_s.size() > 8);
+  const Medley m = join_songs(a, 4, b, 3, 5.0, model_config());
+  CHECK(m.join_s == doctest::Approx(bar_line_near(a.music.beats.beats_s, 4, 5.0)).epsilon(1e-4));
+  CHECK(std::abs(m.join_s - 5.0) < 1.0);  // a 2-s bar
+  const double start = bar_line_near(b.music.beats.beats_s, 3, 0.0);
+  CHECK(m.song.audio.size() == std::size_t(std::round(m.join_s * kRate)) + std::size_t(std::round(5.0 * kRate)));
+  CHECK(m.song.name == "A → B");
+  // The second song's samples follow the join.
+  const std::size_t join = std::size_t(std::round(m.join_s * kRate)), from = std::size_t(std::round(start * kRate));
+  CHECK(m.song.audio[join + 100] == b.audio[from + 100]);
+  CHECK(m.song.audio[join - 1] == a.audio[join - 1]);
+}

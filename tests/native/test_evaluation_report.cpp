@@ -420,3 +420,74 @@ TEST_CASE("the beat clock's table gives its verdicts, and is left out for a mode
   CHECK(md.find("| A | 0.90 | 0.556 | 1.111 | yes | no | 2.200 |", table) != std::string::npos);
   CHECK(md.find("| B |", table) > md.find("###", table + 1));  // B's dance had no clock
 }
+
+TEST_CASE("the style tables: the judge's cross-validation, the style recognised per condition, speeds and medleys") {
+  EvaluationReport report = report_with_control(0);
+  report.songs[0].name = "DANCE_C_1";
+  report.songs[0].style = "C";
+  report.songs[0].styles["model"] = {"W", 0.75, 8, 0.3};
+  report.songs[0].styles["model, another song's descriptors"] = {"W", 1.0, 8, 0.3};
+  report.songs[1].name = "DANCE_W_28";
+  report.songs[1].style = "W";
+  report.songs[1].styles["model"] = {"W", 0.5, 8, 0.5};
+  report.songs[1].styles["model, another song's descriptors"] = {"C", 0.6, 8, 0.4};
+  report.songs[1].styles["real motion"] = {"W", 0.9, 8, 0.8};
+  StyleJudgeReport& j = report.style_judge;
+  j.window_s = 8;
+  j.hop_s = 2;
+  j.k = 10;
+  j.reference_clips = 300;
+  j.reference_takes = 34;
+  j.real_body_speed = {{"C", 0.6}, {"W", 1.0}};
+  j.real_body_speed_all = 0.8;
+  metrics::StyleCrossValidation& cv = j.leave_one_take_out;
+  cv.styles = {"C", "W"};
+  cv.per_style = {{"C", 10, 7, 2, 1, {7, 3}}, {"W", 20, 18, 3, 3, {2, 18}}};
+  cv.clips = 30;
+  cv.clips_correct = 25;
+  cv.takes = 5;
+  cv.takes_correct = 4;
+  j.validation.styles = {"C", "W"};
+  j.validation.per_style = {{"C", 4, 4, 1, 1, {4, 0}}, {"W", 0, 0, 0, 0, {0, 0}}};
+  j.validation.clips = j.validation.clips_correct = 4;
+  j.validation.takes = j.validation.takes_correct = 1;
+  report.medley_seconds = 35;
+  MedleyReport m;
+  m.first = "DANCE_W_28";
+  m.second = "DANCE_C_1";
+  m.first_style = "W";
+  m.second_style = "C";
+  m.join_s = 35.2;
+  m.before_join = "W";
+  m.switch_s = 6.0;
+  MedleyReport never = m;
+  never.switch_s.reset();
+  never.real = true;
+  never.real_switch_s = 4.0;
+  report.medleys = {m, never, m};
+
+  const std::string md = evaluation_summary_markdown(report);
+  CHECK(md.find("leave one take out over all 5 takes: clips 25 / 30, takes 4 / 5 (by their clips' majority); the validation takes against "
+                "the training takes: clips 4 / 4, takes 1 / 1") != std::string::npos);
+  CHECK(md.find("| C | 7 / 10 | 1 / 2 | 7 | 3 | 4 / 4 | 1 / 1 |") != std::string::npos);
+  CHECK(md.find("| W | 18 / 20 | 3 / 3 | 2 | 18 | — | — |") != std::string::npos);
+  // Speeds against the song's style: C at 0.3 / 0.6, W at 0.5 / 1.0.
+  CHECK(md.find("| model | 2 | 1 / 2 | 0.400 | 0.50 |") != std::string::npos);
+  CHECK(md.find("| model, another song's descriptors | 2 | 0 / 2 | 0.350 | 0.45 |") != std::string::npos);
+  CHECK(md.find("| real motion | 1 | 1 / 1 | 0.800 | 0.80 |") != std::string::npos);
+  CHECK(md.find("| DANCE_C_1 | C | — | — | W (0.75) | W (1.00) | — | 0.300 | 0.600 |") != std::string::npos);
+  CHECK(md.find("| C | 1 | 0.300 | 0.600 | 0.50 |") != std::string::npos);
+  CHECK(md.find("| all (every real window) | 2 | 0.400 | 0.800 | 0.50 |") != std::string::npos);
+  // Medians: 6, never, 6 -> 6; the real motion's only medley: 4.
+  CHECK(md.find("Median: model 6.0 s, real motion joined 4.0 s") != std::string::npos);
+  CHECK(md.find("| DANCE_W_28 → DANCE_C_1 | W → C | 35.2 | W | never | 4.0 |") != std::string::npos);
+
+  const test::TemporaryFolder folder("groovenet-eval-style");
+  write_evaluation_report(folder.path.string(), report);
+  const nlohmann::json json = report_json(folder);
+  CHECK(json["style"]["leave_one_take_out"]["per_style"][0]["judged_as"] == std::vector<int>{7, 3});
+  CHECK(json["style"]["median_switch_s"].get<double>() == doctest::Approx(6.0));
+  CHECK(json["style"]["medleys"][1]["switch_s"].is_null());
+  CHECK(json["songs"][0]["styles"]["model"]["style"] == "W");
+  CHECK(json["songs"][1]["style"] == "W");
+}
