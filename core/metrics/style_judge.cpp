@@ -1,6 +1,5 @@
 #include "metrics/style_judge.hpp"
 
-#include "metrics/dance_evaluation.hpp"
 #include "util/error.hpp"
 
 #include <algorithm>
@@ -99,7 +98,7 @@ const char* style_feature_name(int feature) {
   static const char* const names[kStyleFeatureCount] = {"body speed (m/s)",       "hand speed (m/s)",     "foot speed (m/s)",
                                                          "head speed (m/s)",       "pelvis rise and fall (m/s)", "floor travel (m/s)",
                                                          "pose extent (m)",        "hand height over the pelvis (m)",
-                                                         "dominant period (s)",    "acceleration (m/s²)"};
+                                                         "acceleration (m/s²)"};
   if (feature < 0 || feature >= kStyleFeatureCount) throw Error("style features: no feature " + std::to_string(feature));
   return names[feature];
 }
@@ -139,7 +138,6 @@ Eigen::VectorXd style_features(const JointPositions& clip, const BodyParts& part
   f(kFloorSpeed) = floor / n;
   f(kExtent) = extent / n;
   f(kHandHeight) = hands / n;
-  f(kPeriod) = clip.frames >= 2 ? motion_periodicity(clip).period_s : 0.0;
   f(kAcceleration) = acceleration / (n - 2);
   return f;
 }

@@ -1,9 +1,11 @@
 #pragma once
 // A judge of dance style built only on real motion: a few kinetic features of a clip of joint
 // positions (how fast the body and each of its parts move, how far the root travels, how wide
-// the pose is, how high the hands are, the motion's dominant period), standardised by the real
+// the pose is, how high the hands are, how sharply it accelerates), standardised by the real
 // clips' statistics, and a vote of the k nearest real clips. It reads nothing but positions, so
-// it judges real motion, the model's dances and the baselines the same way.
+// it judges real motion, the model's dances and the baselines the same way. The motion's
+// dominant period is left out: its peak jumps between a beat and a bar from clip to clip, and
+// with it the judge recognised fewer of the validation takes' clips, not more.
 #include "metrics/joint_positions.hpp"
 
 #include <Eigen/Core>
@@ -22,7 +24,7 @@ struct BodyParts {
   std::vector<std::size_t> head, hands, feet;
 };
 
-// The features, in this order (speeds in m/s, lengths in m, the period in s).
+// The features, in this order (speeds in m/s, lengths in m).
 enum StyleFeature : int {
   kBodySpeed,     // mean joint speed over all joints
   kHandSpeed,
@@ -32,7 +34,6 @@ enum StyleFeature : int {
   kFloorSpeed,    // the pelvis's speed on the floor plane (travel)
   kExtent,        // RMS distance of the joints from their centroid (the pose's spread)
   kHandHeight,    // hands' height above the pelvis
-  kPeriod,        // dominant period of the kinematic envelope (metrics::motion_periodicity; 0: none)
   kAcceleration,  // mean joint acceleration, m/s^2
   kStyleFeatureCount
 };

@@ -67,7 +67,7 @@ std::vector<StyleExample> clips_of(const std::string& style, const std::string& 
 
 TEST_CASE("style features of a body bobbing up and down have their known values") {
   // Every joint moves y = y0 + 0.1 sin(pi t): speed 0.1 pi |cos|, mean 0.2 m/s; acceleration
-  // mean 0.1 pi^2 (2/pi); the envelope |v| repeats every 1 s, half the motion's period.
+  // mean 0.1 pi^2 (2/pi).
   const double fps = 50;
   const std::vector<float> xyz = frames_of(500, fps, [](double t) {
     Pose p = standing(0.5);
@@ -81,9 +81,9 @@ TEST_CASE("style features of a body bobbing up and down have their known values"
   // The joints' RMS distance from their centroid: sqrt(2.79333 / 6) in this pose.
   CHECK(f(kExtent) == doctest::Approx(0.68232).epsilon(1e-4));
   CHECK(f(kHandHeight) == doctest::Approx(0.3).epsilon(1e-5));
-  CHECK(f(kPeriod) == doctest::Approx(1.0).epsilon(0.02));
   CHECK(f(kAcceleration) == doctest::Approx(0.2 * kPi).epsilon(0.01));
-  CHECK(std::string(style_feature_name(kPeriod)) == "dominant period (s)");
+  CHECK(std::string(style_feature_name(kAcceleration)) == "acceleration (m/s²)");
+  CHECK_THROWS_WITH(style_feature_name(kStyleFeatureCount), "style features: no feature 9");
 }
 
 TEST_CASE("style features refuse a clip too short or a part that is not the clip's") {
@@ -120,10 +120,9 @@ TEST_CASE("the style judge tells slow wide sway from fast small steps") {
   CHECK(judge.judge(a).style == "S");
   CHECK(judge.judge(b).style == "F");
   CHECK(judge.judge(a).confidence == doctest::Approx(1.0));
-  // The sway is slower, wider and of a longer period.
+  // The sway's feet move slower, its pose is wider.
   CHECK(a(kFootSpeed) < b(kFootSpeed));
   CHECK(a(kExtent) > b(kExtent));
-  CHECK(a(kPeriod) > b(kPeriod));
 }
 
 TEST_CASE("the style judge's vote weighs every style alike, however many takes it has") {
