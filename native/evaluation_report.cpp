@@ -248,8 +248,8 @@ void style_tables(const EvaluationReport& report, std::vector<Table>& out) {
   if (report.medley_seconds > 0) {
     Table medley{"Medleys: two unheard songs of different styles joined at a bar line, about " + fixed(report.medley_seconds, 0) +
                      " s of each, danced; the judge on " + fixed(j.window_s, 0) +
-                     "-s windows labelled at their end; switch: seconds after the join from which every window is judged the second "
-                     "song's style. Median: model " + seconds_or_never(median_switch(report.medleys, false)) + " s, real motion joined " +
+                     "-s windows labelled at their end; switch: seconds after the join from which the second song's style holds "
+                     "most windows at every later point (never where it was judged before the join already). Median: model " + seconds_or_never(median_switch(report.medleys, false)) + " s, real motion joined " +
                      seconds_or_never(median_switch(report.medleys, true)) + " s",
                  {"medley", "styles", "join (s)", "judged before the join", "model: switch (s)", "real motion joined: switch (s)"},
                  {}};

@@ -249,13 +249,16 @@ std::optional<double> style_switch_seconds(const std::vector<double>& window_end
   for (std::size_t i = 0; i < labels.size(); ++i)
     if (!(window_end_s[i] > join_s)) before.push_back(labels[i]);
   if (!before.empty() && majority_style(before) == target) return std::nullopt;
-  std::optional<double> since;
   for (std::size_t i = 0; i < labels.size(); ++i) {
-    if (!(window_end_s[i] > join_s)) continue;
-    if (labels[i] != target) since.reset();
-    else if (!since) since = window_end_s[i] - join_s;
+    if (!(window_end_s[i] > join_s) || labels[i] != target) continue;
+    bool holds = true;
+    for (std::size_t j = i, count = 0; j < labels.size() && holds; ++j) {
+      count += labels[j] == target ? 1 : 0;
+      holds = 2 * count > j - i + 1;
+    }
+    if (holds) return window_end_s[i] - join_s;
   }
-  return since;
+  return std::nullopt;
 }
 
 }  // namespace groovenet::metrics

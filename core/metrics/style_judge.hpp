@@ -110,11 +110,12 @@ StyleCrossValidation judge_held_out(const std::vector<StyleExample>& references,
 std::string majority_style(const std::vector<std::string>& labels);
 
 // Seconds after `join_s` at which the judged style becomes `target` and stays on it: the first
-// window, ending after the join, from which every later window is judged `target`, its end time
-// minus join_s. A run of `target` that gives way again does not count. None ("never") when the
-// last window is not judged `target`, and when most windows ending by the join were judged
-// `target` already: a dance that was judged the second style all along did not switch to it.
-// window_end_s rises; one label per window.
+// window ending after the join that is judged `target` and from which `target` holds more than
+// half of the windows at every later point, its end time minus join_s. A run of `target` that
+// gives way again does not count, while a lone window judged otherwise later on (the judge's own
+// noise on real motion) does not undo the switch. None ("never") when no window qualifies, and
+// when most windows ending by the join were judged `target` already: a dance judged the second
+// style all along did not switch to it. window_end_s rises; one label per window.
 std::optional<double> style_switch_seconds(const std::vector<double>& window_end_s, const std::vector<std::string>& labels,
                                            double join_s, const std::string& target);
 

@@ -189,8 +189,11 @@ TEST_CASE("style switch time: seconds after the join from which the second style
   CHECK(style_switch_seconds(ends, labels({{13, "W"}, {7, "C"}}), 10, "C") == std::optional<double>(4.0));
   // A flicker of C at 12 s that gives way again does not count: C holds from 15 s.
   CHECK(style_switch_seconds(ends, labels({{11, "W"}, {1, "C"}, {2, "W"}, {6, "C"}}), 10, "C") == std::optional<double>(5.0));
-  // C from 14 s to 18 s, then W again to the end: never.
-  CHECK_FALSE(style_switch_seconds(ends, labels({{13, "W"}, {5, "C"}, {2, "W"}}), 10, "C").has_value());
+  // C from 14 s to 16 s, then W again to the end: never.
+  CHECK_FALSE(style_switch_seconds(ends, labels({{13, "W"}, {3, "C"}, {4, "W"}}), 10, "C").has_value());
+  // C from 11 s on with lone windows judged W among them: the switch stands at 1 s.
+  CHECK(style_switch_seconds(ends, labels({{10, "W"}, {2, "C"}, {1, "W"}, {2, "C"}, {1, "W"}, {4, "C"}}), 10, "C") ==
+        std::optional<double>(1.0));
   CHECK_FALSE(style_switch_seconds(ends, labels({{20, "W"}}), 10, "C").has_value());
   // Judged C before the join already: no switch, whatever follows.
   CHECK_FALSE(style_switch_seconds(ends, labels({{20, "C"}}), 10, "C").has_value());
