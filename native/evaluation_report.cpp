@@ -131,6 +131,7 @@ std::string count_of(int part, int whole) { return std::to_string(part) + " / " 
 
 // "never" for a switch that did not happen, else seconds to a tenth.
 std::string seconds_or_never(std::optional<double> s) { return s ? fixed(*s, 1) : "never"; }
+std::string with_seconds(std::optional<double> s) { return s ? fixed(*s, 1) + " s" : "never"; }
 
 // The median switch time, a "never" counting as later than any time.
 std::optional<double> median_switch(const std::vector<MedleyReport>& medleys, bool real) {
@@ -249,8 +250,8 @@ void style_tables(const EvaluationReport& report, std::vector<Table>& out) {
     Table medley{"Medleys: two unheard songs of different styles joined at a bar line, about " + fixed(report.medley_seconds, 0) +
                      " s of each, danced; the judge on " + fixed(j.window_s, 0) +
                      "-s windows labelled at their end; switch: seconds after the join from which the second song's style holds "
-                     "most windows at every later point (never where it was judged before the join already). Median: model " + seconds_or_never(median_switch(report.medleys, false)) + " s, real motion joined " +
-                     seconds_or_never(median_switch(report.medleys, true)) + " s",
+                     "most windows at every later point (never where it was judged before the join already). Median: model " +
+                     with_seconds(median_switch(report.medleys, false)) + ", real motion joined " + with_seconds(median_switch(report.medleys, true)),
                  {"medley", "styles", "join (s)", "judged before the join", "model: switch (s)", "real motion joined: switch (s)"},
                  {}};
     for (const MedleyReport& m : report.medleys)
