@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // Assembles the static site: web/ as it is, the WASM modules and their JS facade under wasm/,
-// Three.js from node_modules under vendor/three/, and the default model under models/. The
-// result is a folder of static files that any static host can serve.
+// Three.js from node_modules under vendor/three/, the default model under models/, and the sample
+// song with its credits under sample/. The result is a folder of static files that any static
+// host can serve.
 // With esbuild (Debian's `esbuild`, which scripts/setup installs) the page's modules, Three.js and
 // the WASM loader are bundled, tree-shaken and minified into main.js, and the worklet with its
 // loader into audio/descriptor-worklet.js; the sources they came from are left out. --no-bundle
@@ -43,6 +44,18 @@ if (!existsSync(defaultPath)) {
   console.error(`build-site: ${defaultPath} is missing: the site ships it as the page's default model`);
   process.exit(1);
 }
+// The page's "Try a sample" song: free music from Debian's extremetuxracer-data, copied from the
+// installed package (never committed). Without it the build fails rather than ship a page whose
+// button fetches nothing: scripts/setup installs the package.
+const sampleSong = '/usr/share/games/etr/music/race1-jt.ogg';
+const sampleCopyright = '/usr/share/doc/extremetuxracer-data/copyright';
+const gpl2 = '/usr/share/common-licenses/GPL-2';
+for (const file of [sampleSong, sampleCopyright, gpl2]) {
+  if (!existsSync(file)) {
+    console.error(`build-site: ${file} is missing: the site ships the sample song race1-jt.ogg and its licence from Debian's extremetuxracer-data (scripts/setup installs it)`);
+    process.exit(1);
+  }
+}
 
 // Build beside the destination, then swap, so a half-built site is never served.
 const staging = `${out}.tmp`;
@@ -63,6 +76,18 @@ mkdirSync(path.join(staging, 'models'));
 cpSync(defaultPath, path.join(staging, 'models', defaultModel));
 const models = [{ file: defaultModel, name: defaultModel.replace(/\.gnm$/, ''), bytes: statSync(defaultPath).size }];
 writeFileSync(path.join(staging, 'models', 'index.json'), `${JSON.stringify(models, null, 1)}\n`);
+// sample/: the song index.html's sample button names, its credit, and the package's licence terms.
+mkdirSync(path.join(staging, 'sample'));
+cpSync(sampleSong, path.join(staging, 'sample', path.basename(sampleSong)));
+writeFileSync(path.join(staging, 'sample', 'CREDITS.txt'), `race1-jt.ogg ("Race 1"), the page's sample song
+Composed by Joseph Toscano <scarjt@pcom.net> for Extreme Tux Racer.
+Licence: GNU General Public License, version 2 or later (GPL-2+); its text is in GPL-2.txt beside this file.
+Copied unchanged from Debian's extremetuxracer-data package (${sampleSong}).
+
+The package's copyright file (${sampleCopyright}) follows.
+
+${readFileSync(sampleCopyright, 'utf8')}`);
+cpSync(gpl2, path.join(staging, 'sample', 'GPL-2.txt'));
 
 function findEsbuild() {
   for (const candidate of [process.env.ESBUILD, '/usr/bin/esbuild', path.join(root, 'node_modules', '.bin', 'esbuild')]) {
@@ -81,7 +106,7 @@ if (esbuild) {
   bundle('audio/descriptor-worklet.js', 'audio/descriptor-worklet.js');
   for (const file of ['main.js', 'audio/descriptor-worklet.js']) renameSync(path.join(staging, `${file}.bundle`), path.join(staging, file));
   // What the bundles hold need not be served.
-  for (const part of ['scene', 'dance', 'hud', 'audio/engine.js', 'wasm-loader.js', 'wasm/groovenet.mjs', 'wasm/groovenet-worklet.mjs',
+  for (const part of ['scene', 'dance', 'hud', 'record', 'audio/engine.js', 'audio/song-element.js', 'audio/silence-watch.js', 'wasm-loader.js', 'wasm/groovenet.mjs', 'wasm/groovenet-worklet.mjs',
     'wasm/groovenet.js', 'vendor/three/three.module.js', 'vendor/three/three.core.js']) rmSync(path.join(staging, part), { recursive: true, force: true });
 }
 
@@ -100,7 +125,7 @@ writeFileSync(sw, readFileSync(sw, 'utf8').replace("const VERSION = 'dev';", `co
 // Made last, from the final files; not in files.json, since the browser decodes them into the
 // file it asked for. A copy that would not be smaller is not written. The models are float
 // weights: brotli's higher qualities gain nothing on them and take seconds.
-for (const file of [...files, 'sw.js', 'files.json'].filter((f) => /\.(wasm|m?js|css|html|json|svg|md|gnm)$/.test(f))) {
+for (const file of [...files, 'sw.js', 'files.json'].filter((f) => /\.(wasm|m?js|css|html|json|svg|md|gnm|txt)$/.test(f))) {
   const bytes = readFileSync(path.join(staging, file));
   const quality = file.endsWith('.gnm') ? 5 : 11;
   const copies = {

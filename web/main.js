@@ -7,6 +7,9 @@ import { restSkeleton } from './scene/rest-skeleton.js';
 import { DescriptorPlot } from './hud/descriptor-plot.js';
 import { loadGrooveNet } from './wasm-loader.js';
 import { AudioEngine } from './audio/engine.js';
+import { SongElement } from './audio/song-element.js';
+import { SilenceWatch } from './audio/silence-watch.js';
+import { VideoRecorder } from './record/video-recorder.js';
 
 const $ = (id) => document.getElementById(id);
 const statusLine = $('status');
@@ -27,6 +30,7 @@ let plottedIndices = [0, 0, 0];
 let latestRms = 0;
 let framesReceived = 0;
 let dance = null;      // the DanceLoop of the chosen model, once loaded
+let silence = null;    // the SilenceWatch of the song that plays
 const plotValues = new Float32Array(PLOTTED.length);
 const engine = new AudioEngine({
   onFrame: (message) => {
@@ -37,23 +41,72 @@ const engine = new AudioEngine({
     if (message.type !== 'frame') return;
     latestRms = message.values[0];
     framesReceived += 1;
+    if (engine.sourceKind === 'file' && silence?.push(latestRms)) refuseSilent(nowPlaying);
     plottedIndices.forEach((index, k) => { plotValues[k] = message.values[index]; });
     plot.push(plotValues);
     if (dance && engine.sourceKind) {
       const now = performance.now() / 1000;
-      dance.onDescriptorFrame(message.values, now, engine.lateness(message.frame, dance.fps));
+      dance.onDescriptorFrame(message.values, now, engine.lateness(message));
     }
   },
   onError: (error) => showStatus(error.message, { error: true }),
-  onStopped: () => updateControls(),
-  onEnded: () => { if (nowPlaying) showStatus(`Finished ${nowPlaying}: drop another song.`); nowPlaying = null; },
+  onStopped: () => { finishRecording(); updateControls(); },
+  onEnded: ({ name, at, error }) => {
+    if (name !== nowPlaying) return;
+    nowPlaying = null;
+    if (silence?.silentSoFar) showStatus(`${name} is silent: there is nothing to dance to`, { error: true });
+    else if (error) showStatus(`${name} stopped at ${clock(at)}: the browser could not read further (${error.message}); drop another song`, { error: true });
+    else showStatus(`Finished ${name}: drop another song.`);
+  },
 });
+
+// Nothing to dance to in the first seconds of a song: stop it, say so, and wait for the next.
+function refuseSilent(name) {
+  dropGeneration += 1;
+  nowPlaying = null;
+  engine.stop();
+  showStatus(`${name} is silent: there is nothing to dance to`, { error: true });
+}
 
 function updateControls() {
   const state = engine.state;
   $('play-pause').disabled = state === 'stopped';
   $('play-pause').textContent = state === 'paused' ? 'Play' : 'Pause';
   $('stop').disabled = state === 'stopped';
+  $('record').disabled = engine.sourceKind !== 'file' && !recorder.recording;
+  $('record').textContent = recorder.recording ? 'Stop recording' : 'Record a video';
+  $('record').setAttribute('aria-pressed', String(recorder.recording));
+}
+
+// The video of the dance (stage and song), made while a song plays; tests take the file instead.
+const recorder = new VideoRecorder($('stage'), engine);
+$('record').hidden = !VideoRecorder.supported;
+let deliverRecording = ({ blob }) => download(blob, 'groovenet-dance.webm');
+async function finishRecording() {
+  if (!recorder.recording) return;
+  try {
+    const recording = await recorder.stop();
+    updateControls();
+    if (recording) deliverRecording(recording);
+  } catch (error) {
+    showStatus(`The recording failed: ${error.message}`, { error: true });
+  }
+}
+$('record').addEventListener('click', async () => {
+  if (recorder.recording) { await finishRecording(); return; }
+  try {
+    await recorder.start();
+    if (engine.state === 'paused') recorder.pause();
+  } catch (error) {
+    showStatus(`Cannot record: ${error.message}`, { error: true });
+  }
+  updateControls();
+});
+
+function download(blob, name) {
+  const link = Object.assign(document.createElement('a'), { href: URL.createObjectURL(blob), download: name });
+  link.click();
+  setTimeout(() => URL.revokeObjectURL(link.href), 1000);
 }
 
 stage.onFrame(() => {
@@ -123,78 +176,55 @@ function choosePattern(label) {
   for (const button of $('patterns').querySelectorAll('button')) button.setAttribute('aria-pressed', String(Number(button.dataset.label) === label));
 }
 
-// WebAudio decodes a whole file into float samples, so long files cost a lot of memory: they are
-// refused by size before reading, by a WAV header's duration before decoding, else after it.
-const MAX_SECONDS = 15 * 60;
-const MAX_BYTES = 150 * 1024 * 1024;
+// A song streams (SongElement), so its length costs no memory: any length plays. One shorter than
+// this would end before the analysis has a frame to dance to.
+const MIN_SECONDS = 0.5;
 const MODEL_MAGIC = 'GRVNFCRB';
 
-// Duration in seconds from a PCM WAV header (the first kilobytes of the file), or null.
-function wavSeconds(head) {
-  const view = new DataView(head);
-  const tag = (at) => String.fromCharCode(...new Uint8Array(head, at, 4));
-  if (head.byteLength < 12 || tag(0) !== 'RIFF' || tag(8) !== 'WAVE') return null;
-  let byteRate = 0;
-  for (let at = 12; at + 8 <= head.byteLength;) {
-    const size = view.getUint32(at + 4, true);
-    if (tag(at) === 'fmt ' && at + 20 <= head.byteLength) byteRate = view.getUint32(at + 16, true);
-    if (tag(at) === 'data') return byteRate > 0 ? size / byteRate : null;
-    at += 8 + size + (size & 1);
-  }
-  return null;
-}
-
-// Whether every sample is below -80 dB (a strided look is enough for hours of audio).
-function isSilent(buffer) {
-  const stride = buffer.length > 4e6 ? 7 : 1;
-  for (let c = 0; c < buffer.numberOfChannels; ++c) {
-    const samples = buffer.getChannelData(c);
-    for (let i = 0; i < samples.length; i += stride) if (Math.abs(samples[i]) > 1e-4) return false;
-  }
-  return true;
-}
-
 const megabytes = (bytes) => `${(bytes / 1e6).toFixed(bytes < 1e7 ? 1 : 0)} MB`;
-const minutes = (seconds) => `${Math.round(seconds / 60)} min`;
+const clock = (seconds) => `${Math.floor(seconds / 60)}:${String(Math.floor(seconds % 60)).padStart(2, '0')}`;
 
 // Timestamps (performance.now(), ms) of the latest drop, for the end-to-end tests' budgets.
-const timeline = { name: null, dropped: null, decoded: null, playing: null, firstStep: null, firstDrawn: null };
+const timeline = { name: null, dropped: null, opened: null, playing: null, firstStep: null, firstDrawn: null };
 
-// Only the newest drop plays: a slow decode of an earlier file must not start after it.
+// Only the newest drop plays: a slow opening of an earlier file must not start after it.
 let dropGeneration = 0;
 let nowPlaying = null;
 async function playFile(file) {
   if (!file) return;
   const generation = ++dropGeneration;
-  Object.assign(timeline, { name: file.name, dropped: performance.now(), decoded: null, playing: null, firstStep: null, firstDrawn: null });
+  Object.assign(timeline, { name: file.name, dropped: performance.now(), opened: null, playing: null, firstStep: null, firstDrawn: null });
+  let song = null;
   try {
-    const head = await file.slice(0, 4096).arrayBuffer();
+    const head = await file.slice(0, 8).arrayBuffer();
     if (generation !== dropGeneration) return;
-    if (new TextDecoder().decode(head.slice(0, 8)) === MODEL_MAGIC) {
+    if (new TextDecoder().decode(head) === MODEL_MAGIC) {
       await useDroppedModel(file);
       return;
     }
     if (file.size === 0) throw new Error(`${file.name} is empty`);
-    if (file.size > MAX_BYTES) throw new Error(`${file.name} is too large (${megabytes(file.size)}): the page takes songs up to ${megabytes(MAX_BYTES)} and ${minutes(MAX_SECONDS)}`);
-    const headerSeconds = wavSeconds(head);
-    if (headerSeconds !== null && headerSeconds > MAX_SECONDS) throw new Error(`${file.name} is too long (${minutes(headerSeconds)}): the page takes songs up to ${minutes(MAX_SECONDS)}`);
-    showStatus(`Decoding ${file.name} (${megabytes(file.size)})…`, { error: false });
-    const buffer = await engine.decode(file);
+    showStatus(`Opening ${file.name} (${megabytes(file.size)})…`, { error: false });
+    song = await SongElement.open(file, file.name);
     if (generation !== dropGeneration) return;
-    timeline.decoded = performance.now();
-    if (buffer.duration > MAX_SECONDS) throw new Error(`${file.name} is too long (${minutes(buffer.duration)}): the page takes songs up to ${minutes(MAX_SECONDS)}`);
-    if (buffer.duration < 0.5) throw new Error(`${file.name}: too short to dance to (${buffer.duration.toFixed(2)} s)`);
-    if (isSilent(buffer)) throw new Error(`${file.name} is silent: there is nothing to dance to`);
+    timeline.opened = performance.now();
+    if (song.duration < MIN_SECONDS) throw new Error(`${file.name}: too short to dance to (${song.duration.toFixed(2)} s; the page needs ${MIN_SECONDS} s or more)`);
     plot.clear();
     dance?.reset();
-    await engine.play(buffer);
+    silence = new SilenceWatch(engine.analysis.fps);
+    nowPlaying = file.name;
+    const playing = song;
+    song = null;  // the engine owns it now, and closes it when it stops
+    await engine.play(playing);
     if (generation !== dropGeneration) return;
     timeline.playing = performance.now();
-    nowPlaying = file.name;
-    showStatus(`Playing ${file.name} (${Math.round(buffer.duration)} s)`);
+    showStatus(`Playing ${file.name}${Number.isFinite(playing.duration) ? ` (${Math.round(playing.duration)} s)` : ''}`);
   } catch (error) {
-    if (generation === dropGeneration) showStatus(error.message, { error: true });
+    if (generation === dropGeneration) {
+      nowPlaying = null;
+      showStatus(error.message, { error: true });
+    }
   } finally {
+    song?.close();
     updateControls();
   }
 }
@@ -231,13 +261,33 @@ $('file-input').addEventListener('change', (e) => {
   e.target.value = '';  // so that choosing the same file again plays it again
 });
 $('play-pause').addEventListener('click', async () => {
-  if (engine.state === 'paused') await engine.resume(); else await engine.pause();
+  if (engine.state === 'paused') {
+    await engine.resume();
+    recorder.resume();
+  } else {
+    recorder.pause();
+    await engine.pause();
+  }
   updateControls();
+});
+// The free song the site ships (scripts/build-site.mjs copies it in): played as a dropped file.
+$('sample').addEventListener('click', async () => {
+  const url = $('sample').dataset.src;
+  const name = url.split('/').pop();
+  try {
+    const response = await fetch(url);
+    if (!response.ok) throw new Error(`HTTP ${response.status}`);
+    const blob = await response.blob();
+    await playFile(new File([blob], name, { type: blob.type }));
+  } catch (error) {
+    showStatus(`The sample ${name} could not be loaded: ${error.message}`, { error: true });
+  }
 });
 $('stop').addEventListener('click', () => { dropGeneration += 1; nowPlaying = null; engine.stop(); showStatus('Stopped: drop a song.'); });
 $('microphone').addEventListener('click', async () => {
   dropGeneration += 1;
   nowPlaying = null;
+  silence = null;
   try {
     await engine.listen();
     plot.clear();
@@ -279,10 +329,7 @@ const ready = loadGrooveNet().then(async (grooveNet) => {
 
 $('download-bvh').addEventListener('click', () => {
   try {
-    const blob = new Blob([dance.bvh()], { type: 'text/plain' });
-    const link = Object.assign(document.createElement('a'), { href: URL.createObjectURL(blob), download: 'groovenet-dance.bvh' });
-    link.click();
-    setTimeout(() => URL.revokeObjectURL(link.href), 1000);
+    download(new Blob([dance.bvh()], { type: 'text/plain' }), 'groovenet-dance.bvh');
   } catch (error) {
     showStatus(error.message, { error: true });
   }
@@ -296,5 +343,8 @@ window.dispatchEvent(new CustomEvent('groovenet:page', {
     dance: () => dance,
     trails: () => trails,
     meter: () => ({ framesReceived, rms: latestRms }),
+    recorder,
+    // Where a finished recording goes (a download); the tests take it instead.
+    setRecordingSink: (sink) => { deliverRecording = sink; },
   },
 }));

@@ -27,12 +27,13 @@ export async function startServer(...args) {
   return { url, pid: child.pid, async close() { child.kill('SIGTERM'); await once(child, 'exit'); } };
 }
 
-export async function launchBrowser() {
+// `args`: more Chromium switches (the microphone test's fake capture device).
+export async function launchBrowser({ args = [] } = {}) {
   return chromium.launch({
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
     headless: true,
     args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync',
-      '--no-first-run', '--disable-quic', '--autoplay-policy=no-user-gesture-required'],
+      '--no-first-run', '--disable-quic', '--autoplay-policy=no-user-gesture-required', ...args],
   });
 }
 
@@ -48,7 +49,9 @@ export async function openPage(browser, url) {
   page.on('console', (message) => { if (message.type() === 'error') errors.push(`console: ${message.text()}`); });
   page.on('pageerror', (error) => errors.push(`page: ${error.message}`));
   page.on('response', (response) => { if (response.status() >= 400) errors.push(`HTTP ${response.status()}: ${response.url()}`); });
-  page.on('requestfailed', (request) => errors.push(`request failed: ${request.url()} ${request.failure()?.errorText}`));
+  // A song streams from a blob: URL; stopping it mid-read aborts that read, which is no failure.
+  const stoppedStream = (request) => request.url().startsWith('blob:') && request.failure()?.errorText === 'net::ERR_ABORTED';
+  page.on('requestfailed', (request) => { if (!stoppedStream(request)) errors.push(`request failed: ${request.url()} ${request.failure()?.errorText}`); });
   await page.goto(url);
   return { page, errors, context, requests };
 }
@@ -74,9 +77,9 @@ export async function countGlowPixels(page) {
 }
 
 // One served page in one browser, ready (WASM loaded, model chosen): what every e2e file opens.
-export async function startSession() {
+export async function startSession({ browserArgs = [] } = {}) {
   const server = await startServer();
-  const browser = await launchBrowser();
+  const browser = await launchBrowser({ args: browserArgs });
   const { page, errors, context, requests } = await openPage(browser, server.url);
   await page.evaluate(() => window.grooveNetDebug.ready);
   let serverClosed = false;
@@ -90,12 +93,12 @@ export async function startSession() {
 // startSession() with a scratch folder for the test's own files (songs, models), named
 // groovenet-<name>-*: close() removes it after the browser and the server are gone, and a session
 // that fails to start removes it at once.
-export async function startScratchSession(name) {
+export async function startScratchSession(name, options) {
   const scratch = mkdtempSync(path.join(tmpdir(), `groovenet-${name}-`));
   const removeScratch = () => rmSync(scratch, { recursive: true, force: true });
   let session;
   try {
-    session = await startSession();
+    session = await startSession(options);
   } catch (error) {
     removeScratch();
     throw error;

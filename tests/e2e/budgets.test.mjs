@@ -4,26 +4,25 @@
 // to first danced frame <= 1 s. (The size budget of the site is a node test: site-size.test.mjs.)
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { existsSync } from 'node:fs';
 import path from 'node:path';
 import { median, startScratchSession, waitForDance } from './browser.mjs';
 import { songSample, writeWav } from './wav.mjs';
 
-const realSong = '/usr/share/games/etr/music/race1-jt.ogg';  // 3 min of Ogg Vorbis (extremetuxracer-data)
-let session, page, errors, scratch, generated;
+let session, page, errors, scratch, fiveMinutes;
 
 before(async () => {
   session = await startScratchSession('budgets');
   ({ page, errors, scratch } = session);
-  generated = writeWav(path.join(scratch, 'generated-30s.wav'), { seconds: 30, sample: songSample(5) });
+  // A 5-minute song (26 MB of WAV), made here: the drop must dance within a second at any length.
+  fiveMinutes = writeWav(path.join(scratch, 'five-minutes.wav'), { seconds: 300, sample: songSample(5) });
 });
 
 after(() => session?.close());
 
 const debug = (name, ...args) => page.evaluate(([n, a]) => window.grooveNetDebug[n](...a), [name, args]);
 
-test('drop to first danced frame, and the model step in Chromium', async () => {
-  const song = existsSync(realSong) ? realSong : generated;
+test('drop to first danced frame on a 5-minute song, and the model step in Chromium', async () => {
+  const song = fiveMinutes;
   const runs = [];
   const steps = [];
   for (let k = 0; k < 5; ++k) {
@@ -36,7 +35,13 @@ test('drop to first danced frame, and the model step in Chromium', async () => {
     await page.click('#stop');
   }
   const m = (key) => median(runs.map((r) => r[key]));
-  console.log(`# drop to first danced frame (${path.basename(song)}, median of 5): decoded ${m('decoded').toFixed(0)} ms, playing ${m('playing').toFixed(0)} ms, first model step ${m('firstStep').toFixed(0)} ms, first frame drawn ${m('firstDrawn').toFixed(0)} ms (target <= 1000)`);
+  console.log(`# drop to first danced frame (${path.basename(song)}, streamed, median of 5): metadata read ${m('opened').toFixed(0)} ms, playing ${m('playing').toFixed(0)} ms, first model step ${m('firstStep').toFixed(0)} ms, first frame drawn ${m('firstDrawn').toFixed(0)} ms (target <= 1000)`);
+  // The path the page took before it streamed: the whole file decoded before the first frame.
+  await page.evaluate(() => document.body.append(Object.assign(document.createElement('input'), { type: 'file', id: 'whole-decode-probe', hidden: true })));
+  await page.setInputFiles('#whole-decode-probe', song);
+  const decodes = [];
+  for (let k = 0; k < 3; ++k) decodes.push((await debug('wholeFileDecode', '#whole-decode-probe')).ms);
+  console.log(`# for comparison, decoding ${path.basename(song)} whole (the page's former path) takes ${median(decodes).toFixed(0)} ms (median of 3) before its first frame could come`);
   console.log(`# model step in Chromium: median ${median(steps).toFixed(3)} ms (target <= 2), medians per song ${steps.map((s) => s.toFixed(3)).join(' ')}`);
   assert.ok(m('firstDrawn') < 10000, `drop to first danced frame ${m('firstDrawn')} ms`);
   assert.ok(median(steps) < 50, `model step ${median(steps)} ms`);

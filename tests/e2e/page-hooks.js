@@ -5,6 +5,7 @@
 window.addEventListener('groovenet:page', ({ detail: page }) => {
   const { ready, offline, stage, engine, timeline, DanceLoop } = page;
   const statusLine = document.getElementById('status');
+  let recordings = [];
   window.grooveNetDebug = {
     ready: ready.then((grooveNet) => ({ version: grooveNet.version() })),
     // Resolves true once the service worker holds the site's files (and controls this page).
@@ -44,23 +45,46 @@ window.addEventListener('groovenet:page', ({ detail: page }) => {
         probe.dispose();
       }
     },
-    // Drop to first danced frame, in ms since the drop: decoded, playing, first model step, first
-    // frame drawn with a danced pose.
+    // Drop to first danced frame, in ms since the drop: the song's metadata read, playing, first
+    // model step, first frame drawn with a danced pose.
     timeline: () => {
       const since = (t) => (t === null || timeline.dropped === null ? null : t - timeline.dropped);
-      return { name: timeline.name, decoded: since(timeline.decoded), playing: since(timeline.playing), firstStep: since(page.dance()?.firstFrameAt ?? null), firstDrawn: since(timeline.firstDrawn) };
+      return { name: timeline.name, opened: since(timeline.opened), playing: since(timeline.playing), firstStep: since(page.dance()?.firstFrameAt ?? null), firstDrawn: since(timeline.firstDrawn) };
     },
+    // What the page did before it streamed songs, for the budgets' comparison: ms to decode the
+    // first file of an <input type=file> whole (decodeAudioData), and the seconds decoded.
+    async wholeFileDecode(selector) {
+      await engine.start();
+      const file = document.querySelector(selector).files[0];
+      const started = performance.now();
+      const buffer = await engine.context.decodeAudioData(await file.arrayBuffer());
+      return { ms: performance.now() - started, seconds: buffer.duration };
+    },
+    // The song that plays: its media element's position and state, or null.
+    song: () => {
+      const song = engine.source?.song;
+      return song ? { name: song.name, currentTime: song.currentTime, duration: song.duration, paused: song.element.paused } : null;
+    },
+    // Video recordings: from capture() on, a finished recording is kept here instead of downloaded.
+    // recordings() gives each as { seconds (recorded), type, bytes (base64) }.
+    captureRecordings() {
+      recordings = [];
+      page.setRecordingSink(async ({ blob, seconds }) => {
+        const bytes = new Uint8Array(await blob.arrayBuffer());
+        let binary = '';
+        for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+        recordings.push({ seconds, type: blob.type, bytes: btoa(binary) });
+      });
+    },
+    recordings: () => recordings,
+    recording: () => page.recorder.recording,
     wasmMemoryBytes: async () => (await ready).HEAP8.buffer.byteLength,
     // The audio clock (AudioContext.currentTime, s): on a starved machine it falls behind the wall
     // clock, and the descriptor frames, hence the dance, with it.
     audioTime: () => engine.context?.currentTime ?? 0,
-    // Bytes of the decoded song that plays (float32 samples at the context's rate): the browser holds
-    // them outside the JS heap, and they differ from song to song; the page soak sets them apart
-    // from Chromium's resident memory.
-    songBufferBytes: () => {
-      const buffer = engine.source?.source?.buffer;
-      return buffer ? 4 * buffer.length * buffer.numberOfChannels : 0;
-    },
+    // Bytes of a decoded song the page holds, which the page soak sets apart from Chromium's
+    // resident memory: none, since songs stream from a media element.
+    songBufferBytes: () => 0,
     // The descriptor worklet's cost per 128-sample block: renders `seconds` of a test signal
     // offline through it and without it (best of `repeats`), and returns ms per block and the
     // share of the real-time budget of a block (128 / sampleRate). Medians of `repeats` runs.

@@ -61,9 +61,11 @@ class DescriptorProcessor extends AudioWorkletProcessor {
       input[i] = sum * scale;
     }
     const produced = this.extractor.push(n);
+    // The context time at the end of this block, by when the frame's last sample came in.
+    const time = currentTime + n / sampleRate;
     for (let k = 0; k < produced; ++k) {
       const values = this.output.slice(k * this.dimension, (k + 1) * this.dimension);
-      this.port.postMessage({ type: 'frame', frame: this.frame++, time: currentTime, values }, [values.buffer]);
+      this.port.postMessage({ type: 'frame', frame: this.frame++, time, values }, [values.buffer]);
     }
     return true;
   }

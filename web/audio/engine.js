@@ -1,5 +1,7 @@
 // The page's audio side: one AudioContext, the descriptor worklet fed by whatever plays, and
-// playback of a decoded song. The visitor's file is decoded in memory and never uploaded.
+// playback of a song streamed from a media element (SongElement). The visitor's file is played
+// in the page and never uploaded. Everything heard passes through one node (`heard`), which the
+// video recorder taps.
 // Relative to the page, not to this module: the production site bundles the modules into one.
 const WORKLET_URL = new URL('audio/descriptor-worklet.js', document.baseURI);
 const WORKLET_WASM_URL = new URL('wasm/groovenet-worklet.wasm', document.baseURI);
@@ -31,6 +33,8 @@ export class AudioEngine {
   start() {
     this.starting ??= (async () => {
       this.context = new AudioContext({ latencyHint: 'interactive' });
+      this.heard = new GainNode(this.context);
+      this.heard.connect(this.context.destination);
       const [module] = await Promise.all([
         WebAssembly.compileStreaming(fetch(WORKLET_WASM_URL)),
         this.context.audioWorklet.addModule(WORKLET_URL),
@@ -54,16 +58,6 @@ export class AudioEngine {
     return node;
   }
 
-  async decode(file) {
-    await this.start();
-    const bytes = await file.arrayBuffer();
-    try {
-      return await this.context.decodeAudioData(bytes);
-    } catch {
-      throw new Error(`${file.name}: this browser cannot decode it as audio`);
-    }
-  }
-
   get state() {
     if (!this.source) return 'stopped';
     return this.context.state === 'suspended' ? 'paused' : 'playing';
@@ -74,24 +68,50 @@ export class AudioEngine {
   // The context's sample rate (48 kHz until a context exists: the usual rate of a sound card).
   get sampleRate() { return this.context?.sampleRate ?? 48000; }
 
-  // How late descriptor frame k arrives against the moment its audio is heard, in seconds: the
-  // audio/motion sync. Heard: start + k / fps + the playback delay; arrived: now.
-  lateness(frame, fps) {
-    if (!this.source?.startedAt) return 0;
-    return this.context.currentTime - (this.source.startedAt + frame / fps + this.latencySeconds);
+  // How late a descriptor frame (the worklet's message) arrives against the moment its audio is
+  // heard, in seconds: the audio/motion sync. The worklet completes a frame `latencySeconds` after
+  // the audio it centres on entered it, and what is heard is delayed by as much: that audio is
+  // heard at the context time the frame was completed (message.time), whatever the pauses before.
+  lateness(message) {
+    if (this.source?.kind !== 'file') return 0;
+    return this.context.currentTime - message.time;
   }
 
-  async play(buffer) {
-    this.stop();
+  // Plays a SongElement (which this engine then owns and closes on stop()). Resolves once it plays;
+  // a song that cannot start is closed and its error thrown. onEnded({ name, at, error }) follows
+  // its end (at: seconds played); error is set when the browser could not read on (damaged data).
+  async play(song) {
+    await this.start();
     await this.context.resume();
     const node = await this.createDescriptorNode();
-    const source = new AudioBufferSourceNode(this.context, { buffer });
+    this.stop();  // after the awaits: a play() begun meanwhile must not keep sounding
+    const source = new MediaElementAudioSourceNode(this.context, { mediaElement: song.element });
     const delay = new DelayNode(this.context, { maxDelayTime: Math.max(1, this.latencySeconds), delayTime: this.latencySeconds });
     source.connect(node);
-    source.connect(delay).connect(this.context.destination);
-    source.onended = () => { if (this.source?.source === source) { this.stop(); this.onEnded(); } };
-    source.start();
-    this.source = { kind: 'file', source, node, delay, startedAt: this.context.currentTime };
+    source.connect(delay).connect(this.heard);
+    this.source = { kind: 'file', song, source, node, delay };
+    const finish = (error) => {
+      if (this.source?.song !== song) return;
+      const at = song.currentTime;
+      this.stop();
+      this.onEnded({ name: song.name, at, error });
+    };
+    song.element.onended = () => finish(null);
+    song.element.onerror = () => finish(new Error(song.errorText()));
+    try {
+      await song.element.play();
+    } catch (error) {
+      if (this.source?.song === song) this.stop(); else song.close();
+      throw new Error(`${song.name}: this browser cannot play it (${error.message})`);
+    }
+  }
+
+  // A MediaStream of what is heard, for the video recorder; release() disconnects it.
+  async heardStream() {
+    await this.start();
+    const destination = new MediaStreamAudioDestinationNode(this.context);
+    this.heard.connect(destination);
+    return { stream: destination.stream, release: () => this.heard.disconnect(destination) };
   }
 
   // Live input: the microphone feeds the descriptor worklet but is not played back (no feedback).
@@ -101,6 +121,7 @@ export class AudioEngine {
     try {
       stream = await navigator.mediaDevices.getUserMedia({ audio: { echoCancellation: false, noiseSuppression: false, autoGainControl: false } });
     } catch (error) {
+      if (error.name === 'NotAllowedError') throw new Error('the microphone was denied: allow it in the browser\'s settings for this site to dance to it');
       throw new Error(`microphone not available: ${error.message}`);
     }
     this.stop();
@@ -118,12 +139,11 @@ export class AudioEngine {
 
   stop() {
     if (!this.source) return;
-    const { source, node, stream, delay } = this.source;
+    const { source, node, stream, delay, song } = this.source;
     this.source = null;
-    source.onended = null;
-    try { source.stop?.(); } catch { /* already stopped */ }
     source.disconnect();
     delay?.disconnect();
+    song?.close();
     stream?.getTracks().forEach((track) => track.stop());
     node.port.postMessage({ type: 'stop' });
     node.port.onmessage = null;  // frames still queued from this song must not reach the next
