@@ -194,17 +194,20 @@ async function playFile(file) {
   if (!file) return;
   const generation = ++dropGeneration;
   Object.assign(timeline, { name: file.name, dropped: performance.now(), opened: null, playing: null, firstStep: null, firstDrawn: null });
-  let song = null;
+  let opening = null;     // the SongElement, until the engine owns it
   try {
+    if (file.size === 0) throw new Error(`${file.name} is empty`);
+    // The song opens while its first bytes are read to tell a model file: a song starts sooner.
+    opening = SongElement.open(file, file.name);
+    opening.catch(() => {});  // a model file is no song: its failure is never read
     const head = await file.slice(0, 8).arrayBuffer();
     if (generation !== dropGeneration) return;
     if (new TextDecoder().decode(head) === MODEL_MAGIC) {
       await useDroppedModel(file);
       return;
     }
-    if (file.size === 0) throw new Error(`${file.name} is empty`);
     showStatus(`Opening ${file.name} (${megabytes(file.size)})…`, { error: false });
-    song = await SongElement.open(file, file.name);
+    const song = await opening;
     if (generation !== dropGeneration) return;
     timeline.opened = performance.now();
     if (song.duration < MIN_SECONDS) throw new Error(`${file.name}: too short to dance to (${song.duration.toFixed(2)} s; the page needs ${MIN_SECONDS} s or more)`);
@@ -212,19 +215,18 @@ async function playFile(file) {
     dance?.reset();
     silence = new SilenceWatch(engine.analysis.fps);
     nowPlaying = file.name;
-    const playing = song;
-    song = null;  // the engine owns it now, and closes it when it stops
-    await engine.play(playing);
+    opening = null;  // the engine owns the song now, and closes it when it stops
+    await engine.play(song);
     if (generation !== dropGeneration) return;
     timeline.playing = performance.now();
-    showStatus(`Playing ${file.name}${Number.isFinite(playing.duration) ? ` (${Math.round(playing.duration)} s)` : ''}`);
+    showStatus(`Playing ${file.name}${Number.isFinite(song.duration) ? ` (${Math.round(song.duration)} s)` : ''}`);
   } catch (error) {
     if (generation === dropGeneration) {
       nowPlaying = null;
       showStatus(error.message, { error: true });
     }
   } finally {
-    song?.close();
+    opening?.then((song) => song.close(), () => {});
     updateControls();
   }
 }

@@ -27,8 +27,8 @@ export class SongElement {
   }
 
   // Seconds; Infinity where the file does not say (a live recording, some streams).
-  get duration() { return this.element.duration; }
-  get currentTime() { return this.element.currentTime; }
+  get duration() { return this.element?.duration ?? NaN; }
+  get currentTime() { return this.element?.currentTime ?? 0; }
 
   errorText() {
     const error = this.element.error;
