@@ -65,10 +65,13 @@ test('a recording of a few seconds is a WebM with one video and one audio track,
   console.log(`# recorded ${recording.seconds.toFixed(2)} s: ${(recording.bytes.length / 1e3).toFixed(0)} kB WebM (${webm.tracks.map((t) => t.codec).join(', ')}), ` +
     `${span.video.blocks} video frames over ${(span.video.last - span.video.first).toFixed(2)} s, ${span.audio.blocks} audio blocks over ${(span.audio.last - span.audio.first).toFixed(2)} s, ` +
     `length ${length.toFixed(2)} s (${webm.duration === null ? 'from the block times' : 'Matroska Duration'})`);
-  // Within 0.3 s: a block of either track (under 0.1 s) plus the recorder's start and stop, which
-  // reach its encoder a task after the calls the page times.
-  assert.ok(Math.abs(length - recording.seconds) < 0.3, `the file lasts ${length} s, the recording ${recording.seconds} s`);
-  assert.ok(span.audio.last - span.audio.first > recording.seconds - 0.3, 'the audio track does not span the recording');
+  // The tolerance: one block of either track (under 0.1 s: Opus packets of 20-60 ms, frames at the
+  // canvas's rate) plus the lag of the capture behind the recorder's start() and stop() calls the
+  // page times, which grows with the machine's load (0.01 s idle, 0.3 s of 6 s with this 2-core
+  // machine at a load of 15): 0.1 s and a tenth of the recording.
+  const tolerance = 0.1 + 0.1 * recording.seconds;
+  assert.ok(Math.abs(length - recording.seconds) < tolerance, `the file lasts ${length} s, the recording ${recording.seconds} s`);
+  assert.ok(span.audio.last - span.audio.first > recording.seconds - tolerance, 'the audio track does not span the recording');
   assert.ok(span.video.blocks >= 3, `${span.video.blocks} video frames`);
   // The audio track is the song that played: the browser decodes it back, and it is not silent.
   const rms = await page.evaluate(async (base64) => {
