@@ -50,6 +50,7 @@ struct ModelMetadata {
   std::vector<std::string> label_names;        // label mode: optional, one name per label
   nlohmann::json skeleton;                     // opaque: whatever the motion importer stores
   nlohmann::json playback;  // null or an object, read by dance/playback_config.hpp alone
+  nlohmann::json style;     // null or an object, read by dance/style_model.hpp alone
   nlohmann::json provenance = nlohmann::json::object();  // data, options, code version, dates...
 };
 
