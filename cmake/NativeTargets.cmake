@@ -44,12 +44,15 @@ add_executable(groovenet_native_tests ${GROOVENET_NATIVE_TEST_SOURCES}
   ${CMAKE_SOURCE_DIR}/native/generation_options.cpp ${CMAKE_SOURCE_DIR}/native/model_io.cpp
   ${CMAKE_SOURCE_DIR}/native/tang_take_cache.cpp ${CMAKE_SOURCE_DIR}/native/evaluation_report.cpp
   ${CMAKE_SOURCE_DIR}/native/line_chart_svg.cpp ${CMAKE_SOURCE_DIR}/native/time_stretch.cpp
-  ${CMAKE_SOURCE_DIR}/native/eval_songs.cpp ${CMAKE_SOURCE_DIR}/native/recipe_option.cpp)
+  ${CMAKE_SOURCE_DIR}/native/eval_songs.cpp ${CMAKE_SOURCE_DIR}/native/recipe_option.cpp
+  ${CMAKE_SOURCE_DIR}/native/song_descriptor_cache.cpp ${CMAKE_SOURCE_DIR}/native/file_descriptors.cpp
+  ${CMAKE_SOURCE_DIR}/native/audio_stream.cpp)
 target_include_directories(groovenet_native_tests PRIVATE ${CMAKE_SOURCE_DIR}/native)
 target_link_libraries(groovenet_native_tests PRIVATE groovenet_core groovenet::doctest_headers PkgConfig::CAIRO CLI11::CLI11
-  PkgConfig::RUBBERBAND PkgConfig::SAMPLERATE)
-# The generation-option tests read the shipped model.
-target_compile_definitions(groovenet_native_tests PRIVATE GROOVENET_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+  PkgConfig::RUBBERBAND PkgConfig::SAMPLERATE PkgConfig::SNDFILE)
+# The generation-option tests read the shipped model; the style classifier's, the real songs.
+target_compile_definitions(groovenet_native_tests PRIVATE GROOVENET_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
+  GROOVENET_SHARED_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
 set(native_test_properties LABELS native)
 if(GROOVENET_SANITIZE OR GROOVENET_FUZZ)
   # fontconfig (cairo's text) keeps its caches until exit on purpose; LeakSanitizer would count them.

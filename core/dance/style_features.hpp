@@ -1,9 +1,9 @@
 #pragma once
 // What the style classifier hears of the music: song-level statistics over the last few
-// seconds, updated every extractor frame. Running means (and for some, deviations) over an
-// exponential window of tempo, tempo stability, onset density, loudness and timbre, and the
-// meter: the onset strength's autocorrelation at fractions and multiples of the beat clock's
-// period (a waltz repeats every three beats, the other dances every two and four). It reads only
+// seconds, updated every extractor frame: running means and deviations over an exponential
+// window of the beat clock's period (tempo and its stability), the onset strength and the
+// loudness, and the running mean of the music's periodicity profile (the onset strength's
+// autocorrelation over a log-spaced grid of lags, where tempo and meter both show). It reads only
 // frames already heard; everything is allocated in the constructor and step() allocates nothing.
 #include <cstddef>
 #include <string>
