@@ -6,6 +6,7 @@
 #include "audio/descriptor_config.hpp"
 #include "dance/style_classifier.hpp"
 #include "js_error.hpp"
+#include "util/error.hpp"
 
 #include <emscripten/bind.h>
 #include <emscripten/val.h>

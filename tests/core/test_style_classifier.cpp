@@ -72,10 +72,15 @@ bool calm(const StyleClassifier& c) {
 TEST_CASE("style classifier: two rhythms trained as two styles are told apart, on tempi it never heard") {
   const StyleModel model = two_style_model();
   StyleClassifier classifier(model, kFps, "test");
-  for (auto [period, meter, style] : {std::tuple{0.51, 4, 0}, std::tuple{0.69, 3, 3}}) {
-    CAPTURE(period);
+  struct Case {
+    double period;
+    int meter, style;
+  };
+  for (const Case& c : {Case{0.51, 4, 0}, Case{0.69, 3, 3}}) {
+    CAPTURE(c.period);
+    const int style = c.style;
     classifier.reset();
-    const std::vector<float> song = click_song(30, period, meter);
+    const std::vector<float> song = click_song(30, c.period, c.meter);
     const std::size_t frames = song.size() / DescriptorConfig::size();
     std::size_t wrong = 0;
     for (std::size_t t = 0; t < frames; ++t) {
