@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace groovenet::dance {
 namespace {
@@ -14,9 +15,11 @@ constexpr double kQuietRms = 1e-3, kLoudRms = 1e-2;
 
 StyleModel checked(StyleModel model, double fps, const std::string& source) {
   validate_style_model(model, source);
-  if (std::abs(model.fps - fps) > 1e-9)
-    throw Error(source + ": the style classifier was trained at " + std::to_string(model.fps) + " fps, the music is analysed at " +
-                std::to_string(fps));
+  if (std::abs(model.fps - fps) > 1e-9) {
+    char rates[96];
+    std::snprintf(rates, sizeof rates, "%g fps, the music is analysed at %g", model.fps, fps);
+    throw Error(source + ": the style classifier was trained at " + rates);
+  }
   if (model.descriptor_layout != DescriptorConfig::names())
     throw Error(source + ": the style classifier reads another descriptor layout than this build's extractor writes");
   if (model.features != StyleFeatures::names())

@@ -200,7 +200,7 @@ TEST_CASE("style model: bad weights are refused, naming the file and the problem
 
   StyleModel model = style_model_from_json(good, "style.json");
   CHECK_THROWS_WITH(StyleClassifier(model, 60.0, "style.json"),
-                    "style.json: the style classifier was trained at 25.000000 fps, the music is analysed at 60.000000");
+                    "style.json: the style classifier was trained at 25 fps, the music is analysed at 60");
   model.features.back() = "something_else";
   CHECK_THROWS_WITH(StyleClassifier(model, kFps, "style.json"), doctest::Contains("trained on other features than this build computes"));
 }
