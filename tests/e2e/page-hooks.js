@@ -82,9 +82,6 @@ window.addEventListener('groovenet:page', ({ detail: page }) => {
     // The audio clock (AudioContext.currentTime, s): on a starved machine it falls behind the wall
     // clock, and the descriptor frames, hence the dance, with it.
     audioTime: () => engine.context?.currentTime ?? 0,
-    // Bytes of a decoded song the page holds, which the page soak sets apart from Chromium's
-    // resident memory: none, since songs stream from a media element.
-    songBufferBytes: () => 0,
     // The descriptor worklet's cost per 128-sample block: renders `seconds` of a test signal
     // offline through it and without it (best of `repeats`), and returns ms per block and the
     // share of the real-time budget of a block (128 / sampleRate). Medians of `repeats` runs.

@@ -10,8 +10,7 @@
 // Songs play in turn, each to its end (or for --song-seconds), then the next is dropped; the list
 // loops. Default: the Tang songs in ../shared/data/tang, else the extremetuxracer-data tracks,
 // else generated songs. --smoke: one minute, a sample every 5 s, 20 s of each song.
-// Columns: minutes since the first song; JS heap, page WASM memory, Chromium RSS and the decoded
-// song (MB); frame rate; median model step (ms, over its last 120 steps; Chromium's clock has
+// Columns: minutes since the first song; JS heap, page WASM memory and Chromium RSS (MB); frame rate; median model step (ms, over its last 120 steps; Chromium's clock has
 // 0.1 ms steps); frames danced; non-finite poses; the root's distance from the origin now and its
 // furthest, its lowest and highest height (m), the longest wait for a model frame, between drawn
 // frames and under the stillness speed (s), and the mean joint speed of the drawn poses (m/s), all
@@ -107,7 +106,7 @@ async function chooseModel(page) {
 
 const columns = [
   ['t_min', 6, (s) => (s.t / 60).toFixed(2)], ['heap_MB', 8, (s) => s.heapMb.toFixed(2)], ['wasm_MB', 8, (s) => s.wasmMb.toFixed(1)],
-  ['rss_MB', 7, (s) => s.rssMb.toFixed(0)], ['song_MB', 8, (s) => s.songMb.toFixed(0)], ['fps', 5, (s) => s.fps.toFixed(1)],
+  ['rss_MB', 7, (s) => s.rssMb.toFixed(0)], ['fps', 5, (s) => s.fps.toFixed(1)],
   ['step_ms', 8, (s) => (s.stepMs ?? NaN).toFixed(3)], ['frames', 7, (s) => String(s.totalFrames)], ['nonfin', 6, (s) => String(s.nonFinite)],
   ['root_m', 7, (s) => (s.root?.distance ?? NaN).toFixed(2)], ['rmax_m', 7, (s) => s.maxRoot.toFixed(2)],
   ['h_min', 6, (s) => (s.minHeight ?? NaN).toFixed(2)], ['h_max', 6, (s) => (s.maxHeight ?? NaN).toFixed(2)],
@@ -153,11 +152,11 @@ async function main() {
       if (t >= nextSample || t >= durationSeconds) {
         await withTimeout(cdp.send('HeapProfiler.collectGarbage'), 'collectGarbage');
         const { metrics } = await withTimeout(cdp.send('Performance.getMetrics'), 'getMetrics');
-        const [wasm, song, fps, figures, watch] = [await debug(page, 'wasmMemoryBytes'), await debug(page, 'songBufferBytes'), await debug(page, 'fps'),
+        const [wasm, fps, figures, watch] = [await debug(page, 'wasmMemoryBytes'), await debug(page, 'fps'),
           await debug(page, 'model'), await withTimeout(page.evaluate(takeSoakWindow), 'takeSoakWindow')];
         const sample = {
           t: Math.min(t, durationSeconds), heapMb: metrics.find((m) => m.name === 'JSHeapUsedSize').value / 2 ** 20, wasmMb: wasm / 2 ** 20,
-          rssMb: browserRssMb(), songMb: song / 2 ** 20, fps, stepMs: figures?.stepMs ?? null, ...watch, song: current?.name ?? '',
+          rssMb: browserRssMb(), fps, stepMs: figures?.stepMs ?? null, ...watch, song: current?.name ?? '',
         };
         samples.push(sample);
         console.log(row(columns.map(([, , cell]) => cell(sample))));

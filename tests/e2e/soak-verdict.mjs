@@ -1,8 +1,7 @@
 // The page soak's verdict from its samples: pure functions, so that the criteria can be tested
 // without a browser (tests/node/soak-verdict.test.mjs). A sample is what soak-page.mjs measures
 // every few seconds: t (s since the first song started), heapMb (JS heap after a forced GC),
-// wasmMb (the page module's WASM memory), rssMb (all Chromium processes), songMb (the decoded
-// song that plays, which the browser holds outside the JS heap), fps, stepMs, and the watch's
+// wasmMb (the page module's WASM memory), rssMb (all Chromium processes), fps, stepMs, and the watch's
 // window (maxFrameGap, maxDrawGap, maxStill, maxRoot, minHeight, maxHeight, meanSpeed, audioRate)
 // and totals (totalFrames, playingSeconds and audioSeconds: the time played by the wall clock and
 // by the audio clock, nonFinite).
@@ -13,7 +12,7 @@ export const DEFAULT_LIMITS = {
   // the run. For 30 minutes: minutes 10-13 against 27-30, i.e. growth over the last 20 minutes.
   heapSlackMb: 2, heapSlackShare: 0.1,
   wasmSlackMb: 1,                                   // WASM memory only grows, by whole pages
-  rssSlackMb: 50, rssSlackShare: 0.1,               // RSS less the decoded song
+  rssSlackMb: 50, rssSlackShare: 0.1,
   maxFrameGapSeconds: 2, maxDrawGapSeconds: 2, maxStillSeconds: 2,
   // The floor is a 20 m grid centred on the origin (web/scene/stage.js): within 10 m the dancer
   // stays on it. The follow camera keeps the root framed wherever it goes.
@@ -59,14 +58,12 @@ export function soakVerdict(samples, { durationSeconds, modelFps, errors = [], l
   }
   const { early, late } = memoryWindows(durationSeconds);
   const at = (key, [from, to]) => windowMedian(samples, key, from, to);
-  const netRss = samples.map((s) => ({ t: s.t, net: s.rssMb - (s.songMb ?? 0) }));
   const first = samples[0], last = samples[samples.length - 1];
   const max = (key) => Math.max(...samples.map((s) => s[key] ?? 0));
   const figures = {
     heap: { first: first.heapMb, last: last.heapMb, early: at('heapMb', early), late: at('heapMb', late) },
     wasm: { first: first.wasmMb, last: last.wasmMb, early: at('wasmMb', early), late: at('wasmMb', late) },
-    rss: { first: first.rssMb, last: last.rssMb, max: max('rssMb') },
-    netRss: { early: windowMedian(netRss, 'net', ...early), late: windowMedian(netRss, 'net', ...late) },
+    rss: { first: first.rssMb, last: last.rssMb, max: max('rssMb'), early: at('rssMb', early), late: at('rssMb', late) },
     fps: { median: middle(samples.map((s) => s.fps)), min: Math.min(...samples.map((s) => s.fps)), early: at('fps', early), late: at('fps', late) },
     stepMs: { median: middle(samples.map((s) => s.stepMs)), max: max('stepMs'), early: at('stepMs', early), late: at('stepMs', late) },
     frames: last.totalFrames, playingSeconds: last.playingSeconds, audioSeconds: last.audioSeconds, nonFinite: last.nonFinite,
@@ -85,7 +82,7 @@ export function soakVerdict(samples, { durationSeconds, modelFps, errors = [], l
   };
   grew('JS heap flat', figures.heap, L.heapSlackMb, L.heapSlackShare);
   grew('WASM memory flat', figures.wasm, L.wasmSlackMb);
-  grew('Chromium RSS flat (less the decoded song)', figures.netRss, L.rssSlackMb, L.rssSlackShare);
+  grew('Chromium RSS flat', figures.rss, L.rssSlackMb, L.rssSlackShare);
   add('no NaN', figures.nonFinite === 0, `${figures.nonFinite} drawn poses with a non-finite value`);
   add('no freeze: model frames', figures.maxFrameGap <= L.maxFrameGapSeconds,
     `longest wait for a model frame while playing ${fixed(figures.maxFrameGap, 2)} s (limit ${L.maxFrameGapSeconds})`);

@@ -10,9 +10,8 @@ function run(change = () => {}) {
   const samples = [];
   for (let k = 1; k <= 180; ++k) {
     const t = 10 * k;
-    const songMb = 40 + 30 * Math.sin(k / 7);  // songs of different lengths come and go
     const sample = {
-      t, heapMb: 9 + 0.2 * Math.sin(k), wasmMb: 16, rssMb: 420 + songMb + 5 * Math.cos(k), songMb, fps: 50, stepMs: 0.7,
+      t, heapMb: 9 + 0.2 * Math.sin(k), wasmMb: 16, rssMb: 420 + 5 * Math.cos(k), fps: 50, stepMs: 0.7,
       totalFrames: t * FPS, playingSeconds: t, audioSeconds: 0.97 * t, nonFinite: 0, audioRate: 0.97,
       maxFrameGap: 0.08, maxDrawGap: 0.05, maxStill: 0.1, maxRoot: 1 + k / 60, minHeight: 0.9, maxHeight: 1.3, meanSpeed: 0.3,
     };
@@ -23,7 +22,7 @@ function run(change = () => {}) {
 }
 const failed = (verdict) => verdict.checks.filter((c) => !c.ok).map((c) => c.name);
 
-test('a healthy run passes every check, RSS swinging with the decoded song included', () => {
+test('a healthy run passes every check, RSS swinging a little', () => {
   const verdict = run();
   assert.deepEqual(failed(verdict), []);
   assert.equal(verdict.ok, true);
@@ -34,8 +33,8 @@ test('a JS heap that keeps growing fails, as does WASM memory that grows', () =>
   assert.deepEqual(failed(run((s) => { if (s.t > 1200) s.wasmMb = 32; })), ['WASM memory flat']);
 });
 
-test('RSS growing beyond the decoded song fails', () => {
-  assert.deepEqual(failed(run((s) => { s.rssMb += s.t / 10; })), ['Chromium RSS flat (less the decoded song)']);
+test('RSS that keeps growing fails', () => {
+  assert.deepEqual(failed(run((s) => { s.rssMb += s.t / 10; })), ['Chromium RSS flat']);
 });
 
 test('a NaN pose, a freeze, stillness, lost frames or a root off the floor each fail', () => {
@@ -49,7 +48,7 @@ test('a NaN pose, a freeze, stillness, lost frames or a root off the floor each 
 });
 
 test('page errors fail, and no samples at all fail', () => {
-  const samples = [{ t: 10, heapMb: 9, wasmMb: 16, rssMb: 400, songMb: 0, fps: 50, stepMs: 1, totalFrames: 250, playingSeconds: 10, audioSeconds: 10, nonFinite: 0, maxFrameGap: 0, maxDrawGap: 0, maxStill: 0, maxRoot: 0, minHeight: 1, maxHeight: 1, meanSpeed: 0.2 }];
+  const samples = [{ t: 10, heapMb: 9, wasmMb: 16, rssMb: 400, fps: 50, stepMs: 1, totalFrames: 250, playingSeconds: 10, audioSeconds: 10, nonFinite: 0, maxFrameGap: 0, maxDrawGap: 0, maxStill: 0, maxRoot: 0, minHeight: 1, maxHeight: 1, meanSpeed: 0.2 }];
   assert.deepEqual(failed(soakVerdict(samples, { durationSeconds: 10, modelFps: FPS, errors: ['console: boom'] })), ['no page errors']);
   assert.equal(soakVerdict([], { durationSeconds: 10, modelFps: FPS }).ok, false);
 });
