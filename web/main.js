@@ -7,6 +7,7 @@ import { restSkeleton } from './scene/rest-skeleton.js';
 import { DescriptorPlot } from './hud/descriptor-plot.js';
 import { loadGrooveNet } from './wasm-loader.js';
 import { AudioEngine } from './audio/engine.js';
+import { setUpPanels } from './layout/panels.js';
 
 const $ = (id) => document.getElementById(id);
 const statusLine = $('status');
@@ -17,6 +18,7 @@ function showStatus(message, { error = false } = {}) {
 }
 
 const stage = new Stage($('stage'), restSkeleton);
+setUpPanels([[$('title'), 'about'], [$('drop-zone'), 'controls'], [$('hud'), 'status']], $('stage'), (area) => stage.setFreeArea(area));
 let trails = new Trails(leafJoints(restSkeleton.parents));
 stage.scene.add(trails.group);
 // RMS, spectral flux and centroid: loudness, onsets and brightness, each on its own scale.
@@ -57,7 +59,8 @@ function updateControls() {
 }
 
 stage.onFrame(() => {
-  if (dance) stage.avatar.setPose(dance.blendAt(performance.now() / 1000));
+  // The dance once the song's first frame is in; until then, and when it stops, the idle.
+  stage.showPose(dance && dance.frames > 0 && engine.state !== 'stopped' ? dance.blendAt(performance.now() / 1000) : null);
   if (dance && dance.frames > 0 && timeline.firstDrawn === null && timeline.playing !== null) timeline.firstDrawn = performance.now();
   trails.push(stage.avatar.positions);
   $('hud-fps').textContent = stage.fps.toFixed(0);
@@ -225,6 +228,12 @@ window.addEventListener('drop', (e) => {
   e.preventDefault();
   dropZone.classList.remove('dragging');
   playFile(e.dataTransfer?.files?.[0]);
+});
+// The file chooser from the keyboard: Enter or Space on the drop zone opens it.
+dropZone.addEventListener('keydown', (e) => {
+  if (e.target !== dropZone || (e.key !== 'Enter' && e.key !== ' ')) return;
+  e.preventDefault();
+  $('file-input').click();
 });
 $('file-input').addEventListener('change', (e) => {
   playFile(e.target.files[0]);
