@@ -54,8 +54,8 @@ export async function openPage(browser, url) {
 }
 
 // Decodes a screenshot in the page itself (the browser is the PNG decoder) and counts the pixels
-// in the avatar's glow colour: cyan to white, as the hologram material draws them.
-export async function countGlowPixels(page) {
+// in the avatar's shirt red, as its lighting draws it.
+export async function countAvatarPixels(page) {
   const png = (await page.screenshot({ type: 'png' })).toString('base64');
   return page.evaluate(async (data) => {
     const image = new Image();
@@ -65,11 +65,11 @@ export async function countGlowPixels(page) {
     const context = canvas.getContext('2d');
     context.drawImage(image, 0, 0);
     const { data: rgba } = context.getImageData(0, 0, image.width, image.height);
-    let glow = 0;
+    let red = 0;
     for (let i = 0; i < rgba.length; i += 4) {
-      if (rgba[i + 1] > 170 && rgba[i + 2] > 170 && rgba[i] < 180) ++glow;
+      if (rgba[i] > 100 && rgba[i] > 2 * rgba[i + 1] && rgba[i] > 1.6 * rgba[i + 2]) ++red;
     }
-    return glow;
+    return red;
   }, png);
 }
 

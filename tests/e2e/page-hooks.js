@@ -116,6 +116,28 @@ window.addEventListener('groovenet:page', ({ detail: page }) => {
       return { sampleRate: rate, blocks, renderMs: best, baselineMs: baseline, msPerBlock, budgetPercent: 100 * msPerBlock / (1000 * 128 / rate), frames: withIt[0].frames };
     },
     setAvatarVisible: (visible) => { stage.avatar.group.visible = visible; page.trails().group.visible = visible; },
+    // The dancer's joints as drawn: CSS pixels from the canvas's top left (behind: true for one
+    // behind the camera), and the canvas's size.
+    screenJoints: () => {
+      const canvas = stage.renderer.domElement;
+      const v = stage.camera.position.clone();
+      const positions = stage.avatar.positions;
+      const joints = [];
+      for (let j = 0; j < positions.length / 3; ++j) {
+        stage.avatar.group.localToWorld(v.fromArray(positions, 3 * j));
+        const behind = v.clone().applyMatrix4(stage.camera.matrixWorldInverse).z > 0;
+        v.project(stage.camera);
+        joints.push({ x: (v.x + 1) / 2 * canvas.clientWidth, y: (1 - v.y) / 2 * canvas.clientHeight, behind });
+      }
+      return { joints, width: canvas.clientWidth, height: canvas.clientHeight };
+    },
+    // The lowest point of the dancer's body mesh above the floor (m; the floor is y = 0).
+    bodyLowest: () => {
+      const { position } = stage.avatar.tubes;
+      let lowest = Infinity;
+      for (let o = 1; o < position.length; o += 3) lowest = Math.min(lowest, position[o]);
+      return lowest + stage.avatar.group.position.y;
+    },
     // Plays a tone through a fresh descriptor worklet for `seconds`, then stops it. With
     // fedAfterStop > 0 the tone stays connected that many seconds after the stop message, as when
     // the message reaches the audio thread before a disconnect does: Chrome then calls process()

@@ -2,7 +2,7 @@
 // the WASM module delivers descriptor frames, and nothing is logged as an error.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { countGlowPixels, startSession } from './browser.mjs';
+import { countAvatarPixels, startSession } from './browser.mjs';
 
 let session;
 let page;
@@ -24,14 +24,14 @@ test('the page loads the WASM core and reports its version', async () => {
   assert.match(await page.textContent('#status'), /Ready/);
 });
 
-test('WebGL draws the avatar: its glow pixels appear on a screenshot, and go when it is hidden', async () => {
+test('WebGL draws the avatar: its shirt appears on a screenshot, and goes when it is hidden', async () => {
   await page.waitForFunction(() => window.grooveNetDebug.fps() > 5);
-  const visible = await countGlowPixels(page);
+  const visible = await countAvatarPixels(page);
   await page.evaluate(() => window.grooveNetDebug.setAvatarVisible(false));
   await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
-  const hidden = await countGlowPixels(page);
+  const hidden = await countAvatarPixels(page);
   await page.evaluate(() => window.grooveNetDebug.setAvatarVisible(true));
-  assert.ok(visible - hidden > 400, `avatar glow pixels: ${visible} shown, ${hidden} hidden`);
+  assert.ok(visible - hidden > 400, `avatar shirt pixels: ${visible} shown, ${hidden} hidden`);
 });
 
 test('an AudioWorklet running the WASM module posts descriptor frames: the RMS of a tone', async () => {

@@ -5,10 +5,10 @@ import { Avatar } from './avatar.js';
 import { FollowCamera } from './follow-camera.js';
 import { IdleMotion } from './idle-motion.js';
 
-// The shipped model's dances stand above their own y = 0: the floor goes where their feet touch
-// down (a low quantile of the lowest foot joint over whole songs, less a sole), so that a foot
-// rarely sinks into it. A constant, never adjusted per frame.
-export const FLOOR_HEIGHT = 0.115;
+// The shipped model's dances stand above their own y = 0, and how high differs from song to song:
+// the floor goes where their feet touch down, the median over songs of the lowest foot joint less
+// a sole, so that over songs they float as much as they sink. A constant, never moved per frame.
+export const FLOOR_HEIGHT = 0.14;
 // How far below the lowest foot joint the sole is: the foot capsules' radius.
 const SOLE = 0.034;
 const SHADOW_MAP = 1024;
