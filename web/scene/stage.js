@@ -8,7 +8,7 @@ import { IdleMotion } from './idle-motion.js';
 // The shipped model's dances stand above their own y = 0, and how high differs from song to song:
 // the floor goes where their feet touch down, the median over songs of the lowest foot joint less
 // a sole, so that over songs they float as much as they sink. A constant, never moved per frame.
-export const FLOOR_HEIGHT = 0.14;
+const FLOOR_HEIGHT = 0.14;
 // How far below the lowest foot joint the sole is: the foot capsules' radius.
 const SOLE = 0.034;
 const SHADOW_MAP = 1024;
@@ -21,8 +21,8 @@ const FRONT_THREE_QUARTER = 0.5;
 // pays for every pixel it fills, and a floor fills half the picture: only the grid's lines, the
 // pool of light around the dancer and its shadow are drawn.
 const BACKGROUND = 0x0b101a;
-// Lines of one-metre segments: software WebGL drops a whole line that crosses the camera's plane,
-// so long lines would vanish around the dancer.
+// Lines of one-metre segments: in software WebGL a long line that crosses the camera's plane goes
+// missing, and the floor around the dancer would show no grid.
 function makeFloor({ half = 20, colour = 0x4f8198 } = {}) {
   const vertices = [];
   for (let a = -half; a <= half; ++a) {
@@ -52,8 +52,9 @@ function makePool(radius) {
   return pool;
 }
 
-// The key light: a spot from above the camera's right, whose shadow map gives the dancer's shadow.
-// It stands in a rig at the dancer that turns with the camera, so that the dancer is lit the same
+// The key light: a spot from above the camera's right, whose shadow map gives the dancer's shadow
+// (it lights nothing itself: the dancer is lit per vertex from its direction, and the pool of
+// light on the floor is drawn). It stands in a rig at the dancer that turns with the camera, so that the dancer is lit the same
 // way from wherever it is seen; the rig also carries the spot's pool on the floor and the disc
 // that catches the shadow (only there does the floor pay for a shadow lookup).
 const KEY_FROM = new THREE.Vector3(2.4, 4.4, 3.4);  // from the dancer's middle, camera at +z
@@ -63,7 +64,7 @@ function makeLights() {
   const aim = new THREE.Object3D();
   aim.position.set(0, AIM_HEIGHT, 0);
   rig.add(aim);
-  const key = new THREE.SpotLight(0xfff0dc, 3.2, 0, 0.42, 0.55, 0);
+  const key = new THREE.SpotLight(0xffffff, 1, 0, 0.42);
   key.position.copy(KEY_FROM).add(aim.position);
   key.target = aim;
   key.castShadow = true;
@@ -98,7 +99,8 @@ function makeLighting() {
 }
 
 // Software WebGL (SwiftShader: headless Chromium, machines without a GPU) pays for multisampling
-// per pixel, halving the frame rate; a GPU does not notice it.
+// and for every pixel, halving the frame rate; a GPU does not notice either. There the page draws
+// without multisampling and at three quarters of the resolution.
 function softwareRenderer() {
   const gl = document.createElement('canvas').getContext('webgl2');
   const info = gl?.getExtension('WEBGL_debug_renderer_info');
@@ -109,8 +111,9 @@ function softwareRenderer() {
 
 export class Stage {
   constructor(canvas, skeleton) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !softwareRenderer(), preserveDrawingBuffer: false });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    const software = softwareRenderer();
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: !software, preserveDrawingBuffer: false });
+    this.renderer.setPixelRatio(software ? 0.75 : Math.min(window.devicePixelRatio, 2));
     this.renderer.shadowMap.enabled = true;
     this.renderer.shadowMap.type = THREE.PCFShadowMap;
     this.scene = new THREE.Scene();
