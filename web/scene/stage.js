@@ -11,7 +11,7 @@ import { IdleMotion } from './idle-motion.js';
 const FLOOR_HEIGHT = 0.14;
 // How far below the lowest foot joint the sole is: the foot capsules' radius.
 const SOLE = 0.034;
-const SHADOW_MAP = 1024;
+const SHADOW_MAP = 512;
 const UP = new THREE.Vector3(0, 1, 0);
 // The camera starts in front of the dancer, a little to its left.
 const FRONT_THREE_QUARTER = 0.5;
