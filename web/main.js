@@ -7,7 +7,7 @@ import { restSkeleton } from './scene/rest-skeleton.js';
 import { DescriptorPlot } from './hud/descriptor-plot.js';
 import { loadGrooveNet } from './wasm-loader.js';
 import { AudioEngine } from './audio/engine.js';
-import { setUpPanels } from './layout/panels.js';
+import { setUpPanels } from './hud/panels.js';
 
 const $ = (id) => document.getElementById(id);
 const statusLine = $('status');

@@ -9,7 +9,7 @@ import { projectRoot } from './wasm-module.mjs';
 import { bodyRig } from '../../web/scene/body-rig.js';
 import { IdleMotion } from '../../web/scene/idle-motion.js';
 import { restSkeleton } from '../../web/scene/rest-skeleton.js';
-import { freeArea } from '../../web/layout/free-area.js';
+import { freeArea } from '../../web/hud/free-area.js';
 
 // The shipped model's skeleton, from its file's JSON header, posed by its offsets alone (metres).
 function modelSkeleton() {
