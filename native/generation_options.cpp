@@ -1,5 +1,8 @@
 #include "generation_options.hpp"
 
+#include "dance/style_units.hpp"
+#include "util/error.hpp"
+
 namespace groovenet::cli {
 
 void add_output_smoothing_options(CLI::App& command, GenerationOptions& options) {
@@ -29,6 +32,9 @@ void add_generation_options(CLI::App& command, GenerationOptions& options) {
   command.add_option("--foot-cleanup", options.foot_cleanup_m,
                      "foot-contact clean-up: contact height in metres, 0: off (default: the model's; dance/foot_contact.hpp)")
       ->check(CLI::Range(0.0, 0.99));
+  command.add_option("--style", options.style,
+                     "a model with style units: dance this style whatever the music (cha-cha, rumba, tango or waltz; "
+                     "default: every style alike)");
 }
 
 dance::PlaybackConfig playback_config(const ModelFile& file, const std::string& source, const GenerationOptions& options) {
@@ -50,7 +56,21 @@ std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const st
   dancer.gibbs_iterations = options.gibbs;
   dancer.seed = options.seed;
   dancer.init_noise = options.init_noise;
-  return std::make_unique<dance::Performer>(file, playback_config(file, source, options), source, dancer);
+  auto performer = std::make_unique<dance::Performer>(file, playback_config(file, source, options), source, dancer);
+  if (!options.style.empty()) set_fixed_style(*performer, options.style, source);
+  return performer;
+}
+
+void set_fixed_style(dance::Performer& performer, const std::string& style, const std::string& source) {
+  int index = 0;
+  try {
+    index = dance::style_index(style, performer.styles());
+  } catch (const Error& e) {
+    throw Error(source + ": --style: " + e.what());
+  }
+  std::vector<float> one_hot(performer.styles().size(), 0.0f);
+  one_hot[std::size_t(index)] = 1.0f;
+  performer.set_style(one_hot.data(), one_hot.size());
 }
 
 }  // namespace groovenet::cli

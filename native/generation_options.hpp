@@ -24,6 +24,7 @@ struct GenerationOptions {
   float motion_gain_seconds = -1;   // < 0: the model's own
   bool no_fitted_gains = false;     // drop the model's per-dimension (or per-pattern) gains
   double foot_cleanup_m = -1;       // < 0: the model's own
+  std::string style;                // a model with style units: dance this style (empty: every style alike)
 };
 
 void add_generation_options(CLI::App& command, GenerationOptions& options);
@@ -32,7 +33,10 @@ void add_output_smoothing_options(CLI::App& command, GenerationOptions& options)
 
 // The model's playback section with the options' overrides; `source` names the model in errors.
 dance::PlaybackConfig playback_config(const ModelFile& file, const std::string& source, const GenerationOptions& options);
-// A Performer for the model with these settings.
+// A Performer for the model with these settings (and --style's, if given).
 std::unique_ptr<dance::Performer> make_performer(const ModelFile& file, const std::string& source, const GenerationOptions& options);
+// Sets the performer's style to `style` alone (one of performer.styles()); throws groovenet::Error
+// naming `source` for a model without style units or another name.
+void set_fixed_style(dance::Performer& performer, const std::string& style, const std::string& source);
 
 }  // namespace groovenet::cli

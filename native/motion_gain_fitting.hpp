@@ -14,12 +14,14 @@
 
 namespace groovenet::cli {
 
+constexpr float kDefaultMaxGain = 3;
+
 struct FitMotionGainOptions {
   std::string data, model, output;  // model: names the model in messages
   std::vector<std::string> only;  // restrict to these take folders (the validation ones are never used)
   double seconds = 30;
   float mean_seconds = dance::MotionGain{}.mean_seconds;
-  float max_gain = 3;
+  float max_gain = kDefaultMaxGain;
   std::string pattern_match = "speed";  // a pattern model's criterion: speed or features (fit_on_patterns)
   double max_jerk = 0;  // > 0: raise the smoothing until the gained dance's jerk on the songs is within this many times the real
   GenerationOptions generation;
@@ -34,7 +36,7 @@ void fit_motion_gain(ModelFile& file, const FitMotionGainOptions& options);
 // What a training command asks of the fit: whether to run it, and its two bounds.
 struct MotionGainFit {
   bool enabled = false;
-  float max_gain = FitMotionGainOptions{}.max_gain;
+  float max_gain = kDefaultMaxGain;
   double max_jerk = 0;
 };
 void add_motion_gain_fit_options(CLI::App& command, MotionGainFit& fit);

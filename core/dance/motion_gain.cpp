@@ -94,6 +94,16 @@ void MotionGainStage::select_pattern(int pattern) {
   snap_to_pattern_ = false;
 }
 
+void MotionGainStage::blend_patterns(const Eigen::VectorXf& weights) {
+  const std::size_t patterns = settings_.per_pattern.size();
+  if (std::size_t(weights.size()) != patterns)
+    throw Error("performer: " + std::to_string(weights.size()) + " weights for the motion gains of " + std::to_string(patterns) + " patterns");
+  target_.setZero();
+  for (std::size_t p = 0; p < patterns; ++p) target_ += double(weights[Eigen::Index(p)]) * gains_of(settings_.per_pattern[p]);
+  if (snap_to_pattern_) gains_ = target_;
+  snap_to_pattern_ = false;
+}
+
 void MotionGainStage::reset() {
   mean_.restart();
   snap_to_pattern_ = true;

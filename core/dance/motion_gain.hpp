@@ -27,6 +27,8 @@ struct MotionGain {
   // per_dimension, which must then be empty), used while that pattern's label is held
   // (MotionGainStage::select_pattern). The patterns of a dance move at different speeds, and the
   // model falls short of them by different factors: one set of gains for every pattern would move the calm ones too much or the energetic one too little.
+  // For a music model with style units (style_units.hpp), one set per style instead, blended by
+  // the style's probabilities (MotionGainStage::blend_patterns): the styles differ the same way.
   std::vector<std::vector<float>> per_pattern;
   static constexpr float kMinGain = 0.25f, kMaxGain = 4.0f, kMaxMeanSeconds = 60.0f;
   // A change of pattern glides the gains over this time constant: switched at once, every joint
@@ -69,6 +71,9 @@ class MotionGainStage {
   // except for the first pattern selected after configure() or reset(), which takes effect at
   // once. Throws groovenet::Error when the settings have no such pattern.
   void select_pattern(int pattern);
+  // With per-pattern gains: the patterns' gains weighted by `weights` (one per pattern, summing
+  // to 1), glided into like a selected pattern's. Throws groovenet::Error for another count.
+  void blend_patterns(const Eigen::VectorXf& weights);
   // Forgets the running mean: the next frame becomes it, and is shown as it is.
   void reset();
   // The frame with its deviation from the running mean scaled, valid until the next call; with

@@ -1,6 +1,7 @@
 #include "dance/music_context.hpp"
 
 #include "dance/model_descriptors.hpp"
+#include "dance/style_units.hpp"
 #include "util/error.hpp"
 
 #include <algorithm>
@@ -19,13 +20,22 @@ ContextNormaliser make_normaliser(const ModelFile& file, const std::string& sour
 }  // namespace
 
 MusicContext::MusicContext(const ModelFile& file, const std::string& source)
-    : normaliser_(make_normaliser(file, source)), descriptor_dimension_(std::size_t(normaliser_.dimension())) {
+    : normaliser_(make_normaliser(file, source)),
+      styles_(style_section_for(file, source)),
+      descriptor_dimension_(std::size_t(normaliser_.dimension()) - styles_.size()) {
   if (uses_beat_clock(file)) {
     descriptor_dimension_ -= BeatClock::kOutputs;
     beat_clock_ = std::make_unique<BeatClock>(file.metadata.fps, descriptor_dimension_);
   }
-  raw_.resize(normaliser_.dimension());
+  raw_.setZero(normaliser_.dimension());
   context_.resize(normaliser_.dimension() + 1);
+  // Until told otherwise, no style more than another.
+  style_.setConstant(Eigen::Index(styles_.size()), styles_.empty() ? 0.0f : 1.0f / float(styles_.size()));
+}
+
+void MusicContext::set_style(const float* probabilities, std::size_t count) {
+  validate_style_probabilities(probabilities, count, styles_.size(), "performer: set_style");
+  std::copy_n(probabilities, count, style_.data());
 }
 
 void MusicContext::reset() {
@@ -34,20 +44,27 @@ void MusicContext::reset() {
 
 const float* MusicContext::hear(const float* descriptors) {
   const float* raw = descriptors;
-  if (beat_clock_) {
+  if (beat_clock_ || style_.size() > 0) {
     std::copy_n(descriptors, descriptor_dimension_, raw_.data());
-    beat_clock_->step(descriptors, raw_.data() + descriptor_dimension_);
+    if (beat_clock_) beat_clock_->step(descriptors, raw_.data() + descriptor_dimension_);
     raw = raw_.data();
   }
   normaliser_.apply(raw, context_.data(), kContextLimit);
-  context_[normaliser_.dimension()] = 1.0f;
+  put_style();
   return context_.data();
 }
 
 const float* MusicContext::silence() {
   context_.setZero();
-  context_[context_.size() - 1] = 1.0f;
+  put_style();
   return context_.data();
+}
+
+void MusicContext::put_style() {
+  // The style units are probabilities, given raw (never z-scored), just before the constant.
+  const Eigen::Index constant = context_.size() - 1;
+  context_.segment(constant - style_.size(), style_.size()) = style_;
+  context_[constant] = 1.0f;
 }
 
 }  // namespace groovenet::dance

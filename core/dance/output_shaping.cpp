@@ -16,6 +16,10 @@ void OutputShaping::select_pattern(int pattern) {
   if (!gain_.settings().per_pattern.empty()) gain_.select_pattern(pattern);
 }
 
+void OutputShaping::blend_styles(const Eigen::VectorXf& probabilities) {
+  if (!gain_.settings().per_pattern.empty()) gain_.blend_patterns(probabilities);
+}
+
 void OutputShaping::reset() {
   smoother_.reset();
   gain_.reset();

@@ -23,6 +23,8 @@ class OutputShaping {
   // The pattern now held, for per-pattern gains (MotionGainStage::select_pattern); a no-op
   // without them.
   void select_pattern(int pattern);
+  // The style now danced, for per-style gains (MotionGainStage::blend_patterns); a no-op without them.
+  void blend_styles(const Eigen::VectorXf& probabilities);
   void reset();
 
   // The frame to show for the model's z-scored `pose`, valid until the next call.

@@ -55,6 +55,7 @@ Performer::Performer(const ModelFile& file, const PlaybackConfig& playback, cons
   }
   shaping_.set_smoothing(playback.output_smoothing);
   shaping_.set_motion_gain(playback.motion_gain);
+  if (music_ && !music_->styles().empty()) shaping_.blend_styles(music_->style());
   reset();
 }
 
@@ -65,11 +66,26 @@ void Performer::set_output_smoothing(const OutputSmoothing& smoothing) {
 
 void Performer::set_motion_gain(const MotionGain& gain) {
   const std::size_t patterns = gain.per_pattern.size();
-  if (patterns > 0 && patterns_ == 0) throw Error("performer: motion gains per pattern need a pattern model; this one dances to music");
-  if (patterns > 0 && int(patterns) != patterns_)
-    throw Error("performer: motion gains for " + std::to_string(patterns) + " patterns, the model has " + std::to_string(patterns_));
+  const int expected = patterns_ > 0 ? patterns_ : int(styles().size());
+  if (patterns > 0 && expected == 0)
+    throw Error("performer: motion gains per pattern need a pattern model or style units; this one dances to music without them");
+  if (patterns > 0 && int(patterns) != expected)
+    throw Error("performer: motion gains for " + std::to_string(patterns) + (patterns_ > 0 ? " patterns" : " styles") + ", the model has " +
+                std::to_string(expected));
   shaping_.set_motion_gain(gain);
+  if (music_ && !styles().empty()) shaping_.blend_styles(music_->style());
   playback_.motion_gain = gain;
+}
+
+const std::vector<std::string>& Performer::styles() const {
+  static const std::vector<std::string> none;
+  return music_ ? music_->styles() : none;
+}
+
+void Performer::set_style(const float* probabilities, std::size_t count) {
+  if (styles().empty()) throw Error("performer: this model has no style units (set_style)");
+  music_->set_style(probabilities, count);
+  shaping_.blend_styles(music_->style());
 }
 
 void Performer::reset() {

@@ -23,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace groovenet::dance {
 
@@ -47,6 +48,12 @@ class Performer {
   std::size_t descriptor_dimension() const { return music_ ? music_->descriptor_dimension() : 0; }
   // The beat clock the context is computed with; null for a model without one.
   const BeatClock* beat_clock() const { return music_ ? music_->beat_clock() : nullptr; }
+  // The styles of a model with style units (style_units.hpp), in their order; empty otherwise.
+  const std::vector<std::string>& styles() const;
+  // The style to dance from the next frame on: one probability per style, each in [0, 1],
+  // summing to 1 (a fixed style is one-hot). Throws groovenet::Error for other values, or for a
+  // model without style units. Until it is called every style is equally likely; reset() keeps it.
+  void set_style(const float* probabilities, std::size_t count);
   // Patterns a pattern model dances (its labels over the pattern clock's bins); 0 for a music model.
   int label_count() const { return patterns_; }
   const motion::Skeleton& skeleton() const { return block_.representation.skeleton(); }

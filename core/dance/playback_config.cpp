@@ -1,5 +1,6 @@
 #include "dance/playback_config.hpp"
 
+#include "dance/style_units.hpp"
 #include "util/error.hpp"
 
 #include <nlohmann/json.hpp>
@@ -128,10 +129,14 @@ void validate_playback_config(const PlaybackConfig& config, const ModelFile& fil
   if (smoothing.order < 1 || smoothing.order > OutputSmoothing::kMaxOrder)
     fail("output_smoothing.order must be 1.." + std::to_string(OutputSmoothing::kMaxOrder));
 
+  // A music model's "patterns" are its styles, when it has style units.
   const std::size_t gain_patterns = config.motion_gain.per_pattern.size();
-  if (gain_patterns > 0 && !dims.label_mode()) fail("motion_gain.per_pattern is given, but the model dances to music, not patterns");
-  if (gain_patterns > 0 && int(gain_patterns) != patterns)
-    fail("motion_gain.per_pattern has gains for " + std::to_string(gain_patterns) + " patterns, the model has " + std::to_string(patterns));
+  const int styles = dims.label_mode() ? 0 : style_unit_count(file);
+  if (gain_patterns > 0 && !dims.label_mode() && styles == 0)
+    fail("motion_gain.per_pattern is given, but the model dances to music, not patterns");
+  if (gain_patterns > 0 && int(gain_patterns) != (dims.label_mode() ? patterns : styles))
+    fail("motion_gain.per_pattern has gains for " + std::to_string(gain_patterns) + (dims.label_mode() ? " patterns, the model has " : " styles, the model has ") +
+         std::to_string(dims.label_mode() ? patterns : styles));
   validate_motion_gain(config.motion_gain, (source + ": playback.motion_gain").c_str(), dims.visible);
 
   if (!(config.foot_contact_height_m >= 0 && config.foot_contact_height_m < 1)) fail("foot_contact_height_m must be in [0, 1) metres");

@@ -84,6 +84,9 @@ TrainingSet build_training_set(const std::vector<DanceTake>& train, const std::v
   Eigen::VectorXd motion_mean, motion_std, audio_mean, audio_std;
   row_statistics(all_motion, motion_mean, motion_std);
   row_statistics(all_audio, audio_mean, audio_std);
+  if (options.raw_rows > dimension) throw Error("training set: more raw context rows than descriptor values");
+  audio_mean.tail(Eigen::Index(options.raw_rows)).setZero();
+  audio_std.tail(Eigen::Index(options.raw_rows)).setOnes();
   set.motion = to_normalizer(motion_mean, motion_std);
   set.audio = to_normalizer(audio_mean, audio_std);
   // The model file holds one statistic per context unit: the constant unit passes as it is.

@@ -28,6 +28,9 @@ struct DanceTake {
 struct TrainingSetOptions {
   std::vector<int> foot_joints;
   double units_per_metre = 100.0;
+  // How many of the last descriptor values of a frame pass into the context as they are (mean 0,
+  // std 1 in the statistics): the style units' probabilities (style_units.hpp).
+  std::size_t raw_rows = 0;
 };
 
 struct TrainingSet {

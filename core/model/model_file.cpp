@@ -199,6 +199,7 @@ std::vector<std::uint8_t> encode_model_file(const ModelFile& file_in) {
   header["normalizer"] = {{"motion", normalizer_to_json(file.metadata.motion)}, {"audio", normalizer_to_json(file.metadata.audio)}};
   header["skeleton"] = file.metadata.skeleton;
   if (!file.metadata.playback.is_null()) header["playback"] = file.metadata.playback;
+  if (!file.metadata.style.is_null()) header["style"] = file.metadata.style;
   header["provenance"] = file.metadata.provenance;
   if (!file.metadata.label_names.empty()) header["label_names"] = file.metadata.label_names;
   if (file.training) {
@@ -301,6 +302,10 @@ ModelFile decode_model_file(const std::uint8_t* bytes, std::size_t size, const s
   if (header.contains("playback")) {
     if (!header["playback"].is_object()) fail("header field 'playback' must be an object");
     m.playback = header["playback"];
+  }
+  if (header.contains("style")) {
+    if (!header["style"].is_object()) fail("header field 'style' must be an object");
+    m.style = header["style"];
   }
   m.provenance = header.contains("provenance") ? header["provenance"] : json::object();
   if (header.contains("label_names")) {

@@ -5,7 +5,8 @@
 //          8   uint32   format version (little-endian), 1
 //         12   uint32   header length in bytes (little-endian)
 //         16   UTF-8 JSON header: dims, fps, descriptor layout, normaliser statistics, skeleton,
-//              playback settings (dance/playback_config.hpp), training provenance, optional
+//              playback settings (dance/playback_config.hpp), for a model with style units
+//              its style section (dance/style_units.hpp), training provenance, optional
 //              training state, and the tensor table
 //              [{"name","shape","offset"}], plus "data_bytes"
 //   then zero padding to a multiple of 64: the data section. Each tensor is float32
@@ -50,6 +51,7 @@ struct ModelMetadata {
   std::vector<std::string> label_names;        // label mode: optional, one name per label
   nlohmann::json skeleton;                     // opaque: whatever the motion importer stores
   nlohmann::json playback;  // null or an object, read by dance/playback_config.hpp alone
+  nlohmann::json style;     // null or an object, read by dance/style_units.hpp alone
   nlohmann::json provenance = nlohmann::json::object();  // data, options, code version, dates...
 };
 

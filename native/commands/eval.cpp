@@ -15,6 +15,7 @@
 #include "generation_options.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/performer.hpp"
+#include "dance/style_units.hpp"
 #include "eval_songs.hpp"
 #include "evaluation_report.hpp"
 #include "metrics/beat_alignment.hpp"
@@ -53,6 +54,7 @@ struct EvalOptions {
   std::vector<double> extra_stretches;  // none: the test at `stretch` only
   std::string stretch_engine = "finer";
   GenerationOptions generation;
+  bool true_style = false;  // a model with style units: each song of the data danced in its own style
   std::string cache = default_cache_folder();
   bool no_cache = false;
 };
@@ -353,6 +355,16 @@ SongReport evaluate_song(const EvalOptions& options, dance::Performer& performer
   const std::size_t frames = std::min(song.frames, std::size_t(std::lround(options.seconds * fps)));
   row.seconds = double(frames) / fps;
   std::fprintf(stderr, "eval: %s (%.0f s, music period %.3f s)\n", song.name.c_str(), row.seconds, row.music_period_s);
+  if (options.true_style) {
+    // A song from outside the data keeps the style given with --style (or every style alike).
+    const int style = dance::style_of_take_or_none(song.name);
+    if (style >= 0) set_fixed_style(performer, dance::dance_styles()[std::size_t(style)], options.model);
+    else if (!options.generation.style.empty()) set_fixed_style(performer, options.generation.style, options.model);
+    else {
+      const std::vector<float> alike(performer.styles().size(), 1.0f / float(performer.styles().size()));
+      performer.set_style(alike.data(), alike.size());
+    }
+  }
 
   const SongDances dances = dance_conditions(performer, songs, i, real, frames, options.window_s, windows);
   row.conditions = dances.conditions;
@@ -440,6 +452,7 @@ EvaluationReport report_settings(const EvalOptions& options, const dance::Perfor
 void run_eval(const EvalOptions& options) {
   const ModelFile file = load_model_file(options.model);
   const std::unique_ptr<dance::Performer> performer = make_performer(file, options.model, options.generation);
+  if (options.true_style && performer->styles().empty()) throw Error(options.model + ": --true-style: the model has no style units");
   const DescriptorConfig config = dance::descriptor_config_for(file, options.model);
   if (performer->descriptor_dimension() != DescriptorConfig::size()) throw Error(options.model + ": the model's descriptors are not the extractor's layout");
   // The tempo changes' stretcher; none for the exact change.
@@ -515,6 +528,9 @@ void register_eval(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--window", options->window_s, "window of the kinetic features for FID_k, seconds")->capture_default_str();
   add_generation_options(*command, options->generation);
+  command->add_flag("--true-style", options->true_style,
+                    "a model with style units: dance each song of the data in its own style (DANCE_C_1 as a cha-cha), "
+                    "the others as --style says");
   command->add_option("--cache", options->cache, "folder of the cache of fitted takes and descriptors")->capture_default_str();
   command->add_flag("--no-cache", options->no_cache, "fit and describe every take again, and store nothing");
   command->callback([options] { run_eval(*options); });

@@ -13,6 +13,7 @@
 #include "console_progress.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/motion_gain_fit.hpp"
+#include "dance/style_units.hpp"
 #include "generation_options.hpp"
 #include "metrics/motion_quality.hpp"
 #include "model_io.hpp"
@@ -61,13 +62,24 @@ class MotionFigures {
   std::vector<double> jerks_, speeds_;
 };
 
-// The model dancing `frames` frames of a take's song from a fresh start; after_step runs after
-// each step (to read what the Performer shows).
+// A model with style units dances each take in the take's own style: its gains are fitted per
+// style (motion_gain.hpp), each against the real dancers of that style. -1: one style for all.
+int fitted_style(const dance::Performer& performer, const dance::DanceTake& take) {
+  return performer.styles().empty() ? -1 : dance::style_of_take(take.name);
+}
+
+// The model dancing `frames` frames of a take's song from a fresh start (in the take's style, for
+// a model with style units); after_step runs after each step (to read what the Performer shows).
 template <class AfterStep>
 PositionClip dance_song(dance::Performer& performer, const dance::DanceTake& take, std::size_t frames, AfterStep&& after_step) {
   const std::size_t dimension = performer.descriptor_dimension();
   PositionClip clip{{}, performer.joint_count(), performer.fps()};
   clip.xyz.reserve(frames * 3 * clip.joints);
+  if (const int style = fitted_style(performer, take); style >= 0) {
+    std::vector<float> one_hot(performer.styles().size(), 0.0f);
+    one_hot[std::size_t(style)] = 1.0f;
+    performer.set_style(one_hot.data(), one_hot.size());
+  }
   performer.reset();
   for (std::size_t t = 0; t < frames; ++t) {
     const float* positions = performer.step(take.descriptors.data() + t * dimension);
@@ -95,10 +107,14 @@ FittedGains fit_on_songs(const FitMotionGainOptions& options, const LoadedTakes&
   const motion::MotionRepresentation& representation = performer.motion_block().representation;
   const auto visible = Eigen::Index(representation.dimension());
 
-  dance::DeviationStatistics real(visible, fps, options.mean_seconds), generated(visible, fps, options.mean_seconds);
+  // One pair of statistics, or one per style.
+  const std::size_t groups = std::max<std::size_t>(1, performer.styles().size());
+  std::vector<dance::DeviationStatistics> reals(groups, dance::DeviationStatistics(visible, fps, options.mean_seconds)),
+      generateds(groups, dance::DeviationStatistics(visible, fps, options.mean_seconds));
   const double units = performer.motion_block().units_per_metre;
   std::vector<std::size_t> frames_of;
   MotionFigures real_figures, ungained;
+  std::vector<MotionFigures> real_by_group(groups), ungained_by_group(groups), gained_by_group(groups);
   std::size_t done = 0;
   for (const dance::DanceTake& take : takes.train) {
     if (take.motion.skeleton.joint_count() != performer.joint_count())
@@ -108,18 +124,30 @@ FittedGains fit_on_songs(const FitMotionGainOptions& options, const LoadedTakes&
     const auto frames = std::min<std::size_t>({std::size_t(clip.frames.rows()), take.descriptors.size() / dimension,
                                               std::size_t(std::lround(options.seconds * fps))});
     frames_of.push_back(frames);
+    const std::size_t group = std::size_t(std::max(0, fitted_style(performer, take)));
+    dance::DeviationStatistics &real = reals[group], &generated = generateds[group];
     real.restart();
     generated.restart();
     for (std::size_t t = 0; t < frames; ++t) real.add(clip.frames.row(Eigen::Index(t)).transpose());
     PositionClip real_positions = take_positions(take, units, fps);
     real_positions.xyz.resize(frames * 3 * real_positions.joints);
     real_figures.add(real_positions);
-    ungained.add(dance_song(performer, take, frames, [&] { generated.add(performer.shown_features()); }));
+    real_by_group[group].add(real_positions);
+    const PositionClip danced = dance_song(performer, take, frames, [&] { generated.add(performer.shown_features()); });
+    ungained.add(danced);
+    ungained_by_group[group].add(danced);
     progress("dancing the training songs", ++done, takes.train.size());
   }
   FittedGains fitted;
   fitted.gain.mean_seconds = options.mean_seconds;
-  fitted.gain.per_dimension = dance::fit_motion_gains(real, generated, options.max_gain);
+  long generated_frames = 0;
+  for (std::size_t g = 0; g < groups; ++g) {
+    if (generateds[g].frames() == 0) throw Error("fit-motion-gain: no training take of style " + performer.styles()[g] + " to fit its gains on");
+    generated_frames += generateds[g].frames();
+  }
+  if (groups == 1) fitted.gain.per_dimension = dance::fit_motion_gains(reals.front(), generateds.front(), options.max_gain);
+  else
+    for (std::size_t g = 0; g < groups; ++g) fitted.gain.per_pattern.push_back(dance::fit_motion_gains(reals[g], generateds[g], options.max_gain));
 
   // What the gains cost: the same songs danced again with them, for the jerk and the speed that
   // the evaluation bounds and reports. These are training songs, so the smoothing that keeps
@@ -127,12 +155,14 @@ FittedGains fit_on_songs(const FitMotionGainOptions& options, const LoadedTakes&
   performer.set_motion_gain(fitted.gain);
   MotionFigures gained;
   for (std::size_t i = 0; i < takes.train.size(); ++i) {
-    gained.add(dance_song(performer, takes.train[i], frames_of[i], [] {}));
+    const PositionClip danced = dance_song(performer, takes.train[i], frames_of[i], [] {});
+    gained.add(danced);
+    gained_by_group[std::size_t(std::max(0, fitted_style(performer, takes.train[i])))].add(danced);
     progress("dancing them with the gains", i + 1, takes.train.size());
   }
   fitted.provenance = {{"takes", takes.train.size()},
                        {"seconds_per_take", options.seconds},
-                       {"frames", generated.frames()},
+                       {"frames", generated_frames},
                        {"max_gain", options.max_gain},
                        {"real", real_figures.json()},
                        {"without_gain", ungained.json()},
@@ -143,9 +173,21 @@ FittedGains fit_on_songs(const FitMotionGainOptions& options, const LoadedTakes&
                 "(real %.3f)",
                 ungained.mean_jerk() / real_figures.mean_jerk(), gained.mean_jerk() / real_figures.mean_jerk(), ungained.median_speed(),
                 gained.median_speed(), real_figures.median_speed());
-  fitted.summary = std::to_string(generated.frames()) + " frames of " + std::to_string(takes.train.size()) + " training takes";
+  fitted.summary = std::to_string(generated_frames) + " frames of " + std::to_string(takes.train.size()) + " training takes" +
+                   (groups > 1 ? ", one set of gains per style" : "");
   fitted.cost = figures;
   fitted.jerk_ratio = gained.mean_jerk() / real_figures.mean_jerk();
+  if (groups > 1) {
+    nlohmann::json by_style = nlohmann::json::object();
+    for (std::size_t g = 0; g < groups; ++g) {
+      by_style[performer.styles()[g]] = {{"real", real_by_group[g].json()}, {"without_gain", ungained_by_group[g].json()}, {"with_gain", gained_by_group[g].json()}};
+      std::snprintf(figures, sizeof figures, "\n  %s: median joint speed %.3f -> %.3f m/s (real %.3f), jerk %.2fx its real dancers'",
+                    performer.styles()[g].c_str(), ungained_by_group[g].median_speed(), gained_by_group[g].median_speed(),
+                    real_by_group[g].median_speed(), gained_by_group[g].mean_jerk() / real_by_group[g].mean_jerk());
+      fitted.cost += figures;
+    }
+    fitted.provenance["by_style"] = by_style;
+  }
   return fitted;
 }
 
@@ -324,16 +366,20 @@ void fit_motion_gain(ModelFile& file, const FitMotionGainOptions& options) {
 
   // What was fitted: for songs the spread, and the dimensions changed most either way; for
   // patterns the summary already says each pattern's gain.
-  if (fitted.gain.per_pattern.empty()) {
-    const std::vector<float>& gains = fitted.gain.per_dimension;
+  for (std::size_t g = 0; g < std::max<std::size_t>(1, fitted.gain.per_pattern.size()); ++g) {
+    if (file.model.dims.labels > 0) {
+      std::fprintf(stderr, "fit-motion-gain: %s\n", fitted.summary.c_str());
+      break;
+    }
+    const std::vector<float>& gains = fitted.gain.per_pattern.empty() ? fitted.gain.per_dimension : fitted.gain.per_pattern[g];
     const std::vector<std::string> names = representation.names();
     std::vector<std::size_t> order(names.size());
     std::iota(order.begin(), order.end(), 0);
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return gains[a] < gains[b]; });
-    std::fprintf(stderr, "fit-motion-gain: %s; gains %.2f (%s) to %.2f (%s), median %.2f\n", fitted.summary.c_str(), gains[order.front()],
-                 names[order.front()].c_str(), gains[order.back()], names[order.back()].c_str(), gains[order[order.size() / 2]]);
-  } else {
-    std::fprintf(stderr, "fit-motion-gain: %s\n", fitted.summary.c_str());
+    const std::string style = fitted.gain.per_pattern.empty() ? "" : " " + performer->styles()[g] + ":";
+    std::fprintf(stderr, "fit-motion-gain: %s;%s gains %.2f (%s) to %.2f (%s), median %.2f\n", fitted.summary.c_str(), style.c_str(),
+                 gains[order.front()], names[order.front()].c_str(), gains[order.back()], names[order.back()].c_str(),
+                 gains[order[order.size() / 2]]);
   }
   if (!fitted.cost.empty()) std::fprintf(stderr, "fit-motion-gain: %s\n", fitted.cost.c_str());
 }

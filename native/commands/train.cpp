@@ -11,6 +11,7 @@
 #include "dance/context_selection.hpp"
 #include "dance/model_descriptors.hpp"
 #include "dance/playback_config.hpp"
+#include "dance/style_units.hpp"
 #include "dance/training_set.hpp"
 #include "model/autoregressive_init.hpp"
 #include "model/cd_trainer.hpp"
@@ -41,6 +42,8 @@ struct TrainCommandOptions {
   FcrbmDims dims{0, 200, 200, 200, 200, 12, 0, 0};
   TrainingOptions training;
   bool beat_clock = false;
+  bool style_units = false;
+  float style_smoothing = 0.1f;  // of the style units' one-hot (dance/style_units.hpp)
   bool init_autoregressive = false;
   AutoregressiveOptions autoregressive;
   dance::OutputSmoothing output_smoothing;
@@ -65,8 +68,9 @@ void run_train(const TrainCommandOptions& options) {
     if (done == total) std::fputc('\n', stderr);
     std::fflush(stderr);
   };
-  // The model's context: the descriptors, the beat clock's outputs and the constant unit.
-  const int context_units = int(DescriptorConfig::size() + (options.beat_clock ? dance::BeatClock::kOutputs : 0)) + 1;
+  // The model's context: the descriptors, the beat clock's outputs, the style units and the constant unit.
+  const std::size_t style_count = options.style_units ? dance::dance_styles().size() : 0;
+  const int context_units = int(DescriptorConfig::size() + (options.beat_clock ? dance::BeatClock::kOutputs : 0) + style_count) + 1;
   // Descriptors to leave out are checked (unknown names, repeats) before the takes load. With the
   // beat clock its outputs follow the descriptors and may be named too.
   std::vector<std::string> context_names = DescriptorConfig::names();
@@ -87,8 +91,26 @@ void run_train(const TrainCommandOptions& options) {
         take.descriptor_dimension += dance::BeatClock::kOutputs;
       }
   }
+  if (options.style_units) {
+    // Each frame's style units: the take's own style, smoothed (after the clock's outputs).
+    for (auto* list : {&takes.train, &takes.validation})
+      for (dance::DanceTake& take : *list) {
+        const std::vector<float> units = dance::smoothed_one_hot(dance::style_of_take(take.name), int(style_count), options.style_smoothing);
+        const std::size_t frames = take.descriptors.size() / take.descriptor_dimension;
+        std::vector<float> with_style;
+        with_style.reserve(frames * (take.descriptor_dimension + style_count));
+        for (std::size_t t = 0; t < frames; ++t) {
+          const auto row = take.descriptors.begin() + std::ptrdiff_t(t * take.descriptor_dimension);
+          with_style.insert(with_style.end(), row, row + std::ptrdiff_t(take.descriptor_dimension));
+          with_style.insert(with_style.end(), units.begin(), units.end());
+        }
+        take.descriptors = std::move(with_style);
+        take.descriptor_dimension += style_count;
+      }
+  }
   dance::TrainingSetOptions set_options;
   set_options.foot_joints = takes.foot_joints;
+  set_options.raw_rows = style_count;
   const dance::TrainingSet set = dance::build_training_set(takes.train, takes.validation, options.dims.order, set_options);
 
   FcrbmDims dims = options.dims;
@@ -124,7 +146,11 @@ void run_train(const TrainCommandOptions& options) {
                               {"dims", {{"hidden", dims.hidden}, {"factors", dims.factors}, {"order", dims.order},
                                         {"visible", dims.visible}, {"context", context_units}}}};
   if (projected) file.metadata.provenance["context_left_out"] = options.left_out_descriptors;
-  dance::store_descriptor_layout(descriptors.fps, file, options.beat_clock);
+  dance::store_descriptor_layout(descriptors.fps, file, options.beat_clock, options.style_units);
+  if (options.style_units) {
+    dance::store_style_section(dance::dance_styles(), file);
+    file.metadata.provenance["style_smoothing"] = options.style_smoothing;
+  }
   dance::PlaybackConfig playback;
   playback.analysis = dance::music_analysis_of(descriptors);
   playback.output_smoothing = options.output_smoothing;
@@ -233,6 +259,12 @@ void register_train(CLI::App& app) {
                     "also start a direct context-to-pose term (through an always-on hidden unit)");
   command->add_flag("--beat-clock", options->beat_clock,
                     "add the causal beat clock's onset strength, period and phase to the context (dance/beat_clock.hpp)");
+  command->add_flag("--style-units", options->style_units,
+                    "add one context unit per dance style, set in training to the take's own style (dance/style_units.hpp)");
+  command->add_option("--style-smoothing", options->style_smoothing,
+                      "with --style-units: the share of each take's style spread evenly over all styles")
+      ->check(CLI::Range(0.0, 0.99))
+      ->capture_default_str();
   command->add_option("--leave-out-descriptors", options->left_out_descriptors,
                       "keep these descriptors out of the context, e.g. tristimulus_1 dissonance (dance/context_selection.hpp; "
                       "names as `features` writes them; with --beat-clock also its outputs: onset_strength, beat_period, "

@@ -2,6 +2,7 @@
 #include "dance/model_descriptors.hpp"
 #include "dance/performer.hpp"
 #include "dance/playback_config.hpp"
+#include "dance/style_units.hpp"
 #include "dance/training_set.hpp"
 #include "model/model_file.hpp"
 #include "motion/kinematics.hpp"
@@ -429,4 +430,72 @@ TEST_CASE("performer: a pattern model's gains per pattern follow the label held,
   settings.per_pattern.pop_back();
   CHECK_THROWS_WITH_AS(dance::Performer(music, "music.gnm").set_motion_gain(settings),
                        doctest::Contains("motion gains per pattern need a pattern model"), Error);
+}
+
+namespace {
+// A random music model on the walker takes whose context has the style units.
+ModelFile style_model_for(const dance::TrainingSet& set, int order) {
+  ModelFile file = model_for(set, order);
+  const int styles = int(dance::dance_styles().size());
+  file.model = Fcrbm::initialised({file.model.dims.visible, 16, 12, 12, 12, order, int(DescriptorConfig::size()) + styles + 1, 0}, 7, 0.3f);
+  dance::store_descriptor_layout(25, file, false, true);
+  dance::store_style_section(dance::dance_styles(), file);
+  file.metadata.audio.mean.insert(file.metadata.audio.mean.end() - 1, std::size_t(styles), 0.0f);
+  file.metadata.audio.std.insert(file.metadata.audio.std.end() - 1, std::size_t(styles), 1.0f);
+  return file;
+}
+
+double max_apart(dance::Performer& a, dance::Performer& b, const std::vector<float>& descriptors, int frames) {
+  double apart = 0;
+  for (int t = 0; t < frames; ++t) {
+    const float* x = a.step(descriptors.data());
+    const float* y = b.step(descriptors.data());
+    for (std::size_t i = 0; i < 3 * a.joint_count(); ++i) apart = std::max(apart, double(std::abs(x[i] - y[i])));
+  }
+  return apart;
+}
+}  // namespace
+
+TEST_CASE("performer: a model with style units dances the style it is set to, with that style's motion gains") {
+  const int order = 4;
+  const dance::TrainingSet set = dance::build_training_set({take("a", 60, 1.0)}, {}, order);
+  const auto dimension = std::size_t(set.motion_block.representation.dimension());
+  const ModelFile plain = style_model_for(set, order);
+  ModelFile gained = plain;
+  dance::MotionGain settings;
+  settings.per_pattern = {std::vector<float>(dimension, 1.0f), std::vector<float>(dimension, 1.0f), std::vector<float>(dimension, 1.0f),
+                          std::vector<float>(dimension, 2.5f)};
+  change_playback(gained, [&](dance::PlaybackConfig& p) { p.motion_gain = settings; });
+  dance::Performer without(plain, "plain.gnm"), with(gained, "gained.gnm");
+  CHECK(with.styles() == dance::dance_styles());
+  const std::vector<float> descriptors(DescriptorConfig::size(), 0.5f);
+  const float cha_cha[4] = {1, 0, 0, 0}, waltz[4] = {0, 0, 0, 1};
+
+  // The style changes the dance.
+  without.set_style(cha_cha, 4);
+  with.set_style(waltz, 4);
+  without.reset();
+  with.reset();
+  dance::Performer waltzing(plain, "plain.gnm");
+  waltzing.set_style(waltz, 4);
+  CHECK(max_apart(without, waltzing, descriptors, 40) > 1e-3);
+
+  // Cha-cha's gains are 1: the same dance as without gains. Waltz's are 2.5: another.
+  with.set_style(cha_cha, 4);
+  without.reset();
+  with.reset();
+  CHECK(max_apart(without, with, descriptors, 40) < 1e-5);
+  without.set_style(waltz, 4);
+  with.set_style(waltz, 4);
+  without.reset();
+  with.reset();
+  CHECK(max_apart(without, with, descriptors, 40) > 1e-3);
+
+  settings.per_pattern.pop_back();
+  CHECK_THROWS_WITH_AS(with.set_motion_gain(settings), "performer: motion gains for 3 styles, the model has 4", Error);
+  const float three[3] = {0.5f, 0.5f, 0};
+  CHECK_THROWS_WITH_AS(with.set_style(three, 3), doctest::Contains("3 style probabilities, the model has 4 styles"), Error);
+  dance::Performer music(model_for(set, order), "music.gnm");
+  CHECK(music.styles().empty());
+  CHECK_THROWS_WITH_AS(music.set_style(waltz, 4), "performer: this model has no style units (set_style)", Error);
 }
