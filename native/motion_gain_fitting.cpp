@@ -12,6 +12,14 @@ void add_motion_gain_fit_options(CLI::App& command, MotionGainFit& fit) {
                      "with --fit-motion-gain: raise the smoothing in steps of 0.05 until the gained dance's jerk on the training "
                      "songs is at most this many times the real dancers' (songs only; 0: keep the smoothing)")
       ->check(CLI::Range(0.0, 10.0));
+  command.add_option("--gain-mean-seconds", fit.mean_seconds,
+                     "with --fit-motion-gain: time constant of the running mean the gains scale the deviations from (a longer one "
+                     "reaches the floor travel and the sway, which a short one passes unscaled)")
+      ->check(CLI::Range(0.04, double(dance::MotionGain::kMaxMeanSeconds)))
+      ->capture_default_str();
+  command.add_option("--gain-fit-seconds", fit.seconds, "with --fit-motion-gain: seconds of each training song danced for the fit")
+      ->check(CLI::Range(5.0, 3600.0))
+      ->capture_default_str();
 }
 
 }  // namespace groovenet::cli

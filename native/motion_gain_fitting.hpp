@@ -15,12 +15,14 @@
 namespace groovenet::cli {
 
 constexpr float kDefaultMaxGain = 3;
+constexpr float kDefaultGainMeanSeconds = 2.0f;
+constexpr double kDefaultGainFitSeconds = 30;
 
 struct FitMotionGainOptions {
   std::string data, model, output;  // model: names the model in messages
   std::vector<std::string> only;  // restrict to these take folders (the validation ones are never used)
-  double seconds = 30;
-  float mean_seconds = dance::MotionGain{}.mean_seconds;
+  double seconds = kDefaultGainFitSeconds;
+  float mean_seconds = kDefaultGainMeanSeconds;
   float max_gain = kDefaultMaxGain;
   std::string pattern_match = "speed";  // a pattern model's criterion: speed or features (fit_on_patterns)
   double max_jerk = 0;  // > 0: raise the smoothing until the gained dance's jerk on the songs is within this many times the real
@@ -33,11 +35,14 @@ struct FitMotionGainOptions {
 // on its take's parts) and stores them, with the smoothing they were fitted at, in its header.
 void fit_motion_gain(ModelFile& file, const FitMotionGainOptions& options);
 
-// What a training command asks of the fit: whether to run it, and its two bounds.
+// What a training command asks of the fit: whether to run it, its two bounds, the running mean the
+// deviations are measured from and how much of each training song it dances.
 struct MotionGainFit {
   bool enabled = false;
   float max_gain = kDefaultMaxGain;
   double max_jerk = 0;
+  float mean_seconds = kDefaultGainMeanSeconds;
+  double seconds = kDefaultGainFitSeconds;
 };
 void add_motion_gain_fit_options(CLI::App& command, MotionGainFit& fit);
 

@@ -196,6 +196,8 @@ void run_train(const TrainCommandOptions& options) {
       fit.only = options.only;
       fit.max_gain = options.gain_fit.max_gain;
       fit.max_jerk = options.gain_fit.max_jerk;
+      fit.mean_seconds = options.gain_fit.mean_seconds;
+      fit.seconds = options.gain_fit.seconds;
       fit.cache = options.cache;
       fit.no_cache = options.no_cache;
       fit_motion_gain(trained, fit);

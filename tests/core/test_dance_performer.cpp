@@ -499,3 +499,32 @@ TEST_CASE("performer: a model with style units dances the style it is set to, wi
   CHECK(music.styles().empty());
   CHECK_THROWS_WITH_AS(music.set_style(waltz, 4), "performer: this model has no style units (set_style)", Error);
 }
+
+TEST_CASE("training set: the style units pass into the context raw, just before the constant unit") {
+  const int order = 4;
+  std::vector<dance::DanceTake> takes = {take("DANCE_C_1", 60, 1.0), take("DANCE_W_2", 60, 2.0)};
+  for (dance::DanceTake& t : takes) {
+    const std::vector<float> units = dance::smoothed_one_hot(dance::style_of_take(t.name), 4, 0.2f);
+    std::vector<float> with_style;
+    for (int f = 0; f < 60; ++f) {
+      const auto row = t.descriptors.begin() + std::ptrdiff_t(std::size_t(f) * t.descriptor_dimension);
+      with_style.insert(with_style.end(), row, row + std::ptrdiff_t(t.descriptor_dimension));
+      with_style.insert(with_style.end(), units.begin(), units.end());
+    }
+    t.descriptors = with_style;
+    t.descriptor_dimension += 4;
+  }
+  dance::TrainingSetOptions options;
+  options.raw_rows = 4;
+  const dance::TrainingSet set = dance::build_training_set(takes, {}, order, options);
+  const Eigen::Index constant = Eigen::Index(DescriptorConfig::size()) + 4;
+  REQUIRE(set.train[0].context.rows() == constant + 1);
+  CHECK(set.audio.mean[std::size_t(constant) - 1] == 0.0f);
+  CHECK(set.audio.std[std::size_t(constant) - 1] == 1.0f);
+  CHECK(set.train[0].context(constant - 4, 10) == doctest::Approx(0.85));  // cha-cha
+  CHECK(set.train[0].context(constant - 1, 10) == doctest::Approx(0.05));
+  CHECK(set.train[1].context(constant - 1, 10) == doctest::Approx(0.85));  // waltz
+  CHECK(set.train[1].context(constant, 10) == 1.0f);
+  // The descriptors before them are still z-scored.
+  CHECK(std::abs(set.train[0].context.row(0).mean() + set.train[1].context.row(0).mean()) < 0.2);
+}
