@@ -40,7 +40,7 @@ function danceTenSeconds(performer) {
 }
 
 test('the shipped models have their cards and dance in the page\'s Performer', () => {
-  assert.deepEqual(shipped, ['tang-beat-timbre.gnm', 'tang-patterns-R_7.gnm']);
+  assert.deepEqual(shipped, ['tang-beat-timbre.gnm', 'tang-patterns-R_7.gnm', 'tang-style.gnm']);
   for (const file of shipped) {
     const card = path.join(models, file.replace(/\.gnm$/, '.md'));
     assert.ok(existsSync(card), `${file} has no model card (${path.basename(card)})`);
