@@ -92,6 +92,20 @@ class PagePerformer {
   double window_seconds() const { return config_.window_seconds; }
   double lowpass_hz() const { return config_.lowpass_hz; }
   std::size_t recorded_frames() const { return std::min(recorded_, kRecordedFramesMax); }
+  // The style heard in the music, for a model that stores a style classifier: four
+  // probabilities (cha-cha, rumba, tango, waltz), and how much they count yet (0 before a song
+  // or in silence, 1 once settled on music). An empty view for a model without one.
+  emscripten::val style_probabilities() const {
+    const dance::StyleClassifier* classifier = performer_->style_classifier();
+    return emscripten::val(emscripten::typed_memory_view(classifier ? dance::kStyleCount : 0, classifier ? classifier->probabilities() : nullptr));
+  }
+  double style_evidence() const {
+    const dance::StyleClassifier* classifier = performer_->style_classifier();
+    return classifier ? classifier->evidence() : 0.0;
+  }
+  std::string style_names_json() const {
+    return performer_->style_classifier() ? nlohmann::json(dance::style_names()).dump() : std::string("[]");
+  }
 
  private:
   void record() {
@@ -134,6 +148,9 @@ EMSCRIPTEN_BINDINGS(groovenet_dance) {
       .function("bvh", &PagePerformer::bvh)
       .function("skeletonJson", &PagePerformer::skeleton_json)
       .function("labelNamesJson", &PagePerformer::label_names_json)
+      .function("styleProbabilitiesView", &PagePerformer::style_probabilities)
+      .function("styleNamesJson", &PagePerformer::style_names_json)
+      .property("styleEvidence", &PagePerformer::style_evidence)
       .property("fps", &PagePerformer::fps)
       .property("jointCount", &PagePerformer::joint_count)
       .property("descriptorDimension", &PagePerformer::descriptor_dimension)

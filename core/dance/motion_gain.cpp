@@ -94,6 +94,22 @@ void MotionGainStage::select_pattern(int pattern) {
   snap_to_pattern_ = false;
 }
 
+void MotionGainStage::blend_patterns(const Eigen::VectorXf& weights) {
+  const std::size_t patterns = settings_.per_pattern.size();
+  if (std::size_t(weights.size()) != patterns)
+    throw Error("performer: " + std::to_string(weights.size()) + " weights for the motion gains of " + std::to_string(patterns) + " patterns");
+  // Element by element, without a temporary: the music's style blends the gains every frame.
+  target_.setZero();
+  for (std::size_t p = 0; p < patterns; ++p) {
+    const std::vector<float>& per_dimension = settings_.per_pattern[p];
+    const double weight = double(weights[Eigen::Index(p)]) * double(settings_.gain);
+    for (Eigen::Index d = 0; d < target_.size(); ++d)
+      target_[d] += weight * (std::size_t(d) < per_dimension.size() ? double(per_dimension[std::size_t(d)]) : 1.0);
+  }
+  if (snap_to_pattern_) gains_ = target_;
+  snap_to_pattern_ = false;
+}
+
 void MotionGainStage::reset() {
   mean_.restart();
   snap_to_pattern_ = true;

@@ -145,10 +145,14 @@ json style_model_to_json(const StyleModel& model) {
 }
 
 std::optional<StyleModel> style_model_of(const ModelFile& file, const std::string& source) {
-  if (file.metadata.style.is_null()) return std::nullopt;
-  return style_model_from_json(file.metadata.style, source);
+  const nlohmann::json& section = file.metadata.style;
+  if (!section.is_object() || !section.contains("classifier")) return std::nullopt;
+  return style_model_from_json(section["classifier"], source);
 }
 
-void store_style_model(const StyleModel& model, ModelFile& file) { file.metadata.style = style_model_to_json(model); }
+void store_style_model(const StyleModel& model, ModelFile& file) {
+  if (!file.metadata.style.is_object()) file.metadata.style = nlohmann::json::object();
+  file.metadata.style["classifier"] = style_model_to_json(model);
+}
 
 }  // namespace groovenet::dance

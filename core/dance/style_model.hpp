@@ -1,6 +1,6 @@
 #pragma once
 // The weights of the style classifier (style_classifier.hpp), one versioned JSON object that
-// lives in a file of its own or as the "style" section of a model file's header:
+// lives in a file of its own or as "classifier" in the "style" section of a model file's header:
 //   {"version": 1, "styles": ["cha-cha", "rumba", "tango", "waltz"], "fps": 25,
 //    "descriptor_layout": [...the extractor's names...], "window_seconds": w, "settle_seconds": s,
 //    "features": [...], "mean": [...], "std": [...], "weights": [[...] per style], "bias": [...]}
@@ -42,7 +42,8 @@ nlohmann::json style_model_to_json(const StyleModel& model);
 // The same checks on a model built in code.
 void validate_style_model(const StyleModel& model, const std::string& source);
 
-// A model file's "style" section, or nothing when it has none.
+// A model file's classifier (style.classifier), or nothing when it has none; storing one keeps
+// the section's style units (style_units.hpp).
 std::optional<StyleModel> style_model_of(const ModelFile& file, const std::string& source);
 void store_style_model(const StyleModel& model, ModelFile& file);
 
