@@ -11,6 +11,7 @@ import { SongElement } from './audio/song-element.js';
 import { SilenceWatch } from './audio/silence-watch.js';
 import { VideoRecorder } from './record/video-recorder.js';
 import { setUpPanels } from './hud/panels.js';
+import { StyleMeter } from './hud/style-meter.js';
 
 const $ = (id) => document.getElementById(id);
 const statusLine = $('status');
@@ -27,6 +28,7 @@ stage.scene.add(trails.group);
 // RMS, spectral flux and centroid: loudness, onsets and brightness, each on its own scale.
 const PLOTTED = [{ name: 'rms', color: '#4ff3ff' }, { name: 'spectral_flux', color: '#ff7ad9' }, { name: 'spectral_centroid', color: '#ffd36b' }];
 const plot = new DescriptorPlot($('hud-plot'), PLOTTED);
+const styleMeter = new StyleMeter($('style-heard'));
 let plottedIndices = [0, 0, 0];
 
 let latestRms = 0;
@@ -121,6 +123,7 @@ stage.onFrame(() => {
   $('hud-step').textContent = dance && dance.stepTimes.length > 0 ? dance.medianStepMs().toFixed(2) : '—';
   $('hud-sync').textContent = dance && dance.frames > 0 ? dance.medianSyncMs().toFixed(0) : '—';
   plot.draw();
+  if (dance && dance.styles.length > 0) styleMeter.show(dance.styleProbabilities(), dance.frames > 0 ? dance.styleEvidence : 0);
 });
 
 // The models the page can dance with: the site's default (models/index.json) and any the
@@ -155,6 +158,7 @@ async function loadModel(grooveNet, key, { gibbs } = {}) {
   $('gibbs-value').textContent = String(dance.gibbs);
   $('download-bvh').disabled = false;
   showPatterns();
+  styleMeter.setStyles(dance.styles);
   return dance;
 }
 

@@ -112,3 +112,23 @@ test('the timbre model dances in the page as it trained: deaf to the descriptors
   });
   assert.ok(moved.some((x, i) => Math.abs(x - plain[plain.length - moved.length + i]) > 1e-3), 'mfcc_03 did not move the dance');
 });
+
+test('the style model tells the page which styles it hears: uniform in silence, a verdict on a beat', () => {
+  const bytes = new Uint8Array(readFileSync(path.join(models, 'tang-style.gnm')));
+  using(new gn.Performer(bytes, 5, 1), (performer) => {
+    assert.deepEqual(JSON.parse(performer.styleNamesJson()), ['cha-cha', 'rumba', 'tango', 'waltz']);
+    for (let t = 0; t < 5 * performer.fps; ++t) { performer.inputView().fill(0); performer.step(); }
+    assert.deepEqual([...performer.styleProbabilitiesView()], [0.25, 0.25, 0.25, 0.25]);
+    assert.equal(performer.styleEvidence, 0);
+    danceTenSeconds(performer);
+    const heard = [...performer.styleProbabilitiesView()];
+    assert.ok(Math.abs(heard.reduce((a, b) => a + b, 0) - 1) < 1e-5, `the probabilities sum to ${heard}`);
+    assert.ok(performer.styleEvidence > 0.5, `evidence ${performer.styleEvidence} after ten seconds of a beat`);
+    assert.ok(Math.max(...heard) > 0.3, `no style stands out: ${heard}`);
+  });
+  const plain = new Uint8Array(readFileSync(path.join(models, 'tang-beat-timbre.gnm')));
+  using(new gn.Performer(plain, 5, 1), (performer) => {
+    assert.deepEqual(JSON.parse(performer.styleNamesJson()), []);
+    assert.equal(performer.styleProbabilitiesView().length, 0);
+  });
+});

@@ -15,6 +15,8 @@ export class DanceLoop {
       parents: skeleton.joints.map((j) => j.parent),
     };
     this.labels = this.performer.labelCount > 0 ? JSON.parse(this.performer.labelNamesJson()) : [];
+    // The dance styles the model hears in the music (none for a model without a classifier).
+    this.styles = JSON.parse(this.performer.styleNamesJson());
     this.label = 0;
     this.fed = this.labels.map(() => 0);  // frames generated per label (label mode)
     const joints = this.performer.jointCount;
@@ -93,6 +95,10 @@ export class DanceLoop {
     this.syncErrors.length = 0;
     this.firstFrameAt = null;
   }
+
+  // The styles heard so far: a view of one probability per style, valid until the next step.
+  styleProbabilities() { return this.performer.styleProbabilitiesView(); }
+  get styleEvidence() { return this.performer.styleEvidence; }
 
   medianStepMs() { return median(this.stepTimes); }
   medianSyncMs() { return 1000 * median(this.syncErrors); }
