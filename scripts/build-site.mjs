@@ -35,15 +35,20 @@ const three = path.join(root, 'node_modules', 'three', 'build');
 // The default model is named once, in models/default-model: the CLI dances with it when no -m is given.
 const defaultModel = readFileSync(path.join(root, 'models', 'default-model'), 'utf8').split('\n')[0].trim();
 const defaultPath = path.join(root, 'models', defaultModel);
+// The page also offers the model that dances the style it hears in the music, and shows it.
+const offeredModels = [defaultModel, 'tang-style.gnm'];
 for (const [what, file] of [['the WASM build', path.join(wasmDir, 'groovenet.mjs')], ['Three.js (npm ci)', path.join(three, 'three.module.js')]]) {
   if (!existsSync(file)) {
     console.error(`build-site: ${file} is missing: run scripts/setup and build ${what} first`);
     process.exit(1);
   }
 }
-if (!existsSync(defaultPath)) {
-  console.error(`build-site: ${defaultPath} is missing: the site ships it as the page's default model`);
-  process.exit(1);
+for (const model of offeredModels) {
+  const file = path.join(root, 'models', model);
+  if (!existsSync(file)) {
+    console.error(`build-site: ${file} is missing: the site ships it (${model === defaultModel ? "the page's default model" : 'a model the page offers'})`);
+    process.exit(1);
+  }
 }
 // The page's "Try a sample" song: free music from Debian's extremetuxracer-data, copied from the
 // installed package (never committed). Without it the build fails rather than ship a page whose
@@ -71,11 +76,14 @@ cpSync(path.join(root, 'wasm', 'groovenet.js'), path.join(staging, 'wasm', 'groo
 mkdirSync(path.join(staging, 'vendor', 'three'), { recursive: true });
 for (const file of ['three.module.js', 'three.core.js']) cpSync(path.join(three, file), path.join(staging, 'vendor', 'three', file));
 cpSync(path.join(root, 'node_modules', 'three', 'LICENSE'), path.join(staging, 'vendor', 'three', 'LICENSE'));
-// models/: the default model alone, and the index the page reads its model list from. Cards,
-// reports and the other models stay out of the site; a visitor drops any other .gnm on the page.
+// models/: the models the page offers, the default first, and the index the page reads its model
+// list from. Cards, reports and the other models stay out of the site; a visitor drops any other
+// .gnm on the page.
 mkdirSync(path.join(staging, 'models'));
-cpSync(defaultPath, path.join(staging, 'models', defaultModel));
-const models = [{ file: defaultModel, name: defaultModel.replace(/\.gnm$/, ''), bytes: statSync(defaultPath).size }];
+const models = offeredModels.map((model) => {
+  cpSync(path.join(root, 'models', model), path.join(staging, 'models', model));
+  return { file: model, name: model.replace(/\.gnm$/, ''), bytes: statSync(path.join(root, 'models', model)).size };
+});
 writeFileSync(path.join(staging, 'models', 'index.json'), `${JSON.stringify(models, null, 1)}\n`);
 // sample/: the song index.html's sample button names, its credit, and the package's licence terms.
 mkdirSync(path.join(staging, 'sample'));

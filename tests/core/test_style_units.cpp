@@ -8,6 +8,7 @@
 #include "model/cd_trainer.hpp"
 #include "model/dancer.hpp"
 #include "model/synthetic_oscillators.hpp"
+#include "training_helpers.hpp"
 #include "util/error.hpp"
 
 #include <doctest/doctest.h>
@@ -170,13 +171,8 @@ TEST_CASE("style units: a model trained on two synthetic styles dances the style
     }
     sequence.context = units;
   }
-  TrainingOptions o;
-  o.cd_steps = 1;
-  o.batch_size = 50;
+  TrainingOptions o = test::fast_training_options();
   o.seed = 21;
-  o.lr_factors = o.lr_b_factors = o.lr_biases = o.lr_a_factors = 0.05f;
-  o.momentum_delay_epochs = 1;
-  o.past_noise = 0.1f;
   CdTrainer trainer(file.model, sequences, o);
   for (int e = 0; e < 60; ++e) trainer.run_epoch();
 

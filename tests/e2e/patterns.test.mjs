@@ -83,7 +83,7 @@ test('a label-mode model without names gets "pattern 1..n"; the shipped model hi
   assert.equal(await page.isHidden('#patterns'), true);
 });
 
-// The site ships only the default model: the pattern model reaches the page the way any other
+// The site does not ship the pattern model: it reaches the page the way any other
 // .gnm does, dropped by the visitor.
 test('the shipped pattern model, dropped on the page, offers its parts as patterns', async () => {
   await page.setInputFiles('#file-input', path.join(root, 'models', 'tang-patterns-R_7.gnm'));

@@ -42,13 +42,14 @@ test('the site\'s WASM and JavaScript fit in 1.5 MB, and the whole site with the
   }
 });
 
-// The page starts with the index's first model, which must be the default README.md names; the
-// other shipped models and the cards stay out of the site.
-test('the site carries the default model alone, and its index offers it', { skip }, () => {
+// The page starts with the index's first model, which must be the default README.md and
+// models/default-model name; the style model follows; the pattern model and the cards stay out.
+test('the site carries the default model first and the style model, and its index offers them', { skip }, () => {
   const index = JSON.parse(readFileSync(path.join(siteDir, 'models', 'index.json'), 'utf8'));
-  assert.deepEqual(index.map((m) => m.file), ['tang-beat-timbre.gnm']);
+  assert.deepEqual(index.map((m) => m.file), ['tang-beat-timbre.gnm', 'tang-style.gnm']);
+  assert.equal(readFileSync(path.join(projectRoot, 'models', 'default-model'), 'utf8').trim(), 'tang-beat-timbre.gnm');
   assert.equal(index[0].bytes, statSync(path.join(projectRoot, 'models', 'tang-beat-timbre.gnm')).size);
-  assert.deepEqual(siteFiles().filter((f) => f.startsWith('models/')).sort(), ['models/index.json', 'models/tang-beat-timbre.gnm']);
+  assert.deepEqual(siteFiles().filter((f) => f.startsWith('models/')).sort(), ['models/index.json', 'models/tang-beat-timbre.gnm', 'models/tang-style.gnm']);
   assert.match(readFileSync(path.join(projectRoot, 'README.md'), 'utf8'), /`models\/tang-beat-timbre\.gnm`[^.]*is\s+what\s+the\s+page\s+dances\s+with/);
 });
 
