@@ -60,6 +60,7 @@ const engine = new AudioEngine({
     nowPlaying = null;
     if (silence?.silentSoFar) showStatus(`${name} is silent: there is nothing to dance to`, { error: true });
     else if (error) showStatus(`${name} stopped at ${clock(at)}: the browser could not read further (${error.message}); drop another song`, { error: true });
+    else if (dance?.styles.length > 0 && dance.styleEvidence < 1) showStatus(`Finished ${name}: too short to settle a style (the model listens for about 6 s), so its styles stayed blended; drop another song.`);
     else showStatus(`Finished ${name}: drop another song.`);
   },
 });

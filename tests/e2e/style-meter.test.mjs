@@ -1,15 +1,18 @@
 // Tier 4: the styles the model hears, shown live. The default model has no style classifier, so
 // the meter stays hidden; the style model, chosen in the list, shows one meter per style, says
-// it is listening while it settles, and then names the style it hears in the sample song.
+// it is listening while it settles, and then names the style it hears in the sample song; a song
+// too short to settle one says so when it ends.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { startSession, waitForDance } from './browser.mjs';
+import path from 'node:path';
+import { startScratchSession, waitForDance } from './browser.mjs';
+import { songSample, writeWav } from './wav.mjs';
 
-let session, page, errors;
+let session, page, errors, scratch;
 
 before(async () => {
-  session = await startSession();
-  ({ page, errors } = session);
+  session = await startScratchSession('style-meter');
+  ({ page, errors, scratch } = session);
 });
 
 after(() => session?.close());
@@ -46,5 +49,15 @@ test('the style model shows what it hears in the sample: listening first, then a
   assert.equal(Math.max(...after.values), after.values[named], `the verdict ${verdict} is not the fullest meter (${after.values})`);
   console.log(`# the sample (race1-jt.ogg) is heard as ${verdict.replace('Hears: ', '')}: ${after.values.map((v) => v.toFixed(2)).join(' ')}`);
   await page.click('#stop');
+  assert.deepEqual(errors, []);
+});
+
+test('a song too short to settle a style ends with a message that says so', async () => {
+  const short = writeWav(path.join(scratch, 'three-seconds.wav'), { seconds: 3, sample: songSample(3) });
+  await page.setInputFiles('#file-input', short);
+  await page.waitForFunction(() => window.grooveNetDebug.state().status.startsWith('Finished three-seconds.wav'), null, { timeout: 20000 });
+  const { status, error } = await page.evaluate(() => window.grooveNetDebug.state());
+  assert.match(status, /too short to settle a style/);
+  assert.equal(error, false);
   assert.deepEqual(errors, []);
 });
