@@ -91,7 +91,7 @@ test('the shipped pattern model, dropped on the page, offers its parts as patter
   assert.match((await debug('state')).status, /Dancing with your model tang-patterns-R_7\.gnm: 3 patterns/);
   assert.deepEqual((await buttons()).map((b) => b.text), ['part 1 (0:00-0:34)', 'part 2 (0:34-1:35)', 'part 3 (1:35-1:50)']);
   assert.deepEqual(await page.$$eval('#model-select option', (list) => list.map((o) => o.value)),
-    ['tang-beat-timbre.gnm', 'dropped:ballroom-patterns.gnm', 'dropped:four-patterns.gnm', 'dropped:tang-patterns-R_7.gnm']);
+    ['tang-beat-timbre.gnm', 'tang-style.gnm', 'dropped:ballroom-patterns.gnm', 'dropped:four-patterns.gnm', 'dropped:tang-patterns-R_7.gnm']);
 });
 
 test('a damaged model file gets a message naming it, and the page goes on working', async () => {
