@@ -22,4 +22,18 @@ void add_motion_gain_fit_options(CLI::App& command, MotionGainFit& fit) {
       ->capture_default_str();
 }
 
+FitMotionGainOptions fit_options_for(const MotionGainFit& fit, const std::string& data, const std::string& output,
+                                     const std::string& cache, bool no_cache) {
+  FitMotionGainOptions options;
+  options.data = data;
+  options.model = options.output = output;
+  options.max_gain = fit.max_gain;
+  options.max_jerk = fit.max_jerk;
+  options.mean_seconds = fit.mean_seconds;
+  options.seconds = fit.seconds;
+  options.cache = cache;
+  options.no_cache = no_cache;
+  return options;
+}
+
 }  // namespace groovenet::cli

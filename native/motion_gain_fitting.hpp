@@ -45,5 +45,8 @@ struct MotionGainFit {
   double seconds = kDefaultGainFitSeconds;
 };
 void add_motion_gain_fit_options(CLI::App& command, MotionGainFit& fit);
+// The fit a training command runs on the model it wrote to `output`, from the takes in `data`.
+FitMotionGainOptions fit_options_for(const MotionGainFit& fit, const std::string& data, const std::string& output,
+                                     const std::string& cache, bool no_cache);
 
 }  // namespace groovenet::cli

@@ -190,16 +190,8 @@ void run_train(const TrainCommandOptions& options) {
   }
   if (options.gain_fit.enabled) {
     session.finish = [&](ModelFile& trained) {
-      FitMotionGainOptions fit;
-      fit.data = options.data;
-      fit.model = fit.output = options.output;
+      FitMotionGainOptions fit = fit_options_for(options.gain_fit, options.data, options.output, options.cache, options.no_cache);
       fit.only = options.only;
-      fit.max_gain = options.gain_fit.max_gain;
-      fit.max_jerk = options.gain_fit.max_jerk;
-      fit.mean_seconds = options.gain_fit.mean_seconds;
-      fit.seconds = options.gain_fit.seconds;
-      fit.cache = options.cache;
-      fit.no_cache = options.no_cache;
       fit_motion_gain(trained, fit);
     };
   }
