@@ -91,6 +91,25 @@ float StyleClassifier::entropy() const {
 
 bool StyleClassifier::settled() const { return features_.frames_heard() >= settle_frames_; }
 
+void StyleTally::add(const StyleClassifier& classifier) {
+  heard_music_ = heard_music_ || classifier.evidence() > 0;
+  if (!classifier.settled()) return;
+  for (std::size_t s = 0; s < kStyleCount; ++s) sum_[s] += double(classifier.probabilities()[s]);
+  ++settled_frames_;
+}
+
+std::array<double, kStyleCount> StyleTally::mean() const {
+  std::array<double, kStyleCount> mean{};
+  if (settled_frames_ == 0) return mean;
+  for (std::size_t s = 0; s < kStyleCount; ++s) mean[s] = sum_[s] / double(settled_frames_);
+  return mean;
+}
+
+int StyleTally::most_likely() const {
+  if (settled_frames_ == 0) return -1;
+  return int(std::max_element(sum_.begin(), sum_.end()) - sum_.begin());
+}
+
 std::vector<float> style_probabilities_over(const StyleModel& model, double fps, const std::vector<float>& descriptors) {
   const std::size_t dimension = DescriptorConfig::size();
   if (descriptors.size() % dimension) throw Error("style classifier: descriptor rows are not whole frames");

@@ -61,6 +61,24 @@ class StyleClassifier {
   std::array<float, kStyleCount> probabilities_, model_probabilities_;
 };
 
+// What a classifier heard over a song, added frame by frame: whether it heard any music, and the
+// mean probabilities over the frames after it had settled (the song's verdict).
+class StyleTally {
+ public:
+  void add(const StyleClassifier& classifier);
+  bool heard_music() const { return heard_music_; }
+  std::size_t settled_frames() const { return settled_frames_; }
+  // Mean probabilities over the settled frames; zeros before the first.
+  std::array<double, kStyleCount> mean() const;
+  // The style of the largest mean; -1 before a settled frame.
+  int most_likely() const;
+
+ private:
+  std::array<double, kStyleCount> sum_{};
+  std::size_t settled_frames_ = 0;
+  bool heard_music_ = false;
+};
+
 // The classifier's verdict per frame over a whole song's descriptors (row-major frames x
 // DescriptorConfig::size()), frame by frame as the Performer would: frames x kStyleCount.
 std::vector<float> style_probabilities_over(const StyleModel& model, double fps, const std::vector<float>& descriptors);

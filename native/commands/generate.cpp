@@ -16,8 +16,6 @@
 
 #include <sndfile.h>
 
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -53,21 +51,17 @@ void write_wav_atomically(const std::string& path, const float* samples, std::si
 }
 
 // What the style classifier heard, so that a user knows which style danced, or why none did.
-void report_style_heard(const std::string& song, const dance::StyleClassifier& classifier, const std::array<double, dance::kStyleCount>& heard,
-                        float most_evidence, double seconds) {
-  if (most_evidence <= 0) {
+void report_style_heard(const std::string& song, const dance::StyleClassifier& classifier, const dance::StyleTally& tally, double seconds) {
+  if (!tally.heard_music()) {
     std::fprintf(stderr, "generate: %s: no music heard (silence): no style was settled, so every style was danced alike\n", song.c_str());
-    return;
-  }
-  if (!classifier.settled()) {
+  } else if (tally.settled_frames() == 0) {
     std::fprintf(stderr, "generate: %s: %.1f s is too short to settle a style (the classifier listens for %.0f s): danced with the styles it had begun to hear\n",
                  song.c_str(), seconds, classifier.model().settle_seconds);
-    return;
+  } else {
+    const int best = tally.most_likely();
+    std::fprintf(stderr, "generate: %s: heard as %s (mean probability %.2f after settling)\n", song.c_str(),
+                 dance::style_names()[std::size_t(best)].c_str(), tally.mean()[std::size_t(best)]);
   }
-  const auto best = std::size_t(std::max_element(heard.begin(), heard.end()) - heard.begin());
-  const double total = heard[0] + heard[1] + heard[2] + heard[3];
-  std::fprintf(stderr, "generate: %s: heard as %s (%.0f%% of the song's style evidence)\n", song.c_str(), dance::style_names()[best].c_str(),
-               total > 0 ? 100 * heard[best] / total : 0.0);
 }
 
 void run_generate(const GenerateOptions& options) {
@@ -94,14 +88,10 @@ void run_generate(const GenerateOptions& options) {
   dance.skeleton = performer.skeleton();
   dance.frame_time = 1.0 / performer.fps();
   dance.frames.resize(Eigen::Index(frames), Eigen::Index(performer.skeleton().channel_count()));
-  std::array<double, dance::kStyleCount> heard{};
-  float most_evidence = 0;
+  dance::StyleTally heard;
   for (std::size_t t = 0; t < frames; ++t) {
     performer.step(descriptors.data() + (first + t) * dimension);
-    if (const dance::StyleClassifier* classifier = performer.style_classifier()) {
-      most_evidence = std::max(most_evidence, classifier->evidence());
-      for (std::size_t s = 0; s < dance::kStyleCount; ++s) heard[s] += double(classifier->evidence() * classifier->probabilities()[s]);
-    }
+    if (performer.style_classifier()) heard.add(*performer.style_classifier());
     std::copy_n(performer.channels(), dance.frames.cols(), dance.frames.row(Eigen::Index(t)).data());
     if (t % 500 == 0 || t + 1 == frames) {
       std::fprintf(stderr, "\rgenerate: %zu/%zu frames", t + 1, frames);
@@ -117,7 +107,7 @@ void run_generate(const GenerateOptions& options) {
   }
   std::fprintf(stderr, "generate: %s: %zu frames at %g fps (%.1f s from %.1f s)\n", options.output.c_str(), frames, performer.fps(),
                double(frames) / performer.fps(), double(first) / performer.fps());
-  if (performer.style_classifier()) report_style_heard(options.song, *performer.style_classifier(), heard, most_evidence, double(frames) / performer.fps());
+  if (performer.style_classifier()) report_style_heard(options.song, *performer.style_classifier(), heard, double(frames) / performer.fps());
 }
 
 void register_generate(CLI::App& app) {

@@ -56,24 +56,19 @@ void run_style(const StyleOptions& o) {
   const auto every = std::max<std::size_t>(1, std::size_t(std::lround(o.every_seconds * config.fps)));
   std::printf("time_s,%s,%s,%s,%s,most_likely,settled,evidence\n", style_names()[0].c_str(), style_names()[1].c_str(),
               style_names()[2].c_str(), style_names()[3].c_str());
-  std::array<double, kStyleCount> mean{};
-  std::size_t settled = 0;
+  dance::StyleTally tally;
   for (std::size_t t = 0; t < table.frame_count(); ++t) {
     classifier.hear(table.frames.data() + t * table.dimension());
+    tally.add(classifier);
     const float* p = classifier.probabilities();
-    if (classifier.settled()) {
-      for (std::size_t s = 0; s < kStyleCount; ++s) mean[s] += p[s];
-      ++settled;
-    }
     if ((t + 1) % every == 0)
       std::printf("%.2f,%.3f,%.3f,%.3f,%.3f,%s,%d,%.2f\n", double(t + 1) / config.fps, p[0], p[1], p[2], p[3],
                   style_names()[std::size_t(classifier.most_likely())].c_str(), int(classifier.settled()), classifier.evidence());
   }
-  if (settled) {
-    for (double& m : mean) m /= double(settled);
-    const auto best = std::size_t(std::max_element(mean.begin(), mean.end()) - mean.begin());
+  if (tally.settled_frames() > 0) {
+    const std::array<double, kStyleCount> mean = tally.mean();
     std::fprintf(stderr, "%s: %s (mean after settling: cha-cha %.2f, rumba %.2f, tango %.2f, waltz %.2f)\n", o.song.c_str(),
-                 style_names()[best].c_str(), mean[0], mean[1], mean[2], mean[3]);
+                 style_names()[std::size_t(tally.most_likely())].c_str(), mean[0], mean[1], mean[2], mean[3]);
   } else {
     std::fprintf(stderr, "%s: too short for the classifier to settle\n", o.song.c_str());
   }

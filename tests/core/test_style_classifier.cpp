@@ -114,6 +114,47 @@ TEST_CASE("style classifier: before it settles it leans to uniform, and says so"
   CHECK(classifier.probabilities()[3] == doctest::Approx(0.25f));
 }
 
+TEST_CASE("style tally: a song's verdict is the mean after settling; silence and a short song are told apart") {
+  StyleClassifier classifier(two_style_model(), kFps, "test");
+  const std::vector<float> song = click_song(20, 0.69, 3);
+  const std::size_t frames = song.size() / DescriptorConfig::size();
+  StyleTally tally;
+  double waltz = 0;
+  std::size_t settled = 0;
+  for (std::size_t t = 0; t < frames; ++t) {
+    classifier.hear(song.data() + t * DescriptorConfig::size());
+    tally.add(classifier);
+    if (classifier.settled()) {
+      waltz += classifier.probabilities()[3];
+      ++settled;
+    }
+  }
+  CHECK(tally.heard_music());
+  CHECK(tally.settled_frames() == settled);
+  CHECK(settled > 0);
+  CHECK(tally.most_likely() == 3);
+  CHECK(tally.mean()[3] == doctest::Approx(waltz / double(settled)));
+
+  StyleTally short_song;
+  classifier.reset();
+  for (std::size_t t = 0; t < 25; ++t) {
+    classifier.hear(song.data() + t * DescriptorConfig::size());
+    short_song.add(classifier);
+  }
+  CHECK(short_song.heard_music());
+  CHECK(short_song.settled_frames() == 0);
+  CHECK(short_song.most_likely() == -1);
+
+  StyleTally quiet;
+  classifier.reset();
+  const std::vector<float> silence(DescriptorConfig::size(), 0.0f);
+  for (int t = 0; t < 500; ++t) {
+    classifier.hear(silence.data());
+    quiet.add(classifier);
+  }
+  CHECK_FALSE(quiet.heard_music());
+}
+
 TEST_CASE("style classifier: silence gives uniform probabilities, noise finite ones, and no step allocates") {
   StyleClassifier classifier(two_style_model(), kFps, "test");
   const std::size_t dimension = DescriptorConfig::size();
